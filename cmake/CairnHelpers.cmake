@@ -1,0 +1,35 @@
+# Small helpers so that every library, test and process is declared the same way.
+
+# cairn_library(NAME SOURCES a.cpp ... DEPS target ...)
+# Builds libcairn_<NAME>; headers are included as "<NAME>/<file>.h" from libs/.
+function(cairn_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(cairn_${name} STATIC ${ARG_SOURCES})
+  target_include_directories(cairn_${name} PUBLIC ${CMAKE_SOURCE_DIR}/libs)
+  target_link_libraries(cairn_${name} PUBLIC ${ARG_DEPS})
+  add_library(cairn::${name} ALIAS cairn_${name})
+endfunction()
+
+# cairn_tests(NAME SOURCES a_test.cpp ... DEPS target ...)
+# One Catch2 executable per library; every TEST_CASE becomes a ctest test.
+function(cairn_tests name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  add_executable(${name}_tests ${ARG_SOURCES})
+  target_link_libraries(${name}_tests PRIVATE cairn::testing_main ${ARG_DEPS})
+  set_target_properties(${name}_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS unit)
+  endif()
+  catch_discover_tests(${name}_tests
+    TEST_PREFIX "${name}: "
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+    PROPERTIES LABELS "${ARG_LABELS}"
+               ENVIRONMENT "CAIRN_BIN_DIR=${CMAKE_BINARY_DIR}/bin;CAIRN_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+endfunction()
+
+# cairn_process(NAME SOURCES main.cpp ... DEPS target ...) -> build/bin/cairn-<NAME>
+function(cairn_process name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(cairn-${name} ${ARG_SOURCES})
+  target_link_libraries(cairn-${name} PRIVATE ${ARG_DEPS})
+endfunction()

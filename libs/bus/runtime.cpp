@@ -1,0 +1,181 @@
+#include "bus/runtime.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <chrono>
+#include <csignal>
+
+#include <spdlog/spdlog.h>
+
+#include "bus/lcm_bus.h"
+#include "bus/log_file.h"
+#include "bus/offline_bus.h"
+#include "bus/status.h"
+
+namespace cairn::bus {
+namespace {
+
+std::atomic<bool> g_signal_stop{false};
+
+void onSignal(int) { g_signal_stop = true; }
+
+std::string hostName() {
+  char buffer[256] = {0};
+  if (gethostname(buffer, sizeof buffer - 1) != 0) return "unknown";
+  return buffer;
+}
+
+}  // namespace
+
+Runtime::Runtime(std::string default_name, ProcessFlags flags)
+    : name_(flags.name.empty() ? std::move(default_name) : flags.name), flags_(std::move(flags)) {
+  if (offline()) {
+    if (flags_.offline_output.empty()) throw options::Error(name_ + ": --offline needs -o OUT.lcmlog");
+    output_ = std::make_unique<LogWriter>(flags_.offline_output);
+    auto bus = std::make_unique<OfflineBus>(output_.get());
+    offline_bus_ = bus.get();
+    bus_ = std::move(bus);
+  } else {
+    bus_ = std::make_unique<LcmBus>(flags_.lcm_url);
+  }
+  every(1.0, [this] { publishStatus(); });
+}
+
+Runtime::~Runtime() = default;
+
+void Runtime::every(double period_s, std::function<void()> fn) {
+  const Utime period = std::max<Utime>(1, secondsToUtime(period_s));
+  timers_.push_back({period, 0, std::move(fn)});
+}
+
+void Runtime::onShutdown(std::function<void()> fn) { shutdown_hooks_.push_back(std::move(fn)); }
+
+std::string Runtime::statusChannel() const {
+  std::string channel = "STATUS_" + name_;
+  for (char& c : channel) c = c == '-' ? '_' : static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return channel;
+}
+
+void Runtime::publishStatus() {
+  const double uptime_s = utimeToSeconds(now() - start_utime_);
+  bus_->publish(statusChannel(), makeProcessStatus(*bus_, name_, offline() ? "offline" : hostName(),
+                                                   offline() ? 0 : static_cast<int>(getpid()), offline(),
+                                                   uptime_s, state_));
+}
+
+void Runtime::startTimers(Utime t0) {
+  start_utime_ = t0;
+  for (Timer& timer : timers_) timer.next_due = t0 + timer.period;
+}
+
+Utime Runtime::nextTimerDue() const {
+  Utime due = INT64_MAX;
+  for (const Timer& timer : timers_) due = std::min(due, timer.next_due);
+  return due;
+}
+
+void Runtime::fireTimersUpTo(Utime t) {
+  // Fire in time order so that offline output does not depend on registration order.
+  while (!timers_.empty()) {
+    auto it = std::min_element(timers_.begin(), timers_.end(),
+                               [](const Timer& a, const Timer& b) { return a.next_due < b.next_due; });
+    if (it->next_due > t) break;
+    const Utime due = it->next_due;
+    it->next_due += it->period;
+    if (offline_bus_) offline_bus_->setNow(due);
+    auto fn = it->fn;  // the callback may add timers
+    fn();
+    if (offline_bus_) offline_bus_->handleAll();
+  }
+}
+
+void Runtime::shutdown() {
+  for (auto& hook : shutdown_hooks_) hook();
+  setState("stopped");
+  publishStatus();
+  if (offline_bus_) offline_bus_->handleAll();
+  if (output_) output_->flush();
+}
+
+int Runtime::run() { return offline() ? runOffline() : runLive(); }
+
+int Runtime::runLive() {
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  startTimers(now());
+  spdlog::info("{}: live on {}", name_, static_cast<LcmBus&>(*bus_).url());
+  while (!stop_requested_ && !g_signal_stop) {
+    fireTimersUpTo(now());
+    const Utime wait_us = std::clamp<Utime>(nextTimerDue() - now(), 0, 100'000);
+    bus_->handle(static_cast<int>((wait_us + 999) / 1000));
+  }
+  shutdown();
+  return 0;
+}
+
+int Runtime::runOffline() {
+  LogReader input(flags_.offline_input);
+  const auto wall_start = std::chrono::steady_clock::now();
+  int64_t events = 0;
+  bool started = false;
+  while (!stop_requested_ && !g_signal_stop) {
+    auto event = input.next();
+    if (!event) break;
+    if (!started) {
+      startTimers(event->utime);
+      started = true;
+    }
+    fireTimersUpTo(event->utime);
+    offline_bus_->setNow(event->utime);
+    if (flags_.copy_input) output_->write(event->utime, event->channel, event->data.data(), event->data.size());
+    offline_bus_->inject(event->channel, event->utime, event->data.data(), static_cast<int>(event->data.size()));
+    offline_bus_->handleAll();
+    ++events;
+  }
+  for (const auto& problem : input.problems()) spdlog::warn("{}", problem);
+  shutdown();
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  spdlog::info("{}: offline: {} events, {:.1f} MB in {:.2f} s ({:.1f} MB/s), {} log problems, {} events out", name_,
+               events, input.offset() / 1e6, wall_s, input.offset() / 1e6 / std::max(wall_s, 1e-9),
+               input.problems().size(), output_->eventsWritten());
+  return 0;
+}
+
+int runProcess(int argc, char** argv, const std::string& name, const std::function<void(Runtime&)>& setup,
+               const std::function<void(CLI::App&)>& add_flags) {
+  CLI::App app{"cairn-" + name};
+  ProcessFlags flags;
+  app.add_option("--config", flags.config_path, "YAML options file")->check(CLI::ExistingFile);
+  app.add_option("--offline", flags.offline_input, "run over this LCM log instead of the live bus")
+      ->check(CLI::ExistingFile);
+  app.add_option("-o,--output", flags.offline_output, "offline: log to write published messages to");
+  app.add_flag("--copy-input", flags.copy_input, "offline: copy the input events to the output log too");
+  app.add_option("--lcm-url", flags.lcm_url, "LCM URL (default $LCM_DEFAULT_URL or udpm with ttl=0)");
+  app.add_option("--name", flags.name, "process name (status channel STATUS_<NAME>)");
+  app.add_option("--log-level", flags.log_level, "trace, debug, info, warn, error")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
+  if (add_flags) add_flags(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  spdlog::set_level(spdlog::level::from_str(flags.log_level));
+  spdlog::set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
+  try {
+    Runtime runtime(name, flags);
+    setup(runtime);
+    return runtime.run();
+  } catch (const options::Error& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    spdlog::error("cairn-{}: {}", name, e.what());
+    return 1;
+  }
+}
+
+}  // namespace cairn::bus

@@ -1,0 +1,112 @@
+#include "bus/runtime.h"
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "bus/log_file.h"
+#include "cairn/process_status_t.hpp"
+#include "cairn/twist_command_t.hpp"
+#include "testing/catch.h"
+
+namespace cairn::bus {
+namespace {
+
+std::string tempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("cairn_runtime_test_" + name)).string();
+}
+
+std::vector<uint8_t> readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// 5 s of CMD_VEL at 10 Hz, plus one undecodable message.
+std::string writeInput() {
+  const std::string path = tempPath("input.lcmlog");
+  LogWriter writer(path);
+  for (int i = 0; i < 50; ++i) {
+    cairn::twist_command_t cmd{};
+    cmd.utime = 1'000'000'000 + i * 100'000;
+    cmd.vx_mps = 0.1 * i;
+    std::vector<uint8_t> bytes(static_cast<size_t>(cmd.getEncodedSize()));
+    cmd.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+    writer.write(cmd.utime, "CMD_VEL", bytes.data(), bytes.size());
+    if (i == 10) writer.write(cmd.utime, "CMD_VEL", "junk", 4);
+  }
+  return path;
+}
+
+// A process that doubles every command and counts them in a 2 Hz timer.
+void runDoubler(const std::string& input, const std::string& output, int* timer_calls) {
+  ProcessFlags flags;
+  flags.offline_input = input;
+  flags.offline_output = output;
+  Runtime runtime("doubler", flags);
+  runtime.bus().subscribe<cairn::twist_command_t>("CMD_VEL", [&runtime](const cairn::twist_command_t& cmd) {
+    cairn::twist_command_t doubled = cmd;
+    doubled.vx_mps *= 2.0;
+    runtime.bus().publish("CMD_VEL_DOUBLED", doubled);
+  });
+  runtime.every(0.5, [timer_calls] { ++*timer_calls; });
+  REQUIRE(runtime.run() == 0);
+}
+
+}  // namespace
+
+TEST_CASE("offline mode feeds the handlers in log order and is deterministic") {
+  const std::string input = writeInput();
+  int calls_a = 0, calls_b = 0;
+  runDoubler(input, tempPath("out_a.lcmlog"), &calls_a);
+  runDoubler(input, tempPath("out_b.lcmlog"), &calls_b);
+  CHECK(readAll(tempPath("out_a.lcmlog")) == readAll(tempPath("out_b.lcmlog")));
+  // Log time spans 4.9 s: timers at 0.5 s steps fire 9 times.
+  CHECK(calls_a == 9);
+  CHECK(calls_b == 9);
+
+  LogReader reader(tempPath("out_a.lcmlog"));
+  int doubled = 0;
+  cairn::process_status_t last_status;
+  Utime last_utime = 0;
+  while (auto event = reader.next()) {
+    CHECK(event->utime >= last_utime);
+    last_utime = event->utime;
+    if (event->channel == "CMD_VEL_DOUBLED") {
+      cairn::twist_command_t cmd;
+      REQUIRE(cmd.decode(event->data.data(), 0, static_cast<int>(event->data.size())) > 0);
+      CHECK(cmd.vx_mps == Approx(0.2 * doubled));
+      CHECK(event->utime == cmd.utime);
+      ++doubled;
+    } else if (event->channel == "STATUS_DOUBLER") {
+      REQUIRE(last_status.decode(event->data.data(), 0, static_cast<int>(event->data.size())) > 0);
+    }
+  }
+  CHECK(doubled == 50);
+  CHECK(last_status.state == "stopped");
+  CHECK(last_status.offline);
+  CHECK(last_status.pid == 0);
+  bool saw_cmd_vel = false;
+  for (const auto& channel : last_status.channels) {
+    if (channel.channel != "CMD_VEL") continue;
+    saw_cmd_vel = true;
+    CHECK(channel.received == 51);
+    CHECK(channel.decode_errors == 1);
+  }
+  CHECK(saw_cmd_vel);
+}
+
+TEST_CASE("offline mode without an output log is a configuration error") {
+  ProcessFlags flags;
+  flags.offline_input = writeInput();
+  CHECK_THROWS_AS(Runtime("x", flags), options::Error);
+}
+
+TEST_CASE("status channels are named after the process") {
+  ProcessFlags flags;
+  flags.offline_input = writeInput();
+  flags.offline_output = tempPath("status.lcmlog");
+  Runtime runtime("feature-extractor", flags);
+  CHECK(runtime.statusChannel() == "STATUS_FEATURE_EXTRACTOR");
+}
+
+}  // namespace cairn::bus

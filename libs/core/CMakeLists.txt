@@ -1,0 +1,6 @@
+cairn_library(core
+  SOURCES pose2.cpp options.cpp
+  DEPS Eigen3::Eigen yaml-cpp)
+cairn_tests(core
+  SOURCES pose2_test.cpp angles_test.cpp options_test.cpp
+  DEPS cairn::core)

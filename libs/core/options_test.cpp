@@ -1,0 +1,125 @@
+#include "core/options.h"
+
+#include "testing/catch.h"
+
+namespace cairn {
+namespace {
+
+struct LidarOptions {
+  double range_max_m = 12.0;
+  int num_beams = 360;
+  std::string model = "rplidar_a2";
+  template <class V> void visit(V& v) {
+    v("range_max_m", range_max_m, options::Range(0.1, 100.0));
+    v("num_beams", num_beams, options::AtLeast(1));
+    v("model", model, options::OneOf{"rplidar_a2", "sick_lms", "hokuyo_urg"});
+  }
+};
+
+struct RobotOptions {
+  std::string name;
+  bool simulate = false;
+  std::vector<double> mount_xyyaw;
+  LidarOptions lidar;
+  std::vector<LidarOptions> extra_lidars;
+  double min_speed_mps = 0.0;
+  double max_speed_mps = 1.0;
+  template <class V> void visit(V& v) {
+    v("name", name);
+    v("simulate", simulate);
+    v("mount_xyyaw", mount_xyyaw, options::Size(3));
+    v("lidar", lidar);
+    v("extra_lidars", extra_lidars);
+    v("min_speed_mps", min_speed_mps);
+    v("max_speed_mps", max_speed_mps);
+  }
+  bool isValid(std::string* error) const {
+    if (min_speed_mps <= max_speed_mps) return true;
+    *error = "min_speed_mps must not exceed max_speed_mps";
+    return false;
+  }
+};
+
+const char* kGood = R"(
+name: r1
+simulate: true
+mount_xyyaw: [0.1, 0.0, 0.0]
+lidar: {range_max_m: 8.0, num_beams: 400, model: sick_lms}
+extra_lidars:
+  - {range_max_m: 4.0, num_beams: 682, model: hokuyo_urg}
+min_speed_mps: 0.0
+max_speed_mps: 1.5
+)";
+
+std::string errorOf(const std::string& text) {
+  try {
+    options::loadString<RobotOptions>(text, "robot.yaml");
+  } catch (const options::Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+TEST_CASE("options load every key of a nested struct") {
+  const auto robot = options::loadString<RobotOptions>(kGood);
+  CHECK(robot.name == "r1");
+  CHECK(robot.simulate);
+  CHECK(robot.mount_xyyaw == std::vector<double>{0.1, 0.0, 0.0});
+  CHECK(robot.lidar.range_max_m == 8.0);
+  CHECK(robot.lidar.model == "sick_lms");
+  REQUIRE(robot.extra_lidars.size() == 1);
+  CHECK(robot.extra_lidars[0].num_beams == 682);
+}
+
+TEST_CASE("options round-trip through YAML") {
+  const auto robot = options::loadString<RobotOptions>(kGood);
+  const auto again = options::loadString<RobotOptions>(options::toYaml(robot));
+  CHECK(again.lidar.num_beams == robot.lidar.num_beams);
+  CHECK(again.extra_lidars[0].model == "hokuyo_urg");
+  CHECK(again.max_speed_mps == robot.max_speed_mps);
+}
+
+TEST_CASE("an unknown key stops loading with file, line and key") {
+  const auto error = errorOf(replace(kGood, "num_beams: 400", "num_beams: 400, num_beam: 3"));
+  CHECK(error == "robot.yaml:5:43: lidar.num_beam: unknown key");
+}
+
+TEST_CASE("a missing key stops loading") {
+  const auto error = errorOf(replace(kGood, "simulate: true\n", ""));
+  CHECK(error.find("robot.yaml:") == 0);
+  CHECK(error.find("simulate: missing key") != std::string::npos);
+}
+
+TEST_CASE("a wrong type stops loading") {
+  CHECK(errorOf(replace(kGood, "num_beams: 400", "num_beams: many")).find("lidar.num_beams: expected an integer, got 'many'") != std::string::npos);
+  CHECK(errorOf(replace(kGood, "num_beams: 400", "num_beams: 4.5")).find("expected an integer") != std::string::npos);
+  CHECK(errorOf(replace(kGood, "simulate: true", "simulate: 3")).find("simulate: expected a boolean") != std::string::npos);
+  CHECK(errorOf(replace(kGood, "lidar: {", "lidar: 3\nx: {")).find("lidar: expected a map") != std::string::npos);
+}
+
+TEST_CASE("out-of-range and invalid values stop loading") {
+  CHECK(errorOf(replace(kGood, "range_max_m: 8.0", "range_max_m: 800")).find("lidar.range_max_m: value 800 is out of range [0.1, 100]") != std::string::npos);
+  CHECK(errorOf(replace(kGood, "model: sick_lms", "model: velodyne")).find("'velodyne' is not one of") != std::string::npos);
+  CHECK(errorOf(replace(kGood, "[0.1, 0.0, 0.0]", "[0.1]")).find("mount_xyyaw: expected 3 elements") != std::string::npos);
+  CHECK(errorOf(replace(kGood, "max_speed_mps: 1.5", "max_speed_mps: -1")).find("min_speed_mps must not exceed") != std::string::npos);
+}
+
+TEST_CASE("malformed YAML names the position") {
+  const auto error = errorOf("name: [unclosed\nsimulate: true\n");
+  CHECK(error.find("robot.yaml:") == 0);
+  CHECK(error.find("YAML syntax error") != std::string::npos);
+}
+
+TEST_CASE("a missing file is a clear error") {
+  CHECK_THROWS_WITH(options::loadFile<RobotOptions>("/nonexistent/robot.yaml"), "/nonexistent/robot.yaml: cannot open file");
+}
+
+}  // namespace cairn

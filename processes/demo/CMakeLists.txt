@@ -1,0 +1,1 @@
+cairn_process(demo SOURCES main.cpp DEPS cairn::bus)
