@@ -23,8 +23,7 @@ function(cairn_tests name)
   catch_discover_tests(${name}_tests
     TEST_PREFIX "${name}: "
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-    PROPERTIES LABELS "${ARG_LABELS}"
-               ENVIRONMENT "CAIRN_BIN_DIR=${CMAKE_BINARY_DIR}/bin;CAIRN_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+    PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
 # cairn_process(NAME SOURCES main.cpp ... DEPS target ...) -> build/bin/cairn-<NAME>

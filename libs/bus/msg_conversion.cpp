@@ -29,4 +29,34 @@ cairn::pose2_stamped_t toStampedMsg(Utime utime, const std::string& frame_id, co
   return msg;
 }
 
+bool fromMsg(const cairn::laser_scan_t& msg, LaserScan* scan) {
+  const auto n = static_cast<size_t>(std::max(0, msg.num_beams));
+  if (msg.ranges_m.size() != n || msg.angles_rad.size() != n || msg.time_offset_s.size() != n) return false;
+  scan->utime = msg.utime;
+  scan->range_min_m = msg.range_min_m;
+  scan->range_max_m = msg.range_max_m;
+  scan->scan_period_s = msg.scan_period_s;
+  scan->ranges_m = msg.ranges_m;
+  scan->angles_rad = msg.angles_rad;
+  scan->time_offset_s = msg.time_offset_s;
+  scan->intensities = msg.intensities;
+  return true;
+}
+
+cairn::laser_scan_t toMsg(const LaserScan& scan, const std::string& frame_id) {
+  cairn::laser_scan_t msg;
+  msg.utime = scan.utime;
+  msg.frame_id = frame_id;
+  msg.range_min_m = scan.range_min_m;
+  msg.range_max_m = scan.range_max_m;
+  msg.scan_period_s = scan.scan_period_s;
+  msg.num_beams = static_cast<int32_t>(scan.size());
+  msg.ranges_m = scan.ranges_m;
+  msg.angles_rad = scan.angles_rad;
+  msg.time_offset_s = scan.time_offset_s;
+  msg.intensities = scan.intensities;
+  msg.intensities.resize(scan.size(), 0.0f);
+  return msg;
+}
+
 }  // namespace cairn::bus

@@ -33,7 +33,10 @@ std::string hostName() {
 Runtime::Runtime(std::string default_name, ProcessFlags flags)
     : name_(flags.name.empty() ? std::move(default_name) : flags.name), flags_(std::move(flags)) {
   if (offline()) {
-    if (flags_.offline_output.empty()) throw options::Error(name_ + ": --offline needs -o OUT.lcmlog");
+    if (flags_.offline_output.empty()) throw options::Error(name_ + ": offline mode needs -o OUT.lcmlog");
+    if (!flags_.offline_input.empty() && flags_.duration_s > 0) {
+      throw options::Error(name_ + ": --duration is for sources; a run over --offline lasts as long as its log");
+    }
     output_ = std::make_unique<LogWriter>(flags_.offline_output);
     auto bus = std::make_unique<OfflineBus>(output_.get());
     offline_bus_ = bus.get();
@@ -100,7 +103,24 @@ void Runtime::shutdown() {
   if (output_) output_->flush();
 }
 
-int Runtime::run() { return offline() ? runOffline() : runLive(); }
+int Runtime::run() {
+  if (!offline()) return runLive();
+  return flags_.offline_input.empty() ? runGenerate() : runOffline();
+}
+
+int Runtime::runGenerate() {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const Utime end = flags_.start_utime + secondsToUtime(flags_.duration_s);
+  offline_bus_->setNow(flags_.start_utime);
+  startTimers(flags_.start_utime);
+  while (!stop_requested_ && !g_signal_stop && nextTimerDue() <= end) fireTimersUpTo(nextTimerDue());
+  offline_bus_->setNow(std::min(end, std::max(now(), flags_.start_utime)));
+  shutdown();
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  spdlog::info("{}: generated {:.1f} s of log time in {:.2f} s ({:.0f}x real time), {} events", name_,
+               flags_.duration_s, wall_s, flags_.duration_s / std::max(wall_s, 1e-9), output_->eventsWritten());
+  return 0;
+}
 
 int Runtime::runLive() {
   std::signal(SIGINT, onSignal);
@@ -152,6 +172,9 @@ int runProcess(int argc, char** argv, const std::string& name, const std::functi
   app.add_option("--offline", flags.offline_input, "run over this LCM log instead of the live bus")
       ->check(CLI::ExistingFile);
   app.add_option("-o,--output", flags.offline_output, "offline: log to write published messages to");
+  app.add_option("--duration", flags.duration_s, "offline without input: seconds of log time to generate")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--start-utime", flags.start_utime, "log time at which a --duration run starts");
   app.add_flag("--copy-input", flags.copy_input, "offline: copy the input events to the output log too");
   app.add_option("--lcm-url", flags.lcm_url, "LCM URL (default $LCM_DEFAULT_URL or udpm with ttl=0)");
   app.add_option("--name", flags.name, "process name (status channel STATUS_<NAME>)");

@@ -5,6 +5,8 @@
 // offline mode. Offline, the input log is read as fast as possible and its events are
 // fed in log order to the same handlers as live; everything published is written to
 // the output log. Time is the log's, so the same input gives the same output bytes.
+// A source (the simulator) runs offline without input for --duration seconds of
+// log time: its timers fire back to back.
 
 #include <functional>
 #include <memory>
@@ -25,6 +27,8 @@ struct ProcessFlags {
   std::string config_path;     // --config
   std::string offline_input;   // --offline
   std::string offline_output;  // -o
+  double duration_s = 0.0;     // --duration: offline without input, timers only (sources)
+  Utime start_utime = 1'700'000'000'000'000;  // --start-utime: log time of a --duration run
   bool copy_input = false;     // --copy-input: also copy the input events to the output
   std::string lcm_url;         // --lcm-url (live only)
   std::string name;            // --name: status channel and log name
@@ -40,7 +44,7 @@ class Runtime {
 
   Bus& bus() { return *bus_; }
   const std::string& name() const { return name_; }
-  bool offline() const { return !flags_.offline_input.empty(); }
+  bool offline() const { return !flags_.offline_input.empty() || flags_.duration_s > 0; }
   Utime now() const { return bus_->now(); }
   const ProcessFlags& flags() const { return flags_; }
 
@@ -71,6 +75,7 @@ class Runtime {
   };
   int runLive();
   int runOffline();
+  int runGenerate();
   void fireTimersUpTo(Utime t);
   void startTimers(Utime t0);
   Utime nextTimerDue() const;

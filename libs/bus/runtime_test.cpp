@@ -101,6 +101,32 @@ TEST_CASE("offline mode without an output log is a configuration error") {
   CHECK_THROWS_AS(Runtime("x", flags), options::Error);
 }
 
+TEST_CASE("a source runs offline for a duration of log time") {
+  const auto generate = [](const std::string& out) {
+    ProcessFlags flags;
+    flags.duration_s = 2.0;
+    flags.start_utime = 5'000'000;
+    flags.offline_output = out;
+    Runtime runtime("source", flags);
+    int count = 0;
+    runtime.every(0.1, [&] {
+      cairn::twist_command_t cmd{};
+      cmd.utime = runtime.now();
+      cmd.vx_mps = count++;
+      runtime.bus().publish("CMD_VEL", cmd);
+    });
+    REQUIRE(runtime.run() == 0);
+    return count;
+  };
+  CHECK(generate(tempPath("gen_a.lcmlog")) == 20);
+  CHECK(generate(tempPath("gen_b.lcmlog")) == 20);
+  CHECK(readAll(tempPath("gen_a.lcmlog")) == readAll(tempPath("gen_b.lcmlog")));
+  LogReader reader(tempPath("gen_a.lcmlog"));
+  auto first = reader.next();
+  REQUIRE(first);
+  CHECK(first->utime == 5'100'000);
+}
+
 TEST_CASE("status channels are named after the process") {
   ProcessFlags flags;
   flags.offline_input = writeInput();

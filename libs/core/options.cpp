@@ -44,12 +44,38 @@ YAML::Node parseYaml(const std::string& text, const std::string& file) {
   }
 }
 
-YAML::Node parseYamlFile(const std::string& path) {
+namespace {
+
+// Values of `over` replace those of `base`; maps merge key by key.
+YAML::Node merge(const YAML::Node& base, const YAML::Node& over) {
+  if (!base.IsMap() || !over.IsMap()) return over;
+  YAML::Node merged(YAML::NodeType::Map);
+  for (const auto& entry : base) merged[entry.first.Scalar()] = entry.second;
+  for (const auto& entry : over) {
+    const std::string key = entry.first.Scalar();
+    merged[key] = base[key] ? merge(base[key], entry.second) : entry.second;
+  }
+  return merged;
+}
+
+YAML::Node parseYamlFileDepth(const std::string& path, int depth) {
   std::ifstream in(path);
   if (!in) throw Error(path + ": cannot open file");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  return parseYaml(buffer.str(), path);
+  YAML::Node node = parseYaml(buffer.str(), path);
+  const YAML::Node extends = node.IsMap() ? node["extends"] : YAML::Node();
+  if (!extends) return node;
+  if (!extends.IsScalar()) throw Error(detail::where(path, extends.Mark()) + ": extends: expected a file name");
+  if (depth > 8) throw Error(detail::where(path, extends.Mark()) + ": extends: nested too deeply");
+  const std::string dir = path.find('/') == std::string::npos ? "" : path.substr(0, path.rfind('/') + 1);
+  const std::string base_path = extends.Scalar().front() == '/' ? extends.Scalar() : dir + extends.Scalar();
+  node.remove("extends");
+  return merge(parseYamlFileDepth(base_path, depth + 1), node);
 }
+
+}  // namespace
+
+YAML::Node parseYamlFile(const std::string& path) { return parseYamlFileDepth(path, 0); }
 
 }  // namespace cairn::options

@@ -217,6 +217,9 @@ template <class T> T loadNode(const YAML::Node& node, const std::string& file) {
 
 // Parses `text` as YAML (errors name `file`, line and column).
 YAML::Node parseYaml(const std::string& text, const std::string& file);
+// Parses a file. A top-level `extends: BASE.yaml` (relative to the file) loads BASE
+// first and lays this file's keys over it, maps merging key by key: presets name only
+// what they change.
 YAML::Node parseYamlFile(const std::string& path);
 
 template <class T> T loadFile(const std::string& path) { return loadNode<T>(parseYamlFile(path), path); }

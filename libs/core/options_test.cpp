@@ -1,5 +1,10 @@
 #include "core/options.h"
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
 #include "testing/catch.h"
 
 namespace cairn {
@@ -116,6 +121,22 @@ TEST_CASE("malformed YAML names the position") {
   const auto error = errorOf("name: [unclosed\nsimulate: true\n");
   CHECK(error.find("robot.yaml:") == 0);
   CHECK(error.find("YAML syntax error") != std::string::npos);
+}
+
+TEST_CASE("a preset extends a base file and overrides single keys") {
+  const std::string dir = "/tmp/cairn_options_test_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/base.yaml") << kGood;
+  std::ofstream(dir + "/preset.yaml") << "extends: base.yaml\nlidar: {num_beams: 720}\n";
+  const auto robot = options::loadFile<RobotOptions>(dir + "/preset.yaml");
+  CHECK(robot.lidar.num_beams == 720);
+  CHECK(robot.lidar.model == "sick_lms");
+  CHECK(robot.max_speed_mps == 1.5);
+  std::ofstream(dir + "/typo.yaml") << "extends: base.yaml\nlidar: {num_beams: 720, rnage_max_m: 3}\n";
+  CHECK_THROWS_WITH(options::loadFile<RobotOptions>(dir + "/typo.yaml"), Catch::Contains("lidar.rnage_max_m: unknown key"));
+  std::ofstream(dir + "/loop.yaml") << "extends: loop.yaml\n";
+  CHECK_THROWS_WITH(options::loadFile<RobotOptions>(dir + "/loop.yaml"), Catch::Contains("nested too deeply"));
+  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("a missing file is a clear error") {

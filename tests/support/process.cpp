@@ -62,14 +62,8 @@ bool waitUntil(const std::function<bool()>& done, const std::function<void()>& s
   return true;
 }
 
-std::string binDir() {
-  const char* dir = std::getenv("CAIRN_BIN_DIR");
-  return dir ? dir : "build/bin";
-}
+std::string binDir() { return CAIRN_BIN_DIR; }
 
-std::string sourceDir() {
-  const char* dir = std::getenv("CAIRN_SOURCE_DIR");
-  return dir ? dir : ".";
-}
+std::string sourceDir() { return CAIRN_SOURCE_DIR; }
 
 }  // namespace cairn::testing

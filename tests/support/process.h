@@ -34,7 +34,7 @@ class ChildProcess {
 // Calls step() until done() or the deadline; returns done().
 bool waitUntil(const std::function<bool()>& done, const std::function<void()>& step, std::chrono::milliseconds deadline);
 
-// Directory of the cairn executables (CAIRN_BIN_DIR, set by ctest).
+// Where the cairn executables and the source tree are, fixed at build time.
 std::string binDir();
 std::string sourceDir();
 

@@ -1,0 +1,99 @@
+#include "sim/lidar_model.h"
+
+#include <cmath>
+
+#include "core/angles.h"
+#include "testing/catch.h"
+
+namespace cairn::sim {
+namespace {
+
+// A round room approximated by many short walls, radius 5 m around the origin.
+SegmentWorld roundRoom() {
+  std::vector<Segment> walls;
+  const int n = 720;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * kPi * i / n, b = 2 * kPi * (i + 1) / n;
+    walls.push_back({{5 * std::cos(a), 5 * std::sin(a)}, {5 * std::cos(b), 5 * std::sin(b)}});
+  }
+  return SegmentWorld(walls, 0.5);
+}
+
+// A single long wall along y = 3.
+SegmentWorld wall() { return SegmentWorld({{{-50, 3}, {50, 3}}}); }
+
+LaserScan sweep(LidarModel& lidar, const World& world, const Pose2& T_world_base) {
+  lidar.startSweep(0);
+  for (int i = 0; i < lidar.spec().num_beams; ++i) lidar.castBeam(i, world, T_world_base);
+  return lidar.finishSweep();
+}
+
+LidarOptions noiseless(const std::string& model) {
+  LidarOptions o;
+  o.model = model;
+  o.range_noise_m = 0.0;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("lidar presets follow their data sheets") {
+  CHECK(noiseless("rplidar_a2").spec().num_beams == 400);
+  CHECK(noiseless("hokuyo_urg").spec().num_beams == 682);
+  CHECK(noiseless("hokuyo_urg").spec().range_max_m == 4.0);
+  const LidarSpec sick = noiseless("sick_lms").spec();
+  CHECK(sick.angleOf(0) == Approx(-kPi / 2));
+  CHECK(sick.angleOf(360) == Approx(kPi / 2));
+  CHECK(sick.timeOffsetOf(360) == Approx(0.5 / 75.0 * 360 / 361));
+}
+
+TEST_CASE("beams measure the true range within the noise") {
+  LidarOptions o = noiseless("rplidar_a2");
+  o.range_noise_m = 0.01;
+  LidarModel lidar(o, EffectsOptions{}, 1);
+  const auto world = roundRoom();
+  const LaserScan scan = sweep(lidar, world, Pose2(0, 0, 0));
+  double sum2 = 0;
+  for (float r : scan.ranges_m) sum2 += (r - 5.0) * (r - 5.0);
+  const double rms = std::sqrt(sum2 / scan.size());
+  CHECK(rms > 0.005);  // polygon walls sit within 0.05 mm of the circle
+  CHECK(rms < 0.015);
+}
+
+TEST_CASE("a 2 degree lidar yaw offset rotates the scan by 2 degrees") {
+  const auto world = wall();
+  LidarModel ideal(noiseless("sick_lms"), EffectsOptions{}, 1);
+  EffectsOptions rotated;
+  rotated.lidar_mount_offset_xyyaw = {0, 0, degToRad(2.0)};
+  LidarModel turned(noiseless("sick_lms"), rotated, 1);
+  const LaserScan a = sweep(ideal, world, Pose2(0, 0, 0));
+  const LaserScan b = sweep(turned, world, Pose2(0, 0, 0));
+  // Beam i of the rotated scan looks where beam i+4 (0.5 deg spacing) of the ideal one does.
+  for (int i = 100; i < 260; ++i) CHECK(b.ranges_m[i] == Approx(a.ranges_m[i + 4]).epsilon(1e-5));
+}
+
+TEST_CASE("range scale and bias change every valid range") {
+  const auto world = roundRoom();
+  EffectsOptions effects;
+  effects.range_scale = 1.01;
+  effects.range_bias_m = 0.05;
+  LidarModel lidar(noiseless("rplidar_a2"), effects, 1);
+  const LaserScan scan = sweep(lidar, world, Pose2(0, 0, 0));
+  for (float r : scan.ranges_m) CHECK(r == Approx(5.0 * 1.01 + 0.05).margin(1e-4));
+}
+
+TEST_CASE("dropouts and out-of-range beams are no-returns") {
+  LidarOptions o = noiseless("hokuyo_urg");  // 4 m: the room wall is out of reach
+  LidarModel far(o, EffectsOptions{}, 1);
+  const auto world = roundRoom();
+  for (float r : sweep(far, world, Pose2(0, 0, 0)).ranges_m) CHECK(std::isinf(r));
+  o = noiseless("rplidar_a2");
+  o.dropout_probability = 0.25;
+  LidarModel lossy(o, EffectsOptions{}, 1);
+  int dropped = 0;
+  for (float r : sweep(lossy, world, Pose2(0, 0, 0)).ranges_m) dropped += std::isnan(r);
+  CHECK(dropped > 70);
+  CHECK(dropped < 130);
+}
+
+}  // namespace cairn::sim
