@@ -76,6 +76,7 @@ SegmentWorld::SegmentWorld(std::vector<Segment> segments, double cell_size_m)
     min_ = min_.cwiseMin(s.a).cwiseMin(s.b);
     max_ = max_.cwiseMax(s.a).cwiseMax(s.b);
   }
+  extent_ = {min_, max_};
   min_ -= Eigen::Vector2d::Constant(cell_);
   max_ += Eigen::Vector2d::Constant(cell_);
   nx_ = static_cast<int>(std::ceil((max_.x() - min_.x()) / cell_));

@@ -37,7 +37,7 @@ class SegmentWorld : public World {
   std::optional<double> raycast(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
                                 double max_range_m) const override;
   bool isFree(const Eigen::Vector2d& p, double radius_m) const override;
-  std::pair<Eigen::Vector2d, Eigen::Vector2d> bounds() const override { return {min_, max_}; }
+  std::pair<Eigen::Vector2d, Eigen::Vector2d> bounds() const override { return extent_; }
   const std::vector<Segment>& segments() const { return segments_; }
 
  private:
@@ -46,7 +46,8 @@ class SegmentWorld : public World {
 
   std::vector<Segment> segments_;
   double cell_;
-  Eigen::Vector2d min_, max_;
+  Eigen::Vector2d min_, max_;  // of the grid, one cell beyond the walls
+  std::pair<Eigen::Vector2d, Eigen::Vector2d> extent_;
   int nx_ = 0, ny_ = 0;
   std::vector<std::vector<int>> cells_;  // segment indices per cell
 };
