@@ -1,0 +1,7 @@
+# Readers and writers of recorded data and of benchmark files. Plain structs out, no LCM.
+find_package(BZip2 REQUIRED)
+find_package(ZLIB REQUIRED)
+cairn_library(io
+  SOURCES skips.cpp tokens.cpp line_reader.cpp bz2.cpp bag_record.cpp bag_reader.cpp ros_messages.cpp
+          carmen_parse.cpp carmen_reader.cpp mines_reader.cpp pose_graph_reader.cpp relations_reader.cpp tum.cpp
+  DEPS cairn::core BZip2::BZip2 ZLIB::ZLIB)

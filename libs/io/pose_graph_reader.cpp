@@ -1,0 +1,103 @@
+#include "io/pose_graph_reader.h"
+
+#include <algorithm>
+
+#include "io/line_reader.h"
+#include "io/tokens.h"
+
+namespace cairn::io {
+namespace {
+
+struct Tags {
+  const char* vertex;  // nullptr: the format has no vertex lines
+  std::vector<std::string_view> edges;
+};
+
+Tags tagsOf(PoseGraphFormat format) {
+  switch (format) {
+    case PoseGraphFormat::kG2o:
+      return {"VERTEX_SE2", {"EDGE_SE2"}};
+    case PoseGraphFormat::kToro:
+      return {"VERTEX2", {"EDGE2"}};
+    case PoseGraphFormat::kIsam:
+      return {nullptr, {"ODOMETRY", "EDGE2"}};
+  }
+  return {};
+}
+
+// The six trailing numbers of an edge line as a full information matrix.
+Eigen::Matrix3d information(PoseGraphFormat format, const std::vector<double>& v) {
+  Eigen::Matrix3d m;
+  switch (format) {
+    case PoseGraphFormat::kG2o:
+      m << v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5];
+      return m;
+    case PoseGraphFormat::kToro:  // xx xy yy tt xt yt
+      m << v[0], v[1], v[4], v[1], v[2], v[5], v[4], v[5], v[3];
+      return m;
+    case PoseGraphFormat::kIsam: {
+      Eigen::Matrix3d r;
+      r << v[0], v[1], v[2], 0, v[3], v[4], 0, 0, v[5];
+      return r.transpose() * r;
+    }
+  }
+  return m;
+}
+
+bool readIds(const std::vector<std::string_view>& tokens, size_t n, int64_t* ids) {
+  for (size_t i = 0; i < n; ++i) {
+    const auto id = parseInteger(tokens[1 + i]);
+    if (!id) return false;
+    ids[i] = *id;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::optional<PoseGraphFormat> poseGraphFormatFromPath(const std::string& path) {
+  auto endsWith = [&path](const std::string& suffix) {
+    return path.size() >= suffix.size() && path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  if (endsWith(".g2o")) return PoseGraphFormat::kG2o;
+  if (endsWith(".graph")) return PoseGraphFormat::kToro;
+  return std::nullopt;
+}
+
+PoseGraphReadResult readPoseGraph(const std::string& path, PoseGraphFormat format) {
+  PoseGraphReadResult result;
+  const Tags tags = tagsOf(format);
+  LineReader lines(path);
+  std::string line;
+  std::vector<double> values;
+  while (lines.next(&line)) {
+    const auto tokens = splitTokens(line);
+    if (tokens.empty() || tokens[0][0] == '#') continue;
+    const std::string where = atLine(path, lines.lineNumber());
+    const bool is_vertex = tags.vertex && tokens[0] == tags.vertex;
+    const bool is_edge = std::find(tags.edges.begin(), tags.edges.end(), tokens[0]) != tags.edges.end();
+    if (!is_vertex && !is_edge) {
+      result.skips.add("record type " + std::string(tokens[0]) + " not read", where);
+      continue;
+    }
+    const size_t num_ids = is_vertex ? 1 : 2;
+    const size_t num_values = is_vertex ? 3 : 9;
+    int64_t ids[2] = {0, 0};
+    if (tokens.size() < 1 + num_ids + num_values || !readIds(tokens, num_ids, ids) ||
+        !parseFiniteRange(tokens, 1 + num_ids, num_values, &values)) {
+      result.skips.add("bad " + std::string(tokens[0]) + " line", where + ": too few fields, bad id or NaN");
+      continue;
+    }
+    const Pose2 pose(values[0], values[1], values[2]);
+    if (is_vertex) {
+      result.graph.vertices[ids[0]] = pose;
+    } else {
+      const std::vector<double> info(values.begin() + 3, values.end());
+      result.graph.edges.push_back({ids[0], ids[1], pose, information(format, info)});
+    }
+  }
+  if (!lines.error().empty()) result.skips.add("damaged gzip stream", lines.error());
+  return result;
+}
+
+}  // namespace cairn::io
