@@ -7,4 +7,4 @@ scripts/setup.sh
 scripts/lcm-loopback.sh
 scripts/build.sh
 export LCM_DEFAULT_URL=${LCM_DEFAULT_URL:-"udpm://239.255.76.67:7667?ttl=0"}
-exec build/bin/cairn-sim --config configs/sim.yaml "$@"
+exec build/bin/cairn-procman up configs/procman/sim.yaml "$@"

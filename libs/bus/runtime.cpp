@@ -119,7 +119,7 @@ int Runtime::runGenerate() {
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   spdlog::info("{}: generated {:.1f} s of log time in {:.2f} s ({:.0f}x real time), {} events", name_,
                flags_.duration_s, wall_s, flags_.duration_s / std::max(wall_s, 1e-9), output_->eventsWritten());
-  return 0;
+  return exit_code_;
 }
 
 int Runtime::runLive() {
@@ -133,7 +133,7 @@ int Runtime::runLive() {
     bus_->handle(static_cast<int>((wait_us + 999) / 1000));
   }
   shutdown();
-  return 0;
+  return exit_code_;
 }
 
 int Runtime::runOffline() {
@@ -161,7 +161,7 @@ int Runtime::runOffline() {
   spdlog::info("{}: offline: {} events, {:.1f} MB in {:.2f} s ({:.1f} MB/s), {} log problems, {} events out", name_,
                events, input.offset() / 1e6, wall_s, input.offset() / 1e6 / std::max(wall_s, 1e-9),
                input.problems().size(), output_->eventsWritten());
-  return 0;
+  return exit_code_;
 }
 
 int runProcess(int argc, char** argv, const std::string& name, const std::function<void(Runtime&)>& setup,

@@ -59,7 +59,11 @@ class Runtime {
   // Runs at shutdown, before the last heartbeat; may still publish.
   void onShutdown(std::function<void()> fn);
   void setState(std::string state) { state_ = std::move(state); }
-  void requestStop() { stop_requested_ = true; }
+  // Ends run() at the next turn of the loop; run() then returns exit_code.
+  void requestStop(int exit_code = 0) {
+    stop_requested_ = true;
+    exit_code_ = exit_code;
+  }
 
   // Runs until stopped (live) or to the end of the input log (offline). Returns the exit code.
   int run();
@@ -91,6 +95,7 @@ class Runtime {
   std::string state_ = "running";
   Utime start_utime_ = 0;
   bool stop_requested_ = false;
+  int exit_code_ = 0;
 };
 
 // Parses the standard flags (plus any the process adds), builds the runtime, calls

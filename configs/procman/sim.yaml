@@ -1,0 +1,27 @@
+# The full stack on the embedded simulator, on one machine (scripts/run.sh):
+#   build/bin/cairn-procman up configs/procman/sim.yaml
+# Paths are relative to the repo root; LCM_DEFAULT_URL is inherited from the caller.
+name: sim
+hosts: [local]
+commands:
+  - name: sim
+    host: local
+    group: simulation
+    exec: build/bin/cairn-sim --config configs/sim.yaml
+    env: []
+    working_directory: ""
+    auto_start: true
+    restart: on_failure
+    depends_on: []
+    stop_timeout_s: 3.0
+  - name: logger
+    host: local
+    group: logging
+    # One log per run, named by start time, split every 512 MB.
+    exec: lcm-logger -q -s -i --split-mb=512 logs/cairn-sim-%Y%m%d-%H%M%S.lcmlog
+    env: []
+    working_directory: ""
+    auto_start: true
+    restart: on_failure
+    depends_on: []
+    stop_timeout_s: 3.0

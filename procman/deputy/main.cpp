@@ -1,0 +1,17 @@
+// cairn-deputy --host NAME: runs the commands that the sheriff's orders give this host.
+
+#include "bus/deputy_node.h"
+
+int main(int argc, char** argv) {
+  std::string host = "localhost";
+  std::string log_dir = "logs/procman";
+  return cairn::bus::runProcess(
+      argc, argv, "deputy",
+      [&](cairn::bus::Runtime& rt) {
+        cairn::procman::attachDeputy(rt, std::make_shared<cairn::procman::Deputy>(host, log_dir + "/" + host));
+      },
+      [&](CLI::App& app) {
+        app.add_option("--host", host, "the host name the orders use for this machine")->required();
+        app.add_option("--log-dir", log_dir, "command output goes to LOG_DIR/HOST/NAME.log");
+      });
+}
