@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "io/line_reader.h"
+#include "io/text_records.h"
 #include "io/tokens.h"
 
 namespace cairn::io {
@@ -67,26 +67,17 @@ std::optional<PoseGraphFormat> poseGraphFormatFromPath(const std::string& path) 
 PoseGraphReadResult readPoseGraph(const std::string& path, PoseGraphFormat format) {
   PoseGraphReadResult result;
   const Tags tags = tagsOf(format);
-  LineReader lines(path);
-  std::string line;
   std::vector<double> values;
-  while (lines.next(&line)) {
-    const auto tokens = splitTokens(line);
-    if (tokens.empty() || tokens[0][0] == '#') continue;
-    const std::string where = atLine(path, lines.lineNumber());
+  forEachRecordLine(path, &result.skips, [&](const std::vector<std::string_view>& tokens, const std::string& where) {
     const bool is_vertex = tags.vertex && tokens[0] == tags.vertex;
     const bool is_edge = std::find(tags.edges.begin(), tags.edges.end(), tokens[0]) != tags.edges.end();
-    if (!is_vertex && !is_edge) {
-      result.skips.add("record type " + std::string(tokens[0]) + " not read", where);
-      continue;
-    }
+    if (!is_vertex && !is_edge) return result.skips.add("record type " + std::string(tokens[0]) + " not read", where);
     const size_t num_ids = is_vertex ? 1 : 2;
     const size_t num_values = is_vertex ? 3 : 9;
     int64_t ids[2] = {0, 0};
     if (tokens.size() < 1 + num_ids + num_values || !readIds(tokens, num_ids, ids) ||
         !parseFiniteRange(tokens, 1 + num_ids, num_values, &values)) {
-      result.skips.add("bad " + std::string(tokens[0]) + " line", where + ": too few fields, bad id or NaN");
-      continue;
+      return result.skips.add("bad " + std::string(tokens[0]) + " line", where + ": too few fields, bad id or NaN");
     }
     const Pose2 pose(values[0], values[1], values[2]);
     if (is_vertex) {
@@ -95,8 +86,7 @@ PoseGraphReadResult readPoseGraph(const std::string& path, PoseGraphFormat forma
       const std::vector<double> info(values.begin() + 3, values.end());
       result.graph.edges.push_back({ids[0], ids[1], pose, information(format, info)});
     }
-  }
-  if (!lines.error().empty()) result.skips.add("damaged gzip stream", lines.error());
+  });
   return result;
 }
 

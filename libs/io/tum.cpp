@@ -4,33 +4,27 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "io/line_reader.h"
 #include "io/quaternion.h"
+#include "io/text_records.h"
 #include "io/tokens.h"
 
 namespace cairn::io {
 
 TumReadResult readTum(const std::string& path) {
   TumReadResult result;
-  LineReader lines(path);
-  std::string line;
   std::vector<double> v;
-  while (lines.next(&line)) {
-    const auto tokens = splitTokens(line);
-    if (tokens.empty() || tokens[0][0] == '#') continue;
-    const std::string where = atLine(path, lines.lineNumber());
+  forEachRecordLine(path, &result.skips, [&](const std::vector<std::string_view>& tokens, const std::string& where) {
     if (tokens.size() != 8 || !parseFiniteRange(tokens, 0, 8, &v)) {
       result.skips.add("bad TUM line", where + ": expected 8 numbers 'timestamp tx ty tz qx qy qz qw'");
-      continue;
+      return;
     }
     const Utime utime = secondsToUtime(v[0]);
     if (!result.trajectory.empty() && utime < result.trajectory.back().utime) {
       result.skips.add("non-monotonic timestamp", where);
-      continue;
+      return;
     }
     result.trajectory.push_back({utime, Pose2(v[1], v[2], yawFromQuaternion(v[4], v[5], v[6], v[7]))});
-  }
-  if (!lines.error().empty()) result.skips.add("damaged gzip stream", lines.error());
+  });
   return result;
 }
 
