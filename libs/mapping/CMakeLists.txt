@@ -1,0 +1,21 @@
+find_package(Ceres REQUIRED)
+
+cairn_library(mapping
+  SOURCES
+    range_data.cpp probability_grid.cpp ray_casting.cpp submap.cpp motion_filter.cpp
+    search_window.cpp real_time_correlative_scan_matcher.cpp ceres_scan_matcher.cpp
+    precomputation_grid.cpp fast_correlative_scan_matcher.cpp
+    relative_pose_cost.cpp sparse_pose_adjustment.cpp
+  DEPS cairn::core Ceres::ceres Eigen3::Eigen)
+
+# Test-only helpers: a line-segment world and a simulated lidar.
+add_library(cairn_mapping_testing STATIC testing_world.cpp)
+target_link_libraries(cairn_mapping_testing PUBLIC cairn::mapping)
+
+cairn_tests(mapping
+  SOURCES
+    range_data_test.cpp probability_grid_test.cpp ray_casting_test.cpp submap_test.cpp motion_filter_test.cpp
+    real_time_correlative_scan_matcher_test.cpp ceres_scan_matcher_test.cpp
+    precomputation_grid_test.cpp fast_correlative_scan_matcher_test.cpp
+    relative_pose_cost_test.cpp sparse_pose_adjustment_test.cpp
+  DEPS cairn::mapping cairn_mapping_testing)

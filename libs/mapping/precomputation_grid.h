@@ -1,0 +1,49 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "mapping/probability_grid.h"
+
+namespace cairn::mapping {
+
+// For branch and bound: cell (x, y) holds the maximum probability over the original cells
+// [x, x + width) x [y, y + width), as 0..255 between min and max probability (unknown is 0).
+// Indices from -(width - 1) are valid, so every candidate offset of a window has a bound.
+class PrecomputationGrid {
+ public:
+  PrecomputationGrid(const ProbabilityGrid& grid, int width);
+
+  // The bound at original cell index (x, y); 0 outside.
+  int value(int x, int y) const {
+    const int sx = x + offset_;
+    const int sy = y + offset_;
+    if (sx < 0 || sy < 0 || sx >= stride_ || sy >= rows_) return 0;
+    return cells_[static_cast<size_t>(sy) * stride_ + sx];
+  }
+  // Turns a sum of values over n points into a mean probability.
+  double toScore(int64_t sum, size_t n) const {
+    return min_probability_ + (max_probability_ - min_probability_) * static_cast<double>(sum) / (255.0 * n);
+  }
+
+ private:
+  int offset_;
+  int stride_;
+  int rows_;
+  double min_probability_;
+  double max_probability_;
+  std::vector<uint8_t> cells_;
+};
+
+// Grids of width 1, 2, 4, ..., 2^(depth - 1).
+class PrecomputationGridStack {
+ public:
+  PrecomputationGridStack(const ProbabilityGrid& grid, int depth);
+  const PrecomputationGrid& at(int level) const { return grids_[level]; }
+  int depth() const { return static_cast<int>(grids_.size()); }
+
+ private:
+  std::vector<PrecomputationGrid> grids_;
+};
+
+}  // namespace cairn::mapping

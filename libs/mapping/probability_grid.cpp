@@ -1,0 +1,93 @@
+#include "mapping/probability_grid.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cairn::mapping {
+namespace {
+
+float odds(double p) { return static_cast<float>(p / (1.0 - p)); }
+
+}  // namespace
+
+ProbabilityGrid::ProbabilityGrid(const ProbabilityGridOptions& options, const Eigen::Vector2f& center, int initial_cells)
+    : options_(options),
+      origin_(center.cast<double>() - Eigen::Vector2d::Constant(0.5 * initial_cells * options.resolution_m)),
+      width_(initial_cells),
+      height_(initial_cells),
+      cells_(static_cast<size_t>(initial_cells) * initial_cells, 0.f),
+      updated_at_(cells_.size(), 0),
+      hit_odds_(odds(options.hit_probability)),
+      miss_odds_(odds(options.miss_probability)),
+      min_probability_(static_cast<float>(options.min_probability)),
+      max_probability_(static_cast<float>(options.max_probability)) {}
+
+Eigen::Array2i ProbabilityGrid::cellIndex(const Eigen::Vector2f& point) const {
+  const double inverse = 1.0 / options_.resolution_m;
+  return {static_cast<int>(std::floor((point.x() - origin_.x()) * inverse)),
+          static_cast<int>(std::floor((point.y() - origin_.y()) * inverse))};
+}
+
+Eigen::Vector2f ProbabilityGrid::cellCenter(const Eigen::Array2i& cell) const {
+  return (origin_ + (cell.cast<double>() + 0.5).matrix() * options_.resolution_m).cast<float>();
+}
+
+void ProbabilityGrid::growToInclude(const Eigen::Vector2f& min, const Eigen::Vector2f& max) {
+  Eigen::Array2i lo = cellIndex(min);
+  Eigen::Array2i hi = cellIndex(max);
+  if (contains(lo) && contains(hi)) return;
+  int shift_x = 0;
+  int shift_y = 0;
+  int new_width = width_;
+  int new_height = height_;
+  // Double around the current grid until the box fits, keeping old cells in place.
+  while (lo.x() + shift_x < 0 || lo.y() + shift_y < 0 || hi.x() + shift_x >= new_width ||
+         hi.y() + shift_y >= new_height) {
+    shift_x += new_width / 2;
+    shift_y += new_height / 2;
+    new_width *= 2;
+    new_height *= 2;
+  }
+  std::vector<float> cells(static_cast<size_t>(new_width) * new_height, 0.f);
+  std::vector<uint32_t> updated(cells.size(), 0);
+  for (int y = 0; y < height_; ++y) {
+    const size_t from = static_cast<size_t>(y) * width_;
+    const size_t to = static_cast<size_t>(y + shift_y) * new_width + shift_x;
+    std::copy_n(cells_.begin() + from, width_, cells.begin() + to);
+    std::copy_n(updated_at_.begin() + from, width_, updated.begin() + to);
+  }
+  cells_.swap(cells);
+  updated_at_.swap(updated);
+  origin_ -= Eigen::Vector2d(shift_x, shift_y) * options_.resolution_m;
+  width_ = new_width;
+  height_ = new_height;
+}
+
+bool ProbabilityGrid::applyOdds(int flat_index, float update_odds) {
+  if (updated_at_[flat_index] == update_stamp_) return false;
+  updated_at_[flat_index] = update_stamp_;
+  float& p = cells_[flat_index];
+  const float prior = p > 0.f ? p : 0.5f;
+  const float o = prior / (1.f - prior) * update_odds;
+  p = std::clamp(o / (1.f + o), min_probability_, max_probability_);
+  return true;
+}
+
+bool ProbabilityGrid::knownBounds(Eigen::Array2i* min, Eigen::Array2i* max) const {
+  Eigen::Array2i lo(width_, height_);
+  Eigen::Array2i hi(-1, -1);
+  for (int y = 0; y < height_; ++y) {
+    const float* row = cells_.data() + static_cast<size_t>(y) * width_;
+    for (int x = 0; x < width_; ++x) {
+      if (row[x] <= 0.f) continue;
+      lo = lo.min(Eigen::Array2i(x, y));
+      hi = hi.max(Eigen::Array2i(x, y));
+    }
+  }
+  if (hi.x() < 0) return false;
+  *min = lo;
+  *max = hi;
+  return true;
+}
+
+}  // namespace cairn::mapping

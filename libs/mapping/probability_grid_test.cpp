@@ -1,0 +1,48 @@
+#include "mapping/probability_grid.h"
+
+#include "testing/catch.h"
+
+namespace cairn::mapping {
+
+TEST_CASE("probability grid updates odds once per update and clamps") {
+  ProbabilityGrid grid(ProbabilityGridOptions{}, Eigen::Vector2f::Zero(), 10);
+  const Eigen::Array2i cell = grid.cellIndex({0.02f, 0.02f});
+  CHECK_FALSE(grid.isKnown(cell));
+  CHECK(grid.probability(cell) == Approx(0.1));  // unknown reads as min probability
+  grid.startUpdate();
+  CHECK(grid.applyHit(grid.flatIndex(cell)));
+  CHECK_FALSE(grid.applyHit(grid.flatIndex(cell)));
+  CHECK(grid.probability(cell) == Approx(0.55));
+  grid.startUpdate();
+  grid.applyHit(grid.flatIndex(cell));
+  // odds(0.55)^2 = 1.4938 -> p = 0.599
+  CHECK(grid.probability(cell) == Approx(0.5990).epsilon(1e-3));
+  for (int i = 0; i < 100; ++i) {
+    grid.startUpdate();
+    grid.applyHit(grid.flatIndex(cell));
+  }
+  CHECK(grid.probability(cell) == Approx(0.9));
+  for (int i = 0; i < 1000; ++i) {
+    grid.startUpdate();
+    grid.applyMiss(grid.flatIndex(cell));
+  }
+  CHECK(grid.probability(cell) == Approx(0.1));
+}
+
+TEST_CASE("probability grid grows and keeps its cells in place") {
+  ProbabilityGrid grid(ProbabilityGridOptions{}, Eigen::Vector2f::Zero(), 10);
+  const Eigen::Vector2f point(0.12f, -0.07f);
+  grid.startUpdate();
+  grid.applyHit(grid.flatIndex(grid.cellIndex(point)));
+  grid.growToInclude({-3.f, -1.f}, {0.f, 7.f});
+  CHECK(grid.contains(grid.cellIndex({-3.f, -1.f})));
+  CHECK(grid.contains(grid.cellIndex({0.f, 7.f})));
+  CHECK(grid.probability(grid.cellIndex(point)) == Approx(0.55));
+  Eigen::Array2i lo, hi;
+  REQUIRE(grid.knownBounds(&lo, &hi));
+  CHECK((lo == grid.cellIndex(point)).all());
+  CHECK((hi == lo).all());
+  CHECK((grid.cellCenter(lo) - point).norm() < 0.036f);
+}
+
+}  // namespace cairn::mapping

@@ -1,0 +1,95 @@
+#include "mapping/testing_world.h"
+
+#include <cmath>
+#include <limits>
+
+#include "core/angles.h"
+#include "mapping/ray_casting.h"
+
+namespace cairn::mapping::testing {
+namespace {
+
+// Distance along the ray origin + t * direction to the segment, or infinity.
+double rayHit(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction, const Segment& s) {
+  const Eigen::Vector2d edge = s.b - s.a;
+  const double denominator = direction.x() * edge.y() - direction.y() * edge.x();
+  if (std::abs(denominator) < 1e-12) return std::numeric_limits<double>::infinity();
+  const Eigen::Vector2d w = s.a - origin;
+  const double t = (w.x() * edge.y() - w.y() * edge.x()) / denominator;
+  const double u = (w.x() * direction.y() - w.y() * direction.x()) / denominator;
+  if (t < 0.0 || u < 0.0 || u > 1.0) return std::numeric_limits<double>::infinity();
+  return t;
+}
+
+}  // namespace
+
+void World::addBox(double x0, double y0, double x1, double y1) {
+  segments.push_back({{x0, y0}, {x1, y0}});
+  segments.push_back({{x1, y0}, {x1, y1}});
+  segments.push_back({{x1, y1}, {x0, y1}});
+  segments.push_back({{x0, y1}, {x0, y0}});
+}
+
+// Moves walls off the 5 cm cell lattice: a wall exactly on a cell boundary puts its hits
+// on either side at random, which real walls do not do.
+World offLattice(World world) {
+  const Eigen::Vector2d shift(0.013, 0.021);
+  for (auto& segment : world.segments) {
+    segment.a += shift;
+    segment.b += shift;
+  }
+  return world;
+}
+
+World makeRoom() {
+  World world;
+  world.addBox(-5.0, -4.0, 5.0, 4.0);
+  world.addBox(1.0, 1.0, 2.0, 1.6);
+  world.addBox(-3.5, -2.5, -2.9, -1.0);
+  world.segments.push_back({{-5.0, 2.0}, {-2.0, 2.0}});
+  world.segments.push_back({{3.0, -4.0}, {3.0, -2.5}});
+  return offLattice(world);
+}
+
+World makeLoopWorld() {
+  World world;
+  world.addBox(-8.0, -6.0, 8.0, 6.0);   // outer wall
+  world.addBox(-4.0, -2.0, 4.0, 2.0);   // central block: the loop goes around it
+  world.addBox(-7.0, 4.5, -6.0, 5.2);   // clutter, so places differ
+  world.addBox(5.5, -5.5, 6.3, -4.6);
+  world.addBox(6.5, 3.0, 7.5, 3.4);
+  world.segments.push_back({{-8.0, -3.0}, {-6.5, -3.0}});
+  world.segments.push_back({{0.0, 6.0}, {0.0, 4.8}});
+  world.segments.push_back({{2.0, -6.0}, {2.5, -4.5}});
+  return offLattice(world);
+}
+
+RangeData simulateScan(const World& world, const Pose2& T_world_base, const LidarModel& lidar) {
+  RangeData scan;
+  const Eigen::Vector2d origin = T_world_base.translation();
+  for (int k = 0; k < lidar.num_beams; ++k) {
+    const double angle_base = -kPi + 2.0 * kPi * k / lidar.num_beams;
+    const Eigen::Vector2d direction_base(std::cos(angle_base), std::sin(angle_base));
+    const Eigen::Vector2d direction = T_world_base.rotation() * direction_base;
+    double range = std::numeric_limits<double>::infinity();
+    for (const auto& segment : world.segments) range = std::min(range, rayHit(origin, direction, segment));
+    if (range <= lidar.max_range_m) {
+      scan.returns.push_back((range * direction_base).cast<float>());
+    } else {
+      scan.misses.push_back((lidar.max_range_m * direction_base).cast<float>());
+    }
+  }
+  return scan;
+}
+
+ProbabilityGrid mapFromPoses(const World& world, const std::vector<Pose2>& T_world_base, const LidarModel& lidar,
+                             int repeats, const ProbabilityGridOptions& options) {
+  ProbabilityGrid grid(options, Eigen::Vector2f::Zero());
+  for (const auto& pose : T_world_base) {
+    const RangeData scan_world = transformRangeData(simulateScan(world, pose, lidar), pose);
+    for (int k = 0; k < repeats; ++k) insertRangeData(scan_world, true, &grid);
+  }
+  return grid;
+}
+
+}  // namespace cairn::mapping::testing

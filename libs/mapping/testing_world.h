@@ -1,0 +1,44 @@
+#pragma once
+
+// Test-only: a world of line segments and a simulated lidar, to build scans with known truth.
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/pose2.h"
+#include "mapping/probability_grid.h"
+#include "mapping/range_data.h"
+
+namespace cairn::mapping::testing {
+
+struct Segment {
+  Eigen::Vector2d a;
+  Eigen::Vector2d b;
+};
+
+struct World {
+  std::vector<Segment> segments;
+  void addBox(double x0, double y0, double x1, double y1);
+};
+
+// A 10 m x 8 m room with a few boxes and an inner wall: asymmetric, so matches are unique.
+World makeRoom();
+// Two rooms joined by corridors around a central block: a loop of about 30 m.
+World makeLoopWorld();
+
+struct LidarModel {
+  int num_beams = 360;
+  double max_range_m = 20.0;
+};
+
+// Points (in the base frame) where the beams from T_world_base hit; beams with no hit
+// within range are returned as misses at max range.
+RangeData simulateScan(const World& world, const Pose2& T_world_base, const LidarModel& lidar);
+
+// A grid mapped from scans taken at the given poses (the world frame is the grid frame),
+// each inserted `repeats` times so that walls reach the confidence of a full submap.
+ProbabilityGrid mapFromPoses(const World& world, const std::vector<Pose2>& T_world_base, const LidarModel& lidar,
+                             int repeats = 8, const ProbabilityGridOptions& options = {});
+
+}  // namespace cairn::mapping::testing
