@@ -3,3 +3,6 @@
 cairn_library(eval
   SOURCES error_stats.cpp trajectory_lookup.cpp relations_metric.cpp ate.cpp
   DEPS cairn::io cairn::core)
+cairn_tests(eval
+  SOURCES trajectory_lookup_test.cpp relations_metric_test.cpp ate_test.cpp
+  DEPS cairn::eval)

@@ -54,7 +54,7 @@ class BagImport {
       io::ros::TfMessage tf;
       if (decoded(m, where, &tf)) static_tf_.add(tf);
     } else {
-      sink_.skips().add("not imported: " + m.topic + " (" + m.datatype + ")", where);
+      sink_.notImported().add(m.topic + " (" + m.datatype + ")", where);
     }
   }
 

@@ -36,6 +36,9 @@ class ImportSink {
 
   io::Skips& skips() { return skips_; }
   const io::Skips& skips() const { return skips_; }
+  // Records that were read fine but have no bus channel (e.g. /tf), counted apart from damage.
+  io::Skips& notImported() { return not_imported_; }
+  const io::Skips& notImported() const { return not_imported_; }
 
   struct ChannelStats {
     int64_t messages = 0;
@@ -60,6 +63,7 @@ class ImportSink {
   std::map<std::string, ChannelStats> channels_;
   std::optional<cairn::static_transform_t> mount_;
   io::Skips skips_;
+  io::Skips not_imported_;
 };
 
 }  // namespace cairn::import

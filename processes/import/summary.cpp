@@ -28,6 +28,9 @@ std::string summary(const std::string& input, const ImportSink& sink, double inp
   } else {
     out += "  mount: none in the recording and no --config\n";
   }
+  for (const auto& [what, n] : sink.notImported().byReason()) {
+    out += format("  not imported: %lld %s\n", static_cast<long long>(n), what.c_str());
+  }
   out += format("  skipped %lld records\n", static_cast<long long>(sink.skips().total()));
   for (const auto& [reason, n] : sink.skips().byReason()) {
     out += format("    %8lld  %s\n", static_cast<long long>(n), reason.c_str());
