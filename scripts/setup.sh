@@ -2,6 +2,8 @@
 # Installs every Debian 12 package cairn builds, tests or runs with. Idempotent: a
 # package that is already installed is skipped, so a second run costs only dpkg-query.
 set -euo pipefail
+cd "$(dirname "$0")/.."
+SUDO_CMD=""; [ "$(id -u)" -eq 0 ] || SUDO_CMD="sudo"
 
 packages=(
   build-essential cmake ninja-build pkg-config git
@@ -10,6 +12,7 @@ packages=(
   libmsgpack-cxx-dev catch2 libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
   nlohmann-json3-dev libcpp-httplib-dev libboost-dev libbz2-dev zlib1g-dev
   iproute2 procps
+  chromium
 )
 
 missing=()
@@ -19,9 +22,14 @@ done
 
 if ((${#missing[@]})); then
   echo "setup: installing ${missing[*]}"
-  SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO="sudo"
   export DEBIAN_FRONTEND=noninteractive
-  $SUDO apt-get update -qq
-  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  $SUDO_CMD apt-get update -qq
+  $SUDO_CMD apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
-echo "setup: all ${#packages[@]} packages present"
+command -v npm >/dev/null || { $SUDO_CMD apt-get install -y -qq --no-install-recommends nodejs npm >/dev/null; }
+# The dashboard page's msgpack decoder and the browser tests' driver, pinned by package-lock.json.
+web=processes/dashboard/web
+if [ ! -d "$web/node_modules/@msgpack/msgpack" ] || [ ! -d "$web/node_modules/playwright-core" ]; then
+  (cd "$web" && npm ci --no-audit --no-fund --loglevel=error)
+fi
+echo "setup: all ${#packages[@]} Debian packages and the npm packages present"

@@ -25,3 +25,13 @@ commands:
     restart: on_failure
     depends_on: []
     stop_timeout_s: 3.0
+  - name: dashboard
+    host: local
+    group: ui
+    exec: build/bin/cairn-dashboard --config configs/dashboard.yaml
+    env: []
+    working_directory: ""
+    auto_start: true
+    restart: on_failure
+    depends_on: []
+    stop_timeout_s: 3.0

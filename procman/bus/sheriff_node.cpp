@@ -13,6 +13,7 @@
 #include <spdlog/spdlog.h>
 
 #include "bus/procman_messages.h"
+#include "cairn/pm_sheriff_command_t.hpp"
 
 namespace cairn::procman {
 namespace {
@@ -54,6 +55,18 @@ class Console {
 
   void publishOrders() {
     rt_.bus().publish("PM_ORDERS", toMsg(rt_.now(), rt_.name(), sheriff_->deployment().name, sheriff_->orders()));
+  }
+
+  // A command from another front end; only actions, never waits or quit.
+  void remote(const std::string& line) {
+    std::istringstream words(line);
+    std::string verb;
+    words >> verb;
+    if (verb == "start" || verb == "stop" || verb == "restart") {
+      execute(line, false);
+    } else {
+      spdlog::warn("sheriff: ignored remote command '{}'", line);
+    }
   }
 
   void tick() {
@@ -139,6 +152,9 @@ void attachSheriff(bus::Runtime& rt, std::shared_ptr<Sheriff> sheriff, const She
   auto console = std::make_shared<Console>(rt, sheriff, console_options);
   rt.bus().subscribe<cairn::pm_deputy_info_t>("PM_DEPUTY_INFO", [sheriff](const cairn::pm_deputy_info_t& msg) {
     sheriff->onDeputyStatus(msg.host, fromMsg(msg), monotonicSeconds());
+  });
+  rt.bus().subscribe<cairn::pm_sheriff_command_t>("PM_SHERIFF_COMMAND", [console](const cairn::pm_sheriff_command_t& msg) {
+    console->remote(msg.command);
   });
   rt.every(1.0, [console] { console->publishOrders(); });
   rt.every(0.05, [console] { console->tick(); });

@@ -1,7 +1,8 @@
 #pragma once
 
 // Wires a Sheriff to the bus and to a console: PM_ORDERS out (1 Hz and on change),
-// PM_DEPUTY_INFO in; commands from stdin or a script:
+// PM_DEPUTY_INFO in; actions from PM_SHERIFF_COMMAND (the dashboard); commands from
+// stdin or a script:
 //   start|stop|restart NAME|GROUP|all, wait running|stopped NAME|GROUP|all [TIMEOUT_S],
 //   status, quit
 // A script that fails a wait ends the process with exit code 1.

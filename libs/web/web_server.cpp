@@ -1,0 +1,281 @@
+#include "web/web_server.h"
+
+#include <deque>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <boost/asio.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/websocket.hpp>
+
+namespace cairn::web {
+
+namespace net = boost::asio;
+namespace beast = boost::beast;
+namespace http = beast::http;
+namespace websocket = beast::websocket;
+using tcp = net::ip::tcp;
+
+namespace {
+
+std::string mimeType(const std::string& path) {
+  const auto dot = path.rfind('.');
+  const std::string ext = dot == std::string::npos ? "" : path.substr(dot);
+  if (ext == ".html") return "text/html; charset=utf-8";
+  if (ext == ".js" || ext == ".mjs") return "text/javascript; charset=utf-8";
+  if (ext == ".css") return "text/css; charset=utf-8";
+  if (ext == ".json") return "application/json";
+  if (ext == ".png") return "image/png";
+  if (ext == ".svg") return "image/svg+xml";
+  return "application/octet-stream";
+}
+
+bool readFile(const std::string& path, std::string* out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  *out = buffer.str();
+  return true;
+}
+
+}  // namespace
+
+struct WebServer::Impl {
+  class WsSession;
+  class HttpSession;
+
+  WebServerOptions options;
+  net::io_context ioc{1};
+  tcp::acceptor acceptor{ioc};
+  std::thread thread;
+  std::set<std::shared_ptr<WsSession>> sessions;  // I/O thread only
+  std::map<std::string, std::shared_ptr<const std::string>> sticky;  // I/O thread only
+  mutable std::mutex mutex;  // guards incoming and stats
+  std::vector<std::string> incoming;
+  WebServerStats stats;
+
+  explicit Impl(WebServerOptions o) : options(std::move(o)) {}
+
+  void count(long WebServerStats::*field, long n = 1) {
+    std::lock_guard<std::mutex> lock(mutex);
+    stats.*field += n;
+  }
+
+  void updateClients() {
+    std::lock_guard<std::mutex> lock(mutex);
+    stats.clients = static_cast<int>(sessions.size());
+  }
+
+  void accept();
+  http::response<http::string_body> respond(const http::request<http::string_body>& request);
+};
+
+class WebServer::Impl::WsSession : public std::enable_shared_from_this<WsSession> {
+ public:
+  WsSession(Impl& server, tcp::socket socket) : server_(server), ws_(std::move(socket)) {}
+
+  void start(http::request<http::string_body> request) {
+    ws_.binary(true);
+    ws_.async_accept(request, [self = shared_from_this()](beast::error_code ec) {
+      if (ec) return;
+      self->server_.sessions.insert(self);
+      self->server_.updateClients();
+      for (const auto& [key, frame] : self->server_.sticky) self->send(frame);
+      self->read();
+    });
+  }
+
+  void send(std::shared_ptr<const std::string> frame) {
+    if (queue_.size() >= server_.options.max_queued_frames) {
+      // Drop the oldest frame that is not being written right now.
+      queue_.erase(queue_.begin() + (writing_ ? 1 : 0));
+      server_.count(&WebServerStats::frames_dropped);
+    }
+    queue_.push_back(std::move(frame));
+    if (!writing_) write();
+  }
+
+  void close() {
+    beast::error_code ec;
+    beast::get_lowest_layer(ws_).socket().close(ec);
+  }
+
+ private:
+  void write() {
+    writing_ = true;
+    ws_.async_write(net::buffer(*queue_.front()), [self = shared_from_this()](beast::error_code ec, size_t) {
+      self->queue_.pop_front();
+      self->writing_ = false;
+      if (ec) return self->drop();
+      self->server_.count(&WebServerStats::frames_sent);
+      if (!self->queue_.empty()) self->write();
+    });
+  }
+
+  void read() {
+    ws_.async_read(buffer_, [self = shared_from_this()](beast::error_code ec, size_t) {
+      if (ec) return self->drop();
+      {
+        std::lock_guard<std::mutex> lock(self->server_.mutex);
+        if (self->server_.incoming.size() < 1000) self->server_.incoming.push_back(beast::buffers_to_string(self->buffer_.data()));
+        ++self->server_.stats.messages_received;
+      }
+      self->buffer_.consume(self->buffer_.size());
+      self->read();
+    });
+  }
+
+  void drop() {
+    server_.sessions.erase(shared_from_this());
+    server_.updateClients();
+  }
+
+  Impl& server_;
+  websocket::stream<beast::tcp_stream> ws_;
+  beast::flat_buffer buffer_;
+  std::deque<std::shared_ptr<const std::string>> queue_;
+  bool writing_ = false;
+};
+
+class WebServer::Impl::HttpSession : public std::enable_shared_from_this<HttpSession> {
+ public:
+  HttpSession(Impl& server, tcp::socket socket) : server_(server), stream_(std::move(socket)) {}
+
+  void read() {
+    request_ = {};
+    stream_.expires_after(std::chrono::seconds(30));
+    http::async_read(stream_, buffer_, request_, [self = shared_from_this()](beast::error_code ec, size_t) {
+      if (ec) {
+        if (ec != http::error::end_of_stream && ec != beast::error::timeout) self->server_.count(&WebServerStats::http_errors);
+        return;
+      }
+      self->server_.count(&WebServerStats::http_requests);
+      if (websocket::is_upgrade(self->request_) && self->request_.target() == "/ws") {
+        stream_release(self);
+        return;
+      }
+      auto response = std::make_shared<http::response<http::string_body>>(self->server_.respond(self->request_));
+      http::async_write(self->stream_, *response, [self, response](beast::error_code write_ec, size_t) {
+        if (!write_ec && response->keep_alive()) self->read();
+      });
+    });
+  }
+
+ private:
+  static void stream_release(const std::shared_ptr<HttpSession>& self) {
+    self->stream_.expires_never();
+    auto ws = std::make_shared<WsSession>(self->server_, self->stream_.release_socket());
+    ws->start(std::move(self->request_));
+  }
+
+  Impl& server_;
+  beast::tcp_stream stream_;
+  beast::flat_buffer buffer_;
+  http::request<http::string_body> request_;
+};
+
+http::response<http::string_body> WebServer::Impl::respond(const http::request<http::string_body>& request) {
+  http::response<http::string_body> response;
+  response.version(request.version());
+  response.keep_alive(request.keep_alive());
+  response.set(http::field::server, "cairn-dashboard");
+  std::string target(request.target());
+  target = target.substr(0, target.find('?'));
+  std::string path;
+  if (request.method() != http::verb::get && request.method() != http::verb::head) {
+    response.result(http::status::method_not_allowed);
+  } else if (target.find("..") != std::string::npos || target.empty() || target[0] != '/') {
+    response.result(http::status::bad_request);
+  } else {
+    const auto alias = options.aliases.find(target);
+    path = alias != options.aliases.end() ? alias->second
+                                          : options.static_dir + (target == "/" ? "/index.html" : target);
+    std::string body;
+    if (readFile(path, &body)) {
+      response.result(http::status::ok);
+      response.set(http::field::content_type, mimeType(path));
+      response.set(http::field::cache_control, "no-cache");
+      response.body() = request.method() == http::verb::head ? "" : std::move(body);
+    } else {
+      response.result(http::status::not_found);
+    }
+  }
+  if (response.result() != http::status::ok) {
+    count(&WebServerStats::http_errors);
+    response.set(http::field::content_type, "text/plain");
+    response.body() = std::string(http::obsolete_reason(response.result())) + "\n";
+  }
+  response.prepare_payload();
+  return response;
+}
+
+void WebServer::Impl::accept() {
+  acceptor.async_accept([this](beast::error_code ec, tcp::socket socket) {
+    if (ec) return;  // the acceptor was closed
+    std::make_shared<HttpSession>(*this, std::move(socket))->read();
+    accept();
+  });
+}
+
+WebServer::WebServer(WebServerOptions options) : impl_(std::make_unique<Impl>(std::move(options))) {}
+
+WebServer::~WebServer() { stop(); }
+
+void WebServer::start() {
+  beast::error_code ec;
+  const auto address = net::ip::make_address(impl_->options.bind_address, ec);
+  if (ec) throw std::runtime_error("bad bind address " + impl_->options.bind_address);
+  const tcp::endpoint endpoint(address, static_cast<unsigned short>(impl_->options.port));
+  impl_->acceptor.open(endpoint.protocol(), ec);
+  if (!ec) impl_->acceptor.set_option(net::socket_base::reuse_address(true), ec);
+  if (!ec) impl_->acceptor.bind(endpoint, ec);
+  if (!ec) impl_->acceptor.listen(net::socket_base::max_listen_connections, ec);
+  if (ec) {
+    throw std::runtime_error("cannot listen on " + impl_->options.bind_address + ":" +
+                             std::to_string(impl_->options.port) + ": " + ec.message());
+  }
+  port_ = impl_->acceptor.local_endpoint().port();
+  impl_->accept();
+  impl_->thread = std::thread([this] { impl_->ioc.run(); });
+}
+
+void WebServer::stop() {
+  if (!impl_->thread.joinable()) return;
+  net::post(impl_->ioc, [this] {
+    beast::error_code ec;
+    impl_->acceptor.close(ec);
+    for (const auto& session : impl_->sessions) session->close();
+    impl_->sessions.clear();
+    impl_->ioc.stop();
+  });
+  impl_->thread.join();
+}
+
+void WebServer::broadcast(const std::string& frame) {
+  auto shared = std::make_shared<const std::string>(frame);
+  net::post(impl_->ioc, [this, shared] {
+    for (const auto& session : impl_->sessions) session->send(shared);
+  });
+}
+
+void WebServer::setSticky(const std::string& key, const std::string& frame) {
+  auto shared = std::make_shared<const std::string>(frame);
+  net::post(impl_->ioc, [this, key, shared] { impl_->sticky[key] = shared; });
+}
+
+std::vector<std::string> WebServer::takeIncoming() {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  std::vector<std::string> messages;
+  messages.swap(impl_->incoming);
+  return messages;
+}
+
+WebServerStats WebServer::stats() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->stats;
+}
+
+}  // namespace cairn::web

@@ -1,0 +1,43 @@
+#pragma once
+
+// Per-channel traffic as lcm-spy shows it: message rate and bandwidth over the last
+// window, age of the last message, and totals.
+
+#include <deque>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/time.h"
+
+namespace cairn::dashboard {
+
+struct ChannelRow {
+  std::string channel;
+  long count = 0;
+  double rate_hz = 0.0;
+  double bandwidth_kbps = 0.0;
+  double age_s = 0.0;
+};
+
+class ChannelMeter {
+ public:
+  explicit ChannelMeter(double window_s = 2.0) : window_us_(secondsToUtime(window_s)) {}
+  void add(const std::string& channel, Utime utime, int bytes);
+  std::vector<ChannelRow> rows(Utime now) const;
+
+ private:
+  struct Sample {
+    Utime utime;
+    int bytes;
+  };
+  struct Channel {
+    long count = 0;
+    Utime last = 0;
+    std::deque<Sample> recent;
+  };
+  Utime window_us_;
+  std::map<std::string, Channel> channels_;
+};
+
+}  // namespace cairn::dashboard

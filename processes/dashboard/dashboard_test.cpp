@@ -1,0 +1,63 @@
+#include "channel_meter.h"
+#include "map_tiles.h"
+#include "testing/catch.h"
+
+namespace cairn::dashboard {
+
+TEST_CASE("only changed tiles are sent after the first map") {
+  MapTiles tiles(64);
+  GridGeometry g{200, 130, 0.05, -5.0, -3.0};
+  std::vector<int8_t> cells(200 * 130, -1);
+  bool geometry_changed = false;
+  const auto first = tiles.update(g, cells, &geometry_changed);
+  CHECK(geometry_changed);
+  CHECK(first.size() == 4 * 3);
+  CHECK(first.back().width == 200 - 3 * 64);
+  CHECK(first.back().height == 130 - 2 * 64);
+  cells[70 * 200 + 150] = 100;  // tile (2, 1)
+  const auto second = tiles.update(g, cells, &geometry_changed);
+  CHECK_FALSE(geometry_changed);
+  REQUIRE(second.size() == 1);
+  CHECK(second[0].tx == 2);
+  CHECK(second[0].ty == 1);
+  CHECK(second[0].cells[(70 - 64) * 64 + (150 - 128)] == 100);
+  CHECK(tiles.update(g, cells, &geometry_changed).empty());
+  g.width = 201;
+  CHECK(tiles.update(g, std::vector<int8_t>(201 * 130, 0), &geometry_changed).size() == 12);
+  CHECK(geometry_changed);
+}
+
+TEST_CASE("channel rates and bandwidth come from the last window") {
+  ChannelMeter meter(1.0);
+  for (int i = 0; i < 30; ++i) meter.add("LIDAR_SCAN", i * 100'000, 1000);
+  const auto rows = meter.rows(3'000'000);
+  REQUIRE(rows.size() == 1);
+  CHECK(rows[0].count == 30);
+  CHECK(rows[0].rate_hz == Approx(10.0).margin(1.0));
+  CHECK(rows[0].bandwidth_kbps == Approx(10.0).margin(1.0));
+  CHECK(rows[0].age_s == Approx(0.1));
+}
+
+}  // namespace cairn::dashboard
+
+#include "browser_commands.h"
+
+namespace cairn::dashboard {
+
+TEST_CASE("browser requests are parsed strictly") {
+  std::string error;
+  auto goal = parseBrowserRequest(R"({"type":"goal","x_m":1.5,"y_m":-2})", &error);
+  REQUIRE(goal);
+  CHECK(std::get<GoalRequest>(*goal).x_m == 1.5);
+  auto sheriff = parseBrowserRequest(R"({"type":"sheriff","command":"restart sim"})", &error);
+  REQUIRE(sheriff);
+  CHECK(std::get<SheriffRequest>(*sheriff).command == "restart sim");
+  CHECK_FALSE(parseBrowserRequest(R"({"type":"sheriff","command":"quit"})", &error));
+  CHECK_FALSE(parseBrowserRequest(R"({"type":"goal","x_m":"a","y_m":0})", &error));
+  CHECK(error == "bad fields for 'goal'");
+  CHECK_FALSE(parseBrowserRequest("{not json", &error));
+  CHECK_FALSE(parseBrowserRequest(R"({"type":"selfdestruct"})", &error));
+  CHECK(error == "unknown request type 'selfdestruct'");
+}
+
+}  // namespace cairn::dashboard

@@ -1,0 +1,78 @@
+// cairn-dashboard in a real browser: cairn-sim feeds it over real LCM, the test
+// publishes a map and watches for the goal the page sends, and browser_check.mjs
+// drives five Chromium pages through playwright-core.
+
+#include <signal.h>
+#include <unistd.h>
+#include <zlib.h>
+
+#include <cmath>
+
+#include "bus/lcm_bus.h"
+#include "cairn/goal_t.hpp"
+#include "cairn/occupancy_grid_t.hpp"
+#include "support/process.h"
+#include "testing/catch.h"
+
+namespace cairn {
+namespace {
+
+using namespace std::chrono_literals;
+
+cairn::occupancy_grid_t grid(int changed_cell) {
+  std::vector<int8_t> cells(200 * 150, -1);
+  for (int x = 0; x < 200; ++x) cells[static_cast<size_t>(75 * 200 + x)] = 100;  // a wall across the middle
+  if (changed_cell >= 0) cells[static_cast<size_t>(changed_cell)] = 100;
+  cairn::occupancy_grid_t msg{};
+  msg.frame_id = "map";
+  msg.resolution_m = 0.1f;
+  msg.width = 200;
+  msg.height = 150;
+  msg.origin_x_m = 5.0;
+  msg.origin_y_m = 5.0;
+  msg.compression = 1;
+  uLongf size = compressBound(cells.size());
+  msg.data.resize(size);
+  compress(msg.data.data(), &size, reinterpret_cast<const Bytef*>(cells.data()), cells.size());
+  msg.data.resize(size);
+  msg.num_bytes = static_cast<int32_t>(size);
+  return msg;
+}
+
+}  // namespace
+
+TEST_CASE("five browsers watch the simulator through the dashboard and send a goal") {
+  const std::string url = "udpm://239.255.76.67:" + std::to_string(20000 + (getpid() + 11) % 20000) + "?ttl=0";
+  const int port = 30000 + getpid() % 20000;
+  const std::string log = "/tmp/cairn_dashboard_test_" + std::to_string(getpid()) + ".txt";
+  bus::LcmBus bus(url);
+  bool goal = false;
+  bus.subscribe<cairn::goal_t>("GOAL", [&](const cairn::goal_t& msg) { goal = std::isfinite(msg.x_m) && std::isfinite(msg.y_m); });
+
+  const std::string source = testing::sourceDir();
+  testing::ChildProcess dashboard({testing::binDir() + "/cairn-dashboard", "--config", source + "/configs/dashboard.yaml",
+                                   "--port", std::to_string(port), "--lcm-url", url}, log);
+  testing::ChildProcess sim({testing::binDir() + "/cairn-sim", "--config", source + "/configs/sim.yaml", "--lcm-url", url}, log);
+  const auto pump = [&] { bus.handle(20); };
+  // The dashboard keeps the map for pages that connect later.
+  for (int i = 0; i < 5; ++i) {
+    bus.publish("MAP", grid(-1));
+    pump();
+  }
+  setenv("PLAYWRIGHT_CORE", (source + "/processes/dashboard/web/node_modules/playwright-core").c_str(), 1);
+  testing::ChildProcess browser({"node", source + "/tests/dashboard/browser_check.mjs", "http://127.0.0.1:" + std::to_string(port) + "/",
+                                 testing::binDir() + "/../dashboard.png"}, log);
+  // Once the page has sent its goal, change one cell of tile (2, 1).
+  REQUIRE(testing::waitUntil([&] { return goal || browser.poll().has_value(); }, pump, 60s));
+  CHECK(goal);
+  bus.publish("MAP", grid(100 * 200 + 150));
+  REQUIRE(testing::waitUntil([&] { return browser.poll().has_value(); }, pump, 60s));
+  CHECK(*browser.poll() == 0);
+  CHECK_FALSE(dashboard.poll().has_value());
+  dashboard.signal(SIGINT);
+  sim.signal(SIGINT);
+  CHECK(dashboard.waitFor(5s).value_or(-1) == 0);
+  if (*browser.poll() != 0) FAIL("browser check failed; see " << log);
+}
+
+}  // namespace cairn
