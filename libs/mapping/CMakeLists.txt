@@ -6,6 +6,7 @@ cairn_library(mapping
     search_window.cpp real_time_correlative_scan_matcher.cpp ceres_scan_matcher.cpp
     precomputation_grid.cpp fast_correlative_scan_matcher.cpp
     relative_pose_cost.cpp sparse_pose_adjustment.cpp
+    constraint_builder.cpp pose_graph.cpp local_slam.cpp occupancy_grid.cpp graph_slam.cpp
   DEPS cairn::core Ceres::ceres Eigen3::Eigen)
 
 # Test-only helpers: a line-segment world and a simulated lidar.
@@ -18,4 +19,5 @@ cairn_tests(mapping
     real_time_correlative_scan_matcher_test.cpp ceres_scan_matcher_test.cpp
     precomputation_grid_test.cpp fast_correlative_scan_matcher_test.cpp
     relative_pose_cost_test.cpp sparse_pose_adjustment_test.cpp
+    local_slam_test.cpp occupancy_grid_test.cpp graph_slam_test.cpp
   DEPS cairn::mapping cairn_mapping_testing)

@@ -64,6 +64,30 @@ World makeLoopWorld() {
   return offLattice(world);
 }
 
+std::vector<Pose2> loopTrajectory(double step_m, double overlap_m) {
+  const std::vector<Eigen::Vector2d> corners = {{-6.0, -4.0}, {6.0, -4.0}, {6.0, 4.0}, {-6.0, 4.0}, {-6.0, -4.0}};
+  std::vector<Pose2> poses;
+  Pose2 pose(corners[0], 0.0);
+  auto driveTo = [&](const Eigen::Vector2d& goal) {
+    const Eigen::Vector2d start = pose.translation();
+    const int steps = static_cast<int>(std::round((goal - start).norm() / step_m));
+    for (int k = 1; k <= steps; ++k) {
+      pose = Pose2(start + (goal - start) * k / steps, pose.yaw());
+      poses.push_back(pose);
+    }
+  };
+  poses.push_back(pose);
+  for (size_t c = 1; c < corners.size(); ++c) {
+    driveTo(corners[c]);
+    for (int k = 0; k < 9; ++k) {
+      pose = Pose2(pose.translation(), pose.yaw() + degToRad(10.0));
+      poses.push_back(pose);
+    }
+  }
+  driveTo(corners[0] + Eigen::Vector2d(overlap_m, 0.0));
+  return poses;
+}
+
 RangeData simulateScan(const World& world, const Pose2& T_world_base, const LidarModel& lidar) {
   RangeData scan;
   const Eigen::Vector2d origin = T_world_base.translation();

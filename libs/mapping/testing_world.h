@@ -41,4 +41,8 @@ RangeData simulateScan(const World& world, const Pose2& T_world_base, const Lida
 ProbabilityGrid mapFromPoses(const World& world, const std::vector<Pose2>& T_world_base, const LidarModel& lidar,
                              int repeats = 8, const ProbabilityGridOptions& options = {});
 
+// Ground-truth poses driving once around the central block of makeLoopWorld() and on past
+// the start, `step_m` apart on straights and turning in place 10 degrees a step at corners.
+std::vector<Pose2> loopTrajectory(double step_m, double overlap_m);
+
 }  // namespace cairn::mapping::testing

@@ -1,0 +1,62 @@
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+
+#include "mapping/ceres_scan_matcher.h"
+#include "mapping/fast_correlative_scan_matcher.h"
+#include "mapping/fixed_ratio_sampler.h"
+#include "mapping/submap.h"
+
+namespace cairn::mapping {
+
+// Cartographer's 2D constraint-builder defaults.
+struct ConstraintBuilderOptions {
+  double sampling_ratio = 0.3;
+  double max_constraint_distance_m = 15.0;
+  double min_score = 0.55;
+  double loop_closure_translation_weight = 1.1e4;
+  double loop_closure_rotation_weight = 1e5;
+  FastCorrelativeScanMatcherOptions fast_correlative_scan_matcher;
+  CeresScanMatcherOptions ceres_scan_matcher{20.0, 10.0, 1.0, 10};
+  template <class V> void visit(V& v) {
+    v("sampling_ratio", sampling_ratio, options::Range(0.0, 1.0));
+    v("max_constraint_distance_m", max_constraint_distance_m, options::AtLeast(0.0));
+    v("min_score", min_score, options::Range(0.0, 1.0));
+    v("loop_closure_translation_weight", loop_closure_translation_weight, options::AtLeast(0.0));
+    v("loop_closure_rotation_weight", loop_closure_rotation_weight, options::AtLeast(0.0));
+    v("fast_correlative_scan_matcher", fast_correlative_scan_matcher);
+    v("ceres_scan_matcher", ceres_scan_matcher);
+  }
+};
+
+struct LoopClosure {
+  Pose2 T_submap_node;
+  double score = 0.0;
+};
+
+// Looks for loop closures between scan nodes and finished submaps: sampled per submap,
+// within a distance of the current estimate, by branch and bound then Ceres refinement.
+// Keeps one set of precomputed grids per submap it has searched.
+class ConstraintBuilder {
+ public:
+  explicit ConstraintBuilder(const ConstraintBuilderOptions& options) : options_(options) {}
+
+  // `submap` must be finished. The guesses are the current global estimates.
+  std::optional<LoopClosure> search(const Submap& submap, const Pose2& T_global_submap, const PointCloud& points_node,
+                                    const Pose2& T_global_node);
+  int numSearches() const { return num_searches_; }
+
+ private:
+  struct PerSubmap {
+    FixedRatioSampler sampler;
+    std::unique_ptr<FastCorrelativeScanMatcher> matcher;
+  };
+
+  ConstraintBuilderOptions options_;
+  std::map<int, PerSubmap> per_submap_;
+  int num_searches_ = 0;
+};
+
+}  // namespace cairn::mapping

@@ -1,0 +1,136 @@
+#include "mapping/graph_slam.h"
+
+#include <algorithm>
+
+namespace cairn::mapping {
+
+const char* toString(ScanStatus status) {
+  switch (status) {
+    case ScanStatus::kInserted: return "inserted";
+    case ScanStatus::kMotionFiltered: return "motion_filtered";
+    case ScanStatus::kNoValidPoints: return "no_valid_points";
+    case ScanStatus::kOutOfOrder: return "out_of_order";
+  }
+  return "unknown";
+}
+
+GraphSlam::GraphSlam(const GraphSlamOptions& options)
+    : options_(options), local_slam_(options.local_slam), pose_graph_(options.pose_graph) {}
+
+void GraphSlam::addOdometry(Utime utime, const Pose2& T_odom_base) {
+  if (!odometry_.empty() && utime <= odometry_.back().first) return;
+  odometry_.emplace_back(utime, T_odom_base);
+  // Keep what interpolation at the next scans can still need.
+  const Utime keep_from = scans_.empty() ? utime - secondsToUtime(10.0) : scans_.back().utime - secondsToUtime(1.0);
+  while (odometry_.size() > 2 && odometry_[1].first < keep_from) odometry_.pop_front();
+}
+
+std::optional<Pose2> GraphSlam::odometryAt(Utime utime) const {
+  if (odometry_.empty()) return std::nullopt;
+  if (utime <= odometry_.front().first) return odometry_.front().second;
+  if (utime >= odometry_.back().first) return odometry_.back().second;
+  const auto after = std::lower_bound(odometry_.begin(), odometry_.end(), utime,
+                                      [](const auto& sample, Utime t) { return sample.first < t; });
+  const auto before = after - 1;
+  const double t = static_cast<double>(utime - before->first) / static_cast<double>(after->first - before->first);
+  return Pose2::interpolate(before->second, after->second, t);
+}
+
+Pose2 GraphSlam::predict(Utime utime) const {
+  if (scans_.empty()) return Pose2();
+  const Pose2& last = scans_.back().T_local_base;
+  const auto odometry = odometryAt(utime);
+  if (odometry && last_odometry_at_scan_) return last * last_odometry_at_scan_->between(*odometry);
+  if (scans_.size() < 2) return last;
+  // No odometry: constant velocity over the last two scans.
+  const ScanRecord& previous = scans_[scans_.size() - 2];
+  const double dt_previous = static_cast<double>(scans_.back().utime - previous.utime);
+  const double t = dt_previous > 0 ? static_cast<double>(utime - scans_.back().utime) / dt_previous : 0.0;
+  return last * Pose2::exp(t * previous.T_local_base.between(last).log());
+}
+
+ScanResult GraphSlam::addScan(Utime utime, const RangeData& scan_base) {
+  ScanResult result;
+  const auto snapshot = pose_graph_.snapshot();
+  if (!scans_.empty() && utime <= scans_.back().utime) {
+    ++num_dropped_scans_;
+    result.status = ScanStatus::kOutOfOrder;
+    result.T_local_base = scans_.back().T_local_base;
+    result.T_map_base = snapshot->T_global_local * result.T_local_base;
+    return result;
+  }
+  LocalSlamResult local = local_slam_.addScan(utime, scan_base, predict(utime));
+  last_odometry_at_scan_ = odometryAt(utime);
+  result.T_local_base = local.T_local_base;
+  result.T_map_base = snapshot->T_global_local * local.T_local_base;
+  result.match_score = local.match_score;
+  result.status = !local.matched ? ScanStatus::kNoValidPoints
+                                 : (local.insertion ? ScanStatus::kInserted : ScanStatus::kMotionFiltered);
+  if (local.insertion) {
+    for (const auto& submap : local.insertion->submaps) {
+      if (submap->id() == static_cast<int>(submaps_.size())) submaps_.push_back(submap);
+    }
+    nodes_.push_back({utime, local.T_local_base});
+    pose_graph_.addNode(std::move(*local.insertion));
+  }
+  scans_.push_back({utime, local.T_local_base, static_cast<int>(nodes_.size()) - 1});
+  return result;
+}
+
+Pose2 GraphSlam::T_global_node(const PoseGraphSnapshot& snapshot, int node) const {
+  if (node < static_cast<int>(snapshot.T_global_node.size())) return snapshot.T_global_node[node];
+  return snapshot.T_global_local * nodes_[node].T_local_node;
+}
+
+std::vector<TrajectoryPoint> GraphSlam::trajectory() const {
+  const auto snapshot = pose_graph_.snapshot();
+  std::vector<TrajectoryPoint> trajectory;
+  trajectory.reserve(nodes_.size());
+  for (size_t n = 0; n < nodes_.size(); ++n) {
+    trajectory.push_back({nodes_[n].utime, T_global_node(*snapshot, static_cast<int>(n))});
+  }
+  return trajectory;
+}
+
+std::optional<Pose2> GraphSlam::poseAt(Utime utime) const {
+  if (nodes_.empty() || scans_.empty()) return std::nullopt;
+  auto it = std::lower_bound(scans_.begin(), scans_.end(), utime,
+                             [](const ScanRecord& scan, Utime t) { return scan.utime < t; });
+  if (it == scans_.end() || (it != scans_.begin() && utime - (it - 1)->utime < it->utime - utime)) --it;
+  // The nearest node in time: the last one at or before the scan, or the one after it.
+  int node = std::max(0, it->nearest_node);
+  if (node + 1 < static_cast<int>(nodes_.size()) &&
+      nodes_[node + 1].utime - it->utime < it->utime - nodes_[node].utime) {
+    ++node;
+  }
+  const auto snapshot = pose_graph_.snapshot();
+  const Pose2 correction = T_global_node(*snapshot, node) * nodes_[node].T_local_node.inverse();
+  return correction * it->T_local_base;
+}
+
+OccupancyGrid GraphSlam::occupancyGrid() const {
+  const auto snapshot = pose_graph_.snapshot();
+  std::vector<Pose2> T_map_submap;
+  for (size_t s = 0; s < submaps_.size(); ++s) {
+    T_map_submap.push_back(s < snapshot->T_global_submap.size()
+                               ? snapshot->T_global_submap[s]
+                               : snapshot->T_global_local * submaps_[s]->T_local_submap());
+  }
+  return renderOccupancyGrid(submaps_, T_map_submap, options_.local_slam.submaps.grid.resolution_m);
+}
+
+MapperStatus GraphSlam::status() const {
+  const auto snapshot = pose_graph_.snapshot();
+  MapperStatus status;
+  status.num_scans = static_cast<int>(scans_.size());
+  status.num_dropped_scans = num_dropped_scans_;
+  status.num_nodes = static_cast<int>(nodes_.size());
+  status.num_submaps = static_cast<int>(submaps_.size());
+  status.num_constraints = snapshot->num_constraints;
+  status.num_loop_closures = snapshot->num_loop_closures;
+  status.num_optimizations = snapshot->num_optimizations;
+  status.last_optimization_s = snapshot->last_optimization_s;
+  return status;
+}
+
+}  // namespace cairn::mapping

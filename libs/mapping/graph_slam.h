@@ -1,0 +1,62 @@
+#pragma once
+
+#include <deque>
+#include <memory>
+
+#include "mapping/local_slam.h"
+#include "mapping/mapper_interface.h"
+#include "mapping/pose_graph.h"
+
+namespace cairn::mapping {
+
+struct GraphSlamOptions {
+  LocalSlamOptions local_slam;
+  PoseGraphOptions pose_graph;
+  template <class V> void visit(V& v) {
+    v("local_slam", local_slam);
+    v("pose_graph", pose_graph);
+  }
+};
+
+// Cartographer-style graph SLAM: local SLAM on submaps in the calling thread, loop closure
+// and sparse pose adjustment in the pose graph's background thread.
+class GraphSlam : public Mapper {
+ public:
+  explicit GraphSlam(const GraphSlamOptions& options);
+
+  void addOdometry(Utime utime, const Pose2& T_odom_base) override;
+  ScanResult addScan(Utime utime, const RangeData& scan_base) override;
+  void finish() override { pose_graph_.runFinalOptimization(); }
+
+  std::vector<TrajectoryPoint> trajectory() const override;
+  std::optional<Pose2> poseAt(Utime utime) const override;
+  OccupancyGrid occupancyGrid() const override;
+  MapperStatus status() const override;
+
+ private:
+  struct NodeRecord {
+    Utime utime;
+    Pose2 T_local_node;
+  };
+  struct ScanRecord {
+    Utime utime;
+    Pose2 T_local_base;
+    int nearest_node;  // the last node at or before this scan
+  };
+
+  Pose2 predict(Utime utime) const;
+  std::optional<Pose2> odometryAt(Utime utime) const;
+  Pose2 T_global_node(const PoseGraphSnapshot& snapshot, int node) const;
+
+  GraphSlamOptions options_;
+  LocalSlam local_slam_;
+  PoseGraph pose_graph_;
+  std::deque<std::pair<Utime, Pose2>> odometry_;
+  std::vector<ScanRecord> scans_;
+  std::vector<NodeRecord> nodes_;
+  std::vector<std::shared_ptr<const Submap>> submaps_;
+  int num_dropped_scans_ = 0;
+  std::optional<Pose2> last_odometry_at_scan_;
+};
+
+}  // namespace cairn::mapping

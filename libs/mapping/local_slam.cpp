@@ -1,0 +1,77 @@
+#include "mapping/local_slam.h"
+
+namespace cairn::mapping {
+
+LocalSlam::LocalSlam(const LocalSlamOptions& options)
+    : options_(options),
+      real_time_matcher_(options.real_time_correlative_scan_matcher),
+      ceres_matcher_(options.ceres_scan_matcher),
+      motion_filter_(options.motion_filter),
+      active_submaps_(options.submaps) {}
+
+RangeData LocalSlam::filterRanges(const RangeData& scan_base) const {
+  RangeData filtered;
+  filtered.origin = scan_base.origin;
+  const float ray_length = static_cast<float>(options_.missing_data_ray_length_m);
+  auto asMiss = [&](const Eigen::Vector2f& direction) {
+    if (ray_length > 0.f) filtered.misses.push_back(scan_base.origin + ray_length * direction);
+  };
+  for (const auto& p : scan_base.returns) {
+    const Eigen::Vector2f ray = p - scan_base.origin;
+    const float range = ray.norm();
+    if (!std::isfinite(range) || range < options_.min_range_m || range <= 0.f) continue;
+    if (range > options_.max_range_m) {
+      asMiss(ray / range);
+    } else {
+      filtered.returns.push_back(p);
+    }
+  }
+  for (const auto& p : scan_base.misses) {
+    const Eigen::Vector2f ray = p - scan_base.origin;
+    const float range = ray.norm();
+    if (std::isfinite(range) && range > 0.f) asMiss(ray / range);
+  }
+  filtered.returns = voxelFilter(filtered.returns, options_.voxel_filter_size_m);
+  return filtered;
+}
+
+Pose2 LocalSlam::match(const Pose2& predicted_T_local_base, const PointCloud& points_base, double* score) const {
+  const Submap& submap = *active_submaps_.matchingSubmap();
+  const Pose2 T_submap_local = submap.T_local_submap().inverse();
+  const Pose2 predicted_T_submap_base = T_submap_local * predicted_T_local_base;
+  Pose2 initial = predicted_T_submap_base;
+  if (options_.use_online_correlative_scan_matching) {
+    const ScanMatchResult coarse = real_time_matcher_.match(initial, points_base, submap.grid());
+    if (coarse.found) initial = coarse.T_grid_node;
+    *score = coarse.score;
+  }
+  const CeresScanMatchResult fine =
+      ceres_matcher_.match(predicted_T_submap_base.translation(), initial, points_base, submap.grid());
+  return submap.T_local_submap() * fine.T_grid_node;
+}
+
+LocalSlamResult LocalSlam::addScan(Utime utime, const RangeData& scan_base, const Pose2& predicted_T_local_base) {
+  LocalSlamResult result;
+  result.T_local_base = predicted_T_local_base;
+  const RangeData filtered = filterRanges(scan_base);
+  if (filtered.returns.empty()) return result;
+  const PointCloud points = adaptiveVoxelFilter(filtered.returns, options_.adaptive_voxel_filter);
+  if (active_submaps_.matchingSubmap() != nullptr) {
+    result.T_local_base = match(predicted_T_local_base, points, &result.match_score);
+  }
+  result.matched = true;
+  if (motion_filter_.isSimilar(utime, result.T_local_base)) return result;
+
+  NodeInsertion insertion;
+  insertion.utime = utime;
+  insertion.T_local_node = result.T_local_base;
+  insertion.points_node = adaptiveVoxelFilter(filtered.returns, options_.loop_closure_adaptive_voxel_filter);
+  for (const auto& submap : active_submaps_.insert(transformRangeData(filtered, result.T_local_base))) {
+    insertion.submaps.push_back(submap);
+    insertion.finished.push_back(submap->finished());
+  }
+  result.insertion = std::move(insertion);
+  return result;
+}
+
+}  // namespace cairn::mapping

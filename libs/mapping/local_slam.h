@@ -1,0 +1,77 @@
+#pragma once
+
+#include <optional>
+
+#include "mapping/ceres_scan_matcher.h"
+#include "mapping/motion_filter.h"
+#include "mapping/pose_graph.h"
+#include "mapping/real_time_correlative_scan_matcher.h"
+#include "mapping/submap.h"
+
+namespace cairn::mapping {
+
+// Cartographer's trajectory_builder_2d defaults, except that online correlative matching is
+// on (the issue asks for it as the initial guess).
+struct LocalSlamOptions {
+  double min_range_m = 0.0;
+  double max_range_m = 30.0;
+  double missing_data_ray_length_m = 5.0;
+  double voxel_filter_size_m = 0.025;
+  AdaptiveVoxelFilterOptions adaptive_voxel_filter;
+  AdaptiveVoxelFilterOptions loop_closure_adaptive_voxel_filter{0.9, 100, 50.0};
+  bool use_online_correlative_scan_matching = true;
+  RealTimeCorrelativeScanMatcherOptions real_time_correlative_scan_matcher;
+  CeresScanMatcherOptions ceres_scan_matcher;
+  MotionFilterOptions motion_filter;
+  SubmapOptions submaps;
+  template <class V> void visit(V& v) {
+    v("min_range_m", min_range_m, options::AtLeast(0.0));
+    v("max_range_m", max_range_m, options::AtLeast(0.01));
+    v("missing_data_ray_length_m", missing_data_ray_length_m, options::AtLeast(0.0));
+    v("voxel_filter_size_m", voxel_filter_size_m, options::Range(0.001, 1.0));
+    v("adaptive_voxel_filter", adaptive_voxel_filter);
+    v("loop_closure_adaptive_voxel_filter", loop_closure_adaptive_voxel_filter);
+    v("use_online_correlative_scan_matching", use_online_correlative_scan_matching);
+    v("real_time_correlative_scan_matcher", real_time_correlative_scan_matcher);
+    v("ceres_scan_matcher", ceres_scan_matcher);
+    v("motion_filter", motion_filter);
+    v("submaps", submaps);
+  }
+  bool isValid(std::string* error) const {
+    if (min_range_m < max_range_m) return true;
+    *error = "min_range_m must be below max_range_m";
+    return false;
+  }
+};
+
+struct LocalSlamResult {
+  bool matched = false;  // false: no points to match, the prediction was kept
+  Pose2 T_local_base;
+  double match_score = 0.0;
+  std::optional<NodeInsertion> insertion;  // set when the scan passed the motion filter
+};
+
+// Range filtering, scan matching against the older active submap (correlative search,
+// then Ceres) and insertion into the active submaps of the scans the motion filter passes.
+class LocalSlam {
+ public:
+  explicit LocalSlam(const LocalSlamOptions& options);
+
+  // `scan_base`: origin = sensor position, points in the base frame.
+  LocalSlamResult addScan(Utime utime, const RangeData& scan_base, const Pose2& predicted_T_local_base);
+  const ActiveSubmaps& activeSubmaps() const { return active_submaps_; }
+
+  // Returns beyond max range become misses; misses are cut to missing_data_ray_length_m.
+  RangeData filterRanges(const RangeData& scan_base) const;
+
+ private:
+  Pose2 match(const Pose2& predicted_T_local_base, const PointCloud& points_base, double* score) const;
+
+  LocalSlamOptions options_;
+  RealTimeCorrelativeScanMatcher real_time_matcher_;
+  CeresScanMatcher ceres_matcher_;
+  MotionFilter motion_filter_;
+  ActiveSubmaps active_submaps_;
+};
+
+}  // namespace cairn::mapping

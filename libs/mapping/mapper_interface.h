@@ -1,0 +1,67 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/pose2.h"
+#include "core/time.h"
+#include "mapping/occupancy_grid.h"
+#include "mapping/range_data.h"
+
+namespace cairn::mapping {
+
+enum class ScanStatus {
+  kInserted,          // matched and added to the map as a node
+  kMotionFiltered,    // matched, too close to the last node to add
+  kNoValidPoints,     // no beam in range: pose predicted only
+  kOutOfOrder,        // stamp not after the previous scan: dropped
+};
+const char* toString(ScanStatus status);
+
+struct ScanResult {
+  ScanStatus status = ScanStatus::kNoValidPoints;
+  Pose2 T_map_base;    // the best estimate now: local estimate with the latest global correction
+  Pose2 T_local_base;  // local SLAM's estimate (smooth, never jumps)
+  double match_score = 0.0;
+};
+
+struct TrajectoryPoint {
+  Utime utime = 0;
+  Pose2 T_map_base;
+};
+
+struct MapperStatus {
+  int num_scans = 0;
+  int num_dropped_scans = 0;
+  int num_nodes = 0;
+  int num_submaps = 0;
+  int num_constraints = 0;
+  int num_loop_closures = 0;
+  int num_optimizations = 0;
+  double last_optimization_s = 0.0;
+};
+
+// A SLAM back end fed with odometry and scans: graph SLAM now, a particle filter later.
+// All calls come from one thread.
+class Mapper {
+ public:
+  virtual ~Mapper() = default;
+
+  virtual void addOdometry(Utime utime, const Pose2& T_odom_base) = 0;
+  // `scan_base`: origin = sensor position in the base frame; returns and misses (points along
+  // beams that hit nothing; only their direction counts) in the base frame.
+  virtual ScanResult addScan(Utime utime, const RangeData& scan_base) = 0;
+  // Ends mapping: waits for the back end and runs a final optimisation.
+  virtual void finish() = 0;
+
+  // The optimised pose of every node.
+  virtual std::vector<TrajectoryPoint> trajectory() const = 0;
+  // The optimised pose at the stamp of any scan given so far (inserted or not): its local
+  // estimate corrected as the nearest node was. Empty before the first node.
+  virtual std::optional<Pose2> poseAt(Utime utime) const = 0;
+  virtual OccupancyGrid occupancyGrid() const = 0;
+  virtual MapperStatus status() const = 0;
+};
+
+}  // namespace cairn::mapping

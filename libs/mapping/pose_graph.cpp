@@ -1,0 +1,179 @@
+#include "mapping/pose_graph.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace cairn::mapping {
+
+PoseGraph::PoseGraph(const PoseGraphOptions& options)
+    : options_(options),
+      constraint_builder_(options.constraint_builder),
+      snapshot_(std::make_shared<PoseGraphSnapshot>()) {
+  if (options_.run_in_background) worker_ = std::thread([this] { workerLoop(); });
+}
+
+PoseGraph::~PoseGraph() {
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    stop_ = true;
+  }
+  queue_changed_.notify_all();
+  if (worker_.joinable()) worker_.join();
+}
+
+void PoseGraph::addNode(NodeInsertion insertion) {
+  if (!options_.run_in_background) {
+    process(Work{std::move(insertion), false});
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    queue_.push_back(Work{std::move(insertion), false});
+  }
+  queue_changed_.notify_all();
+}
+
+void PoseGraph::runFinalOptimization() {
+  if (!options_.run_in_background) {
+    process(Work{{}, true});
+    return;
+  }
+  std::unique_lock<std::mutex> lock(queue_mutex_);
+  queue_.push_back(Work{{}, true});
+  queue_changed_.notify_all();
+  queue_changed_.wait(lock, [this] { return queue_.empty() && !busy_; });
+}
+
+std::shared_ptr<const PoseGraphSnapshot> PoseGraph::snapshot() const {
+  std::lock_guard<std::mutex> lock(snapshot_mutex_);
+  return snapshot_;
+}
+
+void PoseGraph::workerLoop() {
+  std::unique_lock<std::mutex> lock(queue_mutex_);
+  while (true) {
+    queue_changed_.wait(lock, [this] { return stop_ || !queue_.empty(); });
+    if (queue_.empty()) return;  // stopping with nothing left to do
+    Work work = std::move(queue_.front());
+    queue_.pop_front();
+    busy_ = true;
+    lock.unlock();
+    process(std::move(work));
+    lock.lock();
+    busy_ = false;
+    queue_changed_.notify_all();
+  }
+}
+
+void PoseGraph::process(Work work) {
+  if (work.final_optimization) {
+    optimize(options_.max_num_final_iterations);
+    publish();
+    return;
+  }
+  addNodeToGraph(std::move(work.insertion));
+  if (options_.optimize_every_n_nodes > 0 && ++nodes_since_optimization_ >= options_.optimize_every_n_nodes) {
+    optimize(options_.optimization.max_num_iterations);
+    publish();
+  }
+}
+
+void PoseGraph::addNodeToGraph(NodeInsertion insertion) {
+  const int node_index = static_cast<int>(nodes_.size());
+  NodeState node{insertion.utime, insertion.T_local_node, T_global_local_ * insertion.T_local_node,
+                 std::move(insertion.points_node), {}};
+  std::vector<int> newly_finished;
+  for (size_t k = 0; k < insertion.submaps.size(); ++k) {
+    const auto& submap = insertion.submaps[k];
+    const int id = submap->id();
+    if (id == static_cast<int>(submaps_.size())) {
+      submaps_.push_back({submap, T_global_local_ * submap->T_local_submap(), false});
+    }
+    node.submaps.push_back(id);
+    constraints_.push_back({id, node_index, submap->T_local_submap().between(node.T_local_node), false});
+    if (insertion.finished[k] && !submaps_[id].finished) {
+      submaps_[id].finished = true;
+      newly_finished.push_back(id);
+    }
+  }
+  nodes_.push_back(std::move(node));
+  // The new node against finished submaps it is not part of, then newly finished submaps
+  // against older nodes, as Cartographer does.
+  for (int s = 0; s < static_cast<int>(submaps_.size()); ++s) {
+    const auto& own = nodes_.back().submaps;
+    if (submaps_[s].finished && std::find(own.begin(), own.end(), s) == own.end()) searchLoopClosure(s, node_index);
+  }
+  for (int s : newly_finished) {
+    for (int n = 0; n < node_index; ++n) {
+      const auto& own = nodes_[n].submaps;
+      if (std::find(own.begin(), own.end(), s) == own.end()) searchLoopClosure(s, n);
+    }
+  }
+}
+
+void PoseGraph::searchLoopClosure(int submap_index, int node_index) {
+  const SubmapState& submap = submaps_[submap_index];
+  const NodeState& node = nodes_[node_index];
+  const auto closure =
+      constraint_builder_.search(*submap.submap, submap.T_global_submap, node.points, node.T_global_node);
+  if (closure) constraints_.push_back({submap_index, node_index, closure->T_submap_node, true});
+}
+
+void PoseGraph::optimize(int max_num_iterations) {
+  nodes_since_optimization_ = 0;
+  if (nodes_.empty()) return;
+  const auto start = std::chrono::steady_clock::now();
+  const int num_submaps = static_cast<int>(submaps_.size());
+  std::vector<Pose2> poses;
+  poses.reserve(submaps_.size() + nodes_.size());
+  for (const auto& submap : submaps_) poses.push_back(submap.T_global_submap);
+  for (const auto& node : nodes_) poses.push_back(node.T_global_node);
+  const Eigen::Matrix3d intra = weightsToSqrtInformation(options_.matcher_translation_weight, options_.matcher_rotation_weight);
+  const Eigen::Matrix3d inter = weightsToSqrtInformation(options_.constraint_builder.loop_closure_translation_weight,
+                                                         options_.constraint_builder.loop_closure_rotation_weight);
+  std::vector<SpaConstraint> constraints;
+  constraints.reserve(constraints_.size() + nodes_.size());
+  for (const auto& c : constraints_) {
+    constraints.push_back({c.submap, num_submaps + c.node, c.T_submap_node, c.loop_closure ? inter : intra, c.loop_closure});
+  }
+  // Consecutive nodes keep their local-SLAM relative pose.
+  const Eigen::Matrix3d local = weightsToSqrtInformation(options_.local_slam_pose_translation_weight,
+                                                         options_.local_slam_pose_rotation_weight);
+  for (size_t n = 1; n < nodes_.size(); ++n) {
+    constraints.push_back({num_submaps + static_cast<int>(n) - 1, num_submaps + static_cast<int>(n),
+                           nodes_[n - 1].T_local_node.between(nodes_[n].T_local_node), local, false});
+  }
+  SpaOptions spa = options_.optimization;
+  spa.max_num_iterations = max_num_iterations;
+  last_summary_ = solveSpa(spa, constraints, {0}, &poses);
+  if (last_summary_.usable) {
+    for (int s = 0; s < num_submaps; ++s) submaps_[s].T_global_submap = poses[s];
+    for (size_t n = 0; n < nodes_.size(); ++n) nodes_[n].T_global_node = poses[num_submaps + n];
+    const SubmapState& newest = submaps_.back();
+    T_global_local_ = newest.T_global_submap * newest.submap->T_local_submap().inverse();
+  }
+  ++num_optimizations_;
+  last_optimization_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void PoseGraph::publish() {
+  auto snapshot = std::make_shared<PoseGraphSnapshot>();
+  snapshot->T_global_node.reserve(nodes_.size());
+  for (const auto& node : nodes_) snapshot->T_global_node.push_back(node.T_global_node);
+  for (const auto& submap : submaps_) {
+    snapshot->T_global_submap.push_back(submap.T_global_submap);
+    snapshot->submaps.push_back(submap.submap);
+  }
+  snapshot->T_global_local = T_global_local_;
+  snapshot->num_nodes = static_cast<int>(nodes_.size());
+  snapshot->num_constraints = static_cast<int>(constraints_.size());
+  for (const auto& c : constraints_) snapshot->num_loop_closures += c.loop_closure ? 1 : 0;
+  snapshot->num_loop_closure_searches = constraint_builder_.numSearches();
+  snapshot->num_optimizations = num_optimizations_;
+  snapshot->last_optimization_s = last_optimization_s_;
+  snapshot->last_summary = last_summary_;
+  std::lock_guard<std::mutex> lock(snapshot_mutex_);
+  snapshot_ = std::move(snapshot);
+}
+
+}  // namespace cairn::mapping

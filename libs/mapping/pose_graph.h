@@ -1,0 +1,135 @@
+#pragma once
+
+#include <condition_variable>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "core/time.h"
+#include "mapping/constraint_builder.h"
+#include "mapping/sparse_pose_adjustment.h"
+#include "mapping/submap.h"
+
+namespace cairn::mapping {
+
+// Cartographer's 2D pose-graph defaults.
+struct PoseGraphOptions {
+  int optimize_every_n_nodes = 90;
+  bool run_in_background = true;  // false: loop closure and optimisation run inside addNode
+  double matcher_translation_weight = 5e2;
+  double matcher_rotation_weight = 1.6e3;
+  double local_slam_pose_translation_weight = 1e5;
+  double local_slam_pose_rotation_weight = 1e5;
+  int max_num_final_iterations = 200;
+  ConstraintBuilderOptions constraint_builder;
+  SpaOptions optimization;
+  template <class V> void visit(V& v) {
+    v("optimize_every_n_nodes", optimize_every_n_nodes, options::AtLeast(0));
+    v("run_in_background", run_in_background);
+    v("matcher_translation_weight", matcher_translation_weight, options::AtLeast(0.0));
+    v("matcher_rotation_weight", matcher_rotation_weight, options::AtLeast(0.0));
+    v("local_slam_pose_translation_weight", local_slam_pose_translation_weight, options::AtLeast(0.0));
+    v("local_slam_pose_rotation_weight", local_slam_pose_rotation_weight, options::AtLeast(0.0));
+    v("max_num_final_iterations", max_num_final_iterations, options::AtLeast(1));
+    v("constraint_builder", constraint_builder);
+    v("optimization", optimization);
+  }
+};
+
+// A scan node as local SLAM hands it over: its local pose, its points for loop closure and
+// the submaps it went into (oldest first) with whether each was finished by it.
+struct NodeInsertion {
+  Utime utime = 0;
+  Pose2 T_local_node;
+  PointCloud points_node;
+  std::vector<std::shared_ptr<const Submap>> submaps;
+  std::vector<bool> finished;
+};
+
+// What the optimiser last produced; immutable once published.
+struct PoseGraphSnapshot {
+  std::vector<Pose2> T_global_node;  // by node index, as of the last optimisation
+  std::vector<Pose2> T_global_submap;
+  std::vector<std::shared_ptr<const Submap>> submaps;
+  Pose2 T_global_local;  // the correction for nodes and poses newer than the snapshot
+  int num_nodes = 0;
+  int num_constraints = 0;
+  int num_loop_closures = 0;
+  int num_loop_closure_searches = 0;
+  int num_optimizations = 0;
+  double last_optimization_s = 0.0;
+  SpaSummary last_summary;
+};
+
+// The global SLAM back end: nodes and submaps joined by constraints (from local SLAM and
+// from loop closure), optimised every N nodes by sparse pose adjustment. With
+// run_in_background, all of that runs in one worker thread; addNode only queues, so local
+// SLAM never waits. The worker touches only finished submaps, which no longer change.
+class PoseGraph {
+ public:
+  explicit PoseGraph(const PoseGraphOptions& options);
+  ~PoseGraph();
+  PoseGraph(const PoseGraph&) = delete;
+  PoseGraph& operator=(const PoseGraph&) = delete;
+
+  void addNode(NodeInsertion insertion);
+  // Waits for queued nodes, then optimises with max_num_final_iterations.
+  void runFinalOptimization();
+  std::shared_ptr<const PoseGraphSnapshot> snapshot() const;
+
+ private:
+  struct Work {
+    NodeInsertion insertion;
+    bool final_optimization = false;
+  };
+  struct NodeState {
+    Utime utime;
+    Pose2 T_local_node;
+    Pose2 T_global_node;
+    PointCloud points;
+    std::vector<int> submaps;
+  };
+  struct SubmapState {
+    std::shared_ptr<const Submap> submap;
+    Pose2 T_global_submap;
+    bool finished = false;
+  };
+  struct Constraint {
+    int submap;
+    int node;
+    Pose2 T_submap_node;
+    bool loop_closure;
+  };
+
+  void workerLoop();
+  void process(Work work);
+  void addNodeToGraph(NodeInsertion insertion);
+  void searchLoopClosure(int submap_index, int node_index);
+  void optimize(int max_num_iterations);
+  void publish();
+
+  PoseGraphOptions options_;
+  ConstraintBuilder constraint_builder_;
+  // Worker-thread state.
+  std::vector<NodeState> nodes_;
+  std::vector<SubmapState> submaps_;
+  std::vector<Constraint> constraints_;
+  Pose2 T_global_local_;
+  int nodes_since_optimization_ = 0;
+  int num_optimizations_ = 0;
+  SpaSummary last_summary_;
+  double last_optimization_s_ = 0.0;
+  // Hand-off between threads.
+  mutable std::mutex queue_mutex_;
+  std::condition_variable queue_changed_;
+  std::deque<Work> queue_;
+  bool busy_ = false;
+  bool stop_ = false;
+  mutable std::mutex snapshot_mutex_;
+  std::shared_ptr<const PoseGraphSnapshot> snapshot_;
+  std::thread worker_;
+};
+
+}  // namespace cairn::mapping
