@@ -19,5 +19,5 @@ cairn_tests(mapping
     real_time_correlative_scan_matcher_test.cpp ceres_scan_matcher_test.cpp
     precomputation_grid_test.cpp fast_correlative_scan_matcher_test.cpp
     relative_pose_cost_test.cpp sparse_pose_adjustment_test.cpp
-    local_slam_test.cpp occupancy_grid_test.cpp graph_slam_test.cpp
+    local_slam_test.cpp occupancy_grid_test.cpp graph_slam_test.cpp graph_slam_options_test.cpp
   DEPS cairn::mapping cairn_mapping_testing)

@@ -1,0 +1,67 @@
+# cairn-mapper, graph SLAM (libs/mapping). Defaults follow Cartographer's published 2D
+# configuration (trajectory_builder_2d.lua, pose_graph.lua); every key is required.
+local_slam:
+  min_range_m: 0.0
+  max_range_m: 30.0
+  missing_data_ray_length_m: 5.0       # beams without return clear this far
+  voxel_filter_size_m: 0.025
+  adaptive_voxel_filter:               # points for local scan matching
+    max_length_m: 0.5
+    min_num_points: 200
+    max_range_m: 50.0
+  loop_closure_adaptive_voxel_filter:  # points kept per node for loop closure
+    max_length_m: 0.9
+    min_num_points: 100
+    max_range_m: 50.0
+  use_online_correlative_scan_matching: true   # Cartographer's default is false
+  real_time_correlative_scan_matcher:
+    linear_search_window_m: 0.1
+    angular_search_window_deg: 20.0
+    translation_delta_cost_weight: 0.1
+    rotation_delta_cost_weight: 0.1
+  ceres_scan_matcher:
+    occupied_space_weight: 1.0
+    translation_weight: 10.0
+    rotation_weight: 40.0
+    max_num_iterations: 20
+  motion_filter:
+    max_time_s: 5.0
+    max_distance_m: 0.2
+    max_angle_deg: 1.0
+  submaps:
+    num_range_data: 90
+    insert_free_space: true
+    grid:
+      resolution_m: 0.05
+      hit_probability: 0.55
+      miss_probability: 0.49
+      min_probability: 0.1
+      max_probability: 0.9
+pose_graph:
+  optimize_every_n_nodes: 90
+  run_in_background: true          # false: loop closure and optimisation inline (for debugging)
+  matcher_translation_weight: 500.0     # node-to-submap constraints from local SLAM
+  matcher_rotation_weight: 1600.0
+  local_slam_pose_translation_weight: 100000.0   # between consecutive nodes
+  local_slam_pose_rotation_weight: 100000.0
+  max_num_final_iterations: 200
+  constraint_builder:
+    sampling_ratio: 0.3
+    max_constraint_distance_m: 15.0
+    min_score: 0.55
+    loop_closure_translation_weight: 11000.0
+    loop_closure_rotation_weight: 100000.0
+    fast_correlative_scan_matcher:
+      linear_search_window_m: 7.0
+      angular_search_window_deg: 30.0
+      branch_and_bound_depth: 7
+    ceres_scan_matcher:
+      occupied_space_weight: 20.0
+      translation_weight: 10.0
+      rotation_weight: 1.0
+      max_num_iterations: 10
+  optimization:
+    max_num_iterations: 50
+    huber_scale: 10.0               # Huber loss on loop closures
+    function_tolerance: 1.0e-6
+    num_threads: 1
