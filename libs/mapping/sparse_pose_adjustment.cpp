@@ -27,17 +27,31 @@ Eigen::Matrix3d sqrtInformation(const Eigen::Matrix3d& information) {
 
 SpaSummary solveSpa(const SpaOptions& options, const std::vector<SpaConstraint>& constraints,
                     const std::vector<int>& fixed, std::vector<Pose2>* poses) {
+  return solvePoses(
+      options,
+      [&](ceres::Problem* problem, const std::vector<double*>& blocks) {
+        for (const auto& constraint : constraints) {
+          ceres::LossFunction* loss = constraint.robust ? new ceres::HuberLoss(options.huber_scale) : nullptr;
+          problem->AddResidualBlock(new RelativePoseCost(constraint.T_i_j, constraint.sqrt_information), loss,
+                                    blocks[constraint.i], blocks[constraint.j]);
+        }
+      },
+      fixed, poses);
+}
+
+SpaSummary solvePoses(const SpaOptions& options, const ResidualAdder& add, const std::vector<int>& fixed,
+                      std::vector<Pose2>* poses) {
   SpaSummary result;
   std::vector<Eigen::Vector3d> values(poses->size());
-  for (size_t k = 0; k < poses->size(); ++k) values[k] = (*poses)[k].vector();
-  ceres::Problem problem;
-  for (const auto& constraint : constraints) {
-    ceres::LossFunction* loss = constraint.robust ? new ceres::HuberLoss(options.huber_scale) : nullptr;
-    problem.AddResidualBlock(new RelativePoseCost(constraint.T_i_j, constraint.sqrt_information), loss,
-                             values[constraint.i].data(), values[constraint.j].data());
+  std::vector<double*> blocks(poses->size());
+  for (size_t k = 0; k < poses->size(); ++k) {
+    values[k] = (*poses)[k].vector();
+    blocks[k] = values[k].data();
   }
+  ceres::Problem problem;
+  add(&problem, blocks);
   for (int k : fixed) {
-    if (problem.HasParameterBlock(values[k].data())) problem.SetParameterBlockConstant(values[k].data());
+    if (problem.HasParameterBlock(blocks[k])) problem.SetParameterBlockConstant(blocks[k]);
   }
   ceres::Solver::Options solver_options;
   solver_options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -7,6 +8,10 @@
 
 #include "core/options.h"
 #include "core/pose2.h"
+
+namespace ceres {
+class Problem;
+}
 
 namespace cairn::mapping {
 
@@ -52,5 +57,11 @@ Eigen::Matrix3d sqrtInformation(const Eigen::Matrix3d& information);
 // all constraints; poses whose index is in `fixed` do not move.
 SpaSummary solveSpa(const SpaOptions& options, const std::vector<SpaConstraint>& constraints,
                     const std::vector<int>& fixed, std::vector<Pose2>* poses);
+
+// The solver behind solveSpa for other residuals: `add` puts residual blocks on the
+// problem over the (x, y, yaw) parameter blocks, one per pose, in pose order.
+using ResidualAdder = std::function<void(ceres::Problem* problem, const std::vector<double*>& pose_blocks)>;
+SpaSummary solvePoses(const SpaOptions& options, const ResidualAdder& add, const std::vector<int>& fixed,
+                      std::vector<Pose2>* poses);
 
 }  // namespace cairn::mapping
