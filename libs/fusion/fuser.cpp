@@ -33,16 +33,15 @@ const InputOptions& Fuser::optionsOf(Input input) const {
 }
 
 Outcome Fuser::process(Input input, const Observation& observation) {
-  InputStats& stats = stats_[static_cast<size_t>(input)];
-  ++stats.received;
   const InputOptions& options = optionsOf(input);
   std::string reason;
   const auto m = prepareMeasurement(observation, options, input == Input::kImu, &reason);
   if (!m) {
-    last_rejection_ = std::string(inputName(input)) + ": " + reason;
-    stats.count(Outcome::kRejectedInvalid);
+    reject(input, reason);
     return Outcome::kRejectedInvalid;
   }
+  InputStats& stats = stats_[static_cast<size_t>(input)];
+  ++stats.received;
   const Utime t = observation.utime;
   const double dt = utimeToSeconds(t - time_);
   if (!filter_) {
@@ -68,6 +67,13 @@ Outcome Fuser::process(Input input, const Observation& observation) {
     if (t < time_) ++stats.fused_late;
   }
   return outcome;
+}
+
+void Fuser::reject(Input input, const std::string& reason) {
+  InputStats& stats = stats_[static_cast<size_t>(input)];
+  ++stats.received;
+  stats.count(Outcome::kRejectedInvalid);
+  last_rejection_ = std::string(inputName(input)) + ": " + reason;
 }
 
 Outcome Fuser::fuseAt(Input input, const Measurement& m, Utime utime, double* nis) {

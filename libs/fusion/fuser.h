@@ -35,6 +35,9 @@ class Fuser {
   ~Fuser();
 
   Outcome process(Input input, const Observation& observation);
+  // Counts a message of input that could not even be converted (a GPS fix without a
+  // solution, say) as received and rejected.
+  void reject(Input input, const std::string& reason);
 
   bool initialised() const { return filter_ != nullptr; }
   // The estimate extrapolated to utime (never before the newest input); nullopt before

@@ -1,0 +1,3 @@
+# The adaptive UKF: measurement noise re-estimated per input from the innovations.
+extends: ../fusion.yaml
+fusion: {filter: {type: aukf}}

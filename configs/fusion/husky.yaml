@@ -1,0 +1,11 @@
+# The Clearpath Husky of robot_localization's test1.bag (imported by cairn-import):
+# as in its EKF/UKF regression tests, wheel twist vx, vy and the IMU's absolute yaw,
+# yaw rate and accelerations (gravity removed). GPS stays out: it is the reference.
+extends: ../fusion.yaml
+fusion:
+  filter:
+    initial_variance: [1.0e-6, 1.0e-6, 10.0, 1.0, 1.0, 1.0, 1.0, 1.0e-4]
+  odom:
+    fuse: [false, false, false, true, true, false, false, false]
+  imu:
+    fuse: [false, false, true, false, false, true, true, true]

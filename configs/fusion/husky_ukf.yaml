@@ -1,0 +1,2 @@
+extends: husky.yaml
+fusion: {filter: {type: ukf}}

@@ -1,0 +1,75 @@
+#pragma once
+
+// Options of cairn-fusion: channels, output rates and frames, how IMU and GPS
+// messages become observations, and the fusion library's own options.
+
+#include <string>
+
+#include "core/options.h"
+#include "fusion/fusion_options.h"
+
+namespace cairn::fusion {
+
+struct FusionChannels {
+  std::string odom = "ODOM_WHEEL";
+  std::string imu = "IMU";
+  std::string gps = "GPS";
+  std::string pose = "POSE_CORRECTION";
+  std::string pose_out = "POSE_ODOM";
+  std::string estimate_out = "ODOM_ESTIMATE";
+  std::string status_out = "FUSION_STATUS";
+  template <class V> void visit(V& v) {
+    v("odom", odom);
+    v("imu", imu);
+    v("gps", gps);
+    v("pose", pose);
+    v("pose_out", pose_out);
+    v("estimate_out", estimate_out);
+    v("status_out", status_out);
+  }
+};
+
+struct ImuConversion {
+  bool remove_gravity = true;  // with orientation: subtract gravity rotated into the IMU frame
+  double gravity_mps2 = 9.80665;
+  template <class V> void visit(V& v) {
+    v("remove_gravity", remove_gravity);
+    v("gravity_mps2", gravity_mps2, options::Range(0.0, 20.0));
+  }
+};
+
+struct GpsConversion {
+  bool datum_from_first_fix = true;  // else the datum below
+  double datum_latitude_deg = 0.0;
+  double datum_longitude_deg = 0.0;
+  double datum_altitude_m = 0.0;
+  double enu_yaw_in_odom_rad = 0.0;  // rotation of the ENU axes in the odom frame
+  template <class V> void visit(V& v) {
+    v("datum_from_first_fix", datum_from_first_fix);
+    v("datum_latitude_deg", datum_latitude_deg, options::Range(-90.0, 90.0));
+    v("datum_longitude_deg", datum_longitude_deg, options::Range(-180.0, 180.0));
+    v("datum_altitude_m", datum_altitude_m, options::Range(-1e4, 1e5));
+    v("enu_yaw_in_odom_rad", enu_yaw_in_odom_rad, options::Range(-7.0, 7.0));
+  }
+};
+
+struct FusionProcessOptions {
+  double publish_rate_hz = 50.0;
+  std::string frame_id = "odom";
+  std::string child_frame_id = "base_link";
+  FusionChannels channels;
+  ImuConversion imu;
+  GpsConversion gps;
+  FusionOptions fusion;
+  template <class V> void visit(V& v) {
+    v("publish_rate_hz", publish_rate_hz, options::Range(0.1, 1000.0));
+    v("frame_id", frame_id);
+    v("child_frame_id", child_frame_id);
+    v("channels", channels);
+    v("imu", imu);
+    v("gps", gps);
+    v("fusion", fusion);
+  }
+};
+
+}  // namespace cairn::fusion
