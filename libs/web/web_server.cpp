@@ -79,6 +79,7 @@ class WebServer::Impl::WsSession : public std::enable_shared_from_this<WsSession
 
   void start(http::request<http::string_body> request) {
     ws_.binary(true);
+    ws_.read_message_max(server_.options.max_message_bytes);
     ws_.async_accept(request, [self = shared_from_this()](beast::error_code ec) {
       if (ec) return;
       self->server_.sessions.insert(self);
@@ -117,7 +118,15 @@ class WebServer::Impl::WsSession : public std::enable_shared_from_this<WsSession
 
   void read() {
     ws_.async_read(buffer_, [self = shared_from_this()](beast::error_code ec, size_t) {
-      if (ec) return self->drop();
+      if (ec) {
+        // Oversized or malformed frames (or a reset) end this client only. Beast may report
+        // the reset that follows its close of a bad frame rather than the bad frame.
+        if (ec != websocket::error::closed && ec != net::error::eof && ec != net::error::operation_aborted) {
+          self->server_.count(&WebServerStats::clients_dropped_on_error);
+        }
+        self->close();
+        return self->drop();
+      }
       {
         std::lock_guard<std::mutex> lock(self->server_.mutex);
         if (self->server_.incoming.size() < 1000) self->server_.incoming.push_back(beast::buffers_to_string(self->buffer_.data()));

@@ -22,6 +22,7 @@ struct WebServerOptions {
   // URL paths served from other files, e.g. "/vendor/msgpack.min.js" -> a node_modules path.
   std::map<std::string, std::string> aliases;
   size_t max_queued_frames = 64;  // per client
+  size_t max_message_bytes = 64 * 1024;  // a larger browser message closes that client
 };
 
 struct WebServerStats {
@@ -31,6 +32,7 @@ struct WebServerStats {
   long frames_sent = 0;
   long frames_dropped = 0;
   long messages_received = 0;
+  long clients_dropped_on_error = 0;
 };
 
 class WebServer {

@@ -89,6 +89,62 @@ TEST_CASE("websocket clients get sticky frames, broadcasts, and can send") {
   CHECK(server.stats().clients == 1);
 }
 
+TEST_CASE("an oversized or garbage frame closes that client only") {
+  WebServerOptions o = testOptions();
+  o.max_message_bytes = 1024;
+  WebServer server(o);
+  server.start();
+  net::io_context ioc;
+  const tcp::endpoint endpoint{net::ip::make_address("127.0.0.1"), static_cast<unsigned short>(server.port())};
+  beast::websocket::stream<tcp::socket> good(ioc), big(ioc);
+  good.next_layer().connect(endpoint);
+  good.handshake("localhost", "/ws");
+  big.next_layer().connect(endpoint);
+  big.handshake("localhost", "/ws");
+  big.write(net::buffer(std::string(4096, 'x')));
+  beast::flat_buffer buffer;
+  beast::error_code ec;
+  big.read(buffer, ec);  // the server closes it
+  CHECK(ec);
+  // Raw garbage after an upgrade is not a WebSocket frame either.
+  tcp::socket raw(ioc);
+  raw.connect(endpoint);
+  const std::string upgrade =
+      "GET /ws HTTP/1.1\r\nHost: x\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+      "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n\r\n";
+  net::write(raw, net::buffer(upgrade));
+  char reply[512];
+  raw.read_some(net::buffer(reply));
+  // A complete, masked frame with the reserved opcode 3.
+  const char frame[] = {'\x83', '\x84', 1, 2, 3, 4, 'a', 'b', 'c', 'd'};
+  net::write(raw, net::buffer(frame, sizeof frame));
+  while (!ec) raw.read_some(net::buffer(reply), ec);  // the server's close frame, then its FIN
+  CHECK(ec);
+  raw.close();
+  server.broadcast("still here");
+  good.read(buffer);
+  CHECK(beast::buffers_to_string(buffer.data()) == "still here");
+  // The server finishes its side of each close asynchronously.
+  for (int i = 0; i < 1000 && server.stats().clients_dropped_on_error < 2; ++i) usleep(2000);
+  CHECK(server.stats().clients_dropped_on_error == 2);
+  CHECK(server.stats().clients == 1);
+}
+
+TEST_CASE("many connect and disconnect cycles leave no client behind") {
+  WebServer server(testOptions());
+  server.start();
+  net::io_context ioc;
+  for (int i = 0; i < 100; ++i) {
+    beast::websocket::stream<tcp::socket> ws(ioc);
+    ws.next_layer().connect({net::ip::make_address("127.0.0.1"), static_cast<unsigned short>(server.port())});
+    ws.handshake("localhost", "/ws");
+    if (i % 2) ws.close(beast::websocket::close_code::normal);  // half close politely, half just vanish
+  }
+  for (int i = 0; i < 500 && server.stats().clients > 0; ++i) usleep(2000);  // the server notices asynchronously
+  CHECK(server.stats().clients == 0);
+  CHECK(get(server.port(), "/").result() == http::status::ok);
+}
+
 TEST_CASE("a port in use is a clear error") {
   WebServer first(testOptions());
   first.start();

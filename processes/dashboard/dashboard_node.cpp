@@ -2,7 +2,9 @@
 
 #include <zlib.h>
 
+#include <cstdio>
 #include <map>
+#include <random>
 #include <memory>
 
 #include <spdlog/spdlog.h>
@@ -28,6 +30,7 @@ struct State {
   std::map<std::string, cairn::pm_deputy_info_t> deputies;
   std::map<std::string, cairn::process_status_t> statuses;
   long bad_requests = 0;
+  std::string token;
 
   // True at most rate_hz times a second per key.
   bool due(const std::string& key, Utime now, double rate_hz) {
@@ -73,7 +76,7 @@ void onMap(bus::Runtime& rt, State& state, const cairn::occupancy_grid_t& msg) {
 void handleRequests(bus::Runtime& rt, State& state) {
   for (const std::string& text : state.server->takeIncoming()) {
     std::string error;
-    const auto request = parseBrowserRequest(text, &error);
+    const auto request = parseBrowserRequest(text, state.token, &error);
     if (!request) {
       if (++state.bad_requests <= 3) spdlog::warn("dashboard: dropped a browser message: {}", error);
       continue;
@@ -100,17 +103,31 @@ void handleRequests(bus::Runtime& rt, State& state) {
 
 }  // namespace
 
+std::string randomToken() {
+  std::random_device device;
+  char hex[33];
+  for (int i = 0; i < 32; i += 8) std::snprintf(hex + i, 9, "%08x", device());
+  return std::string(hex, 32);
+}
+
+bool isLoopback(const std::string& address) {
+  return address == "127.0.0.1" || address == "localhost" || address == "::1";
+}
+
 void attachDashboard(bus::Runtime& rt, const DashboardOptions& options) {
   auto state = std::make_shared<State>(options);
+  state->token = options.token.empty() && !isLoopback(options.bind_address) ? randomToken() : options.token;
   web::WebServerOptions web_options;
   web_options.bind_address = options.bind_address;
   web_options.port = options.port;
   web_options.static_dir = options.static_dir;
   web_options.aliases["/vendor/msgpack.min.js"] = options.msgpack_js;
   web_options.max_queued_frames = static_cast<size_t>(options.max_queued_frames);
+  web_options.max_message_bytes = static_cast<size_t>(options.max_message_bytes);
   state->server = std::make_unique<web::WebServer>(web_options);
   state->server->start();
-  spdlog::info("dashboard: http://{}:{}/", options.bind_address, state->server->port());
+  spdlog::info("dashboard: http://{}:{}/{}", options.bind_address, state->server->port(),
+               state->token.empty() ? "" : "?token=" + state->token);
 
   rt.bus().subscribeRaw(".*", [&rt, state](const bus::RawMessage& raw) { state->meter.add(raw.channel, rt.now(), raw.size); });
   rt.bus().subscribe<cairn::laser_scan_t>("LIDAR_SCAN", [&rt, state, options](const cairn::laser_scan_t& msg) {

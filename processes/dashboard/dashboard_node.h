@@ -16,6 +16,10 @@ struct DashboardOptions {
   double max_pose_rate_hz = 20.0;
   int tile_size = 64;
   int max_queued_frames = 64;
+  int max_message_bytes = 65536;
+  // Needed for every action when not empty; generated at start when the dashboard binds
+  // beyond loopback without one.
+  std::string token;
   template <class V> void visit(V& v) {
     v("bind_address", bind_address);
     v("port", port, options::Range(0, 65535));
@@ -25,6 +29,8 @@ struct DashboardOptions {
     v("max_pose_rate_hz", max_pose_rate_hz, options::Range(0.1, 200.0));
     v("tile_size", tile_size, options::Range(8, 1024));
     v("max_queued_frames", max_queued_frames, options::Range(2, 10000));
+    v("max_message_bytes", max_message_bytes, options::Range(256, 1 << 24));
+    v("token", token);
   }
 };
 

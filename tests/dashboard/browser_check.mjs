@@ -19,7 +19,13 @@ try {
   for (let i = 0; i < 5; i++) {
     const page = await context.newPage();
     page.on("pageerror", (e) => fail(`page error: ${e.message}`));
-    await page.goto(url);
+    // The dashboard may still be starting: retry until it answers.
+    for (let attempt = 0; ; attempt++) {
+      try { await page.goto(url); break; } catch (e) {
+        if (attempt > 100) fail(`no dashboard at ${url}: ${e.message}`);
+        await page.waitForTimeout(200);
+      }
+    }
     pages.push(page);
   }
   const stats = (page) => page.evaluate(() => window.cairnStats);
@@ -41,8 +47,24 @@ try {
   await pages[0].waitForTimeout(500);  // would a second, spurious tile follow?
   const after = await stats(pages[0]);
   if (after.tiles !== 13) fail(`one changed tile should send one tile, got ${after.tiles - before.tiles}`);
+  // The map canvas is drawn: many pixels differ from the background.
+  const drawn = await pages[0].evaluate(() => {
+    const c = document.getElementById("map");
+    const data = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 0; i < data.length; i += 4) if (data[i] !== 0x8c || data[i + 1] !== 0x8c || data[i + 2] !== 0x8c) n++;
+    return n;
+  });
+  if (drawn < 1000) fail(`only ${drawn} pixels drawn on the map canvas`);
+  // A process button goes through the sheriff: restarting the simulator gives it a new pid.
+  await pages[0].waitForFunction(() => window.cairnStats.processes.some((r) => r.name === "sim" && r.state === "running"),
+                                 null, { timeout: 15000 }).catch(() => fail("the process table never showed sim running"));
+  const pidBefore = (await stats(pages[0])).processes.find((r) => r.name === "sim").pid;
+  await pages[0].click('button[data-command="restart sim"]');
+  await pages[0].waitForFunction((pid) => window.cairnStats.processes.some((r) => r.name === "sim" && r.state === "running" && r.pid !== pid),
+                                 pidBefore, { timeout: 20000 }).catch(() => fail("restart sim did not give a new pid"));
   await pages[0].screenshot({ path: screenshot });
-  console.log(JSON.stringify({ pages: pages.length, scans: after.scans, frames: after.frames, tiles: after.tiles }));
+  console.log(JSON.stringify({ pages: pages.length, scans: after.scans, frames: after.frames, tiles: after.tiles, drawn }));
 } finally {
   await browser.close();
 }

@@ -7,6 +7,8 @@
 #include <zlib.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 
 #include "bus/lcm_bus.h"
 #include "cairn/goal_t.hpp"
@@ -49,29 +51,37 @@ TEST_CASE("five browsers watch the simulator through the dashboard and send a go
   bool goal = false;
   bus.subscribe<cairn::goal_t>("GOAL", [&](const cairn::goal_t& msg) { goal = std::isfinite(msg.x_m) && std::isfinite(msg.y_m); });
 
+  // The simulator and the dashboard run under procman, so the page's process buttons act.
   const std::string source = testing::sourceDir();
-  testing::ChildProcess dashboard({testing::binDir() + "/cairn-dashboard", "--config", source + "/configs/dashboard.yaml",
-                                   "--port", std::to_string(port), "--lcm-url", url}, log);
-  testing::ChildProcess sim({testing::binDir() + "/cairn-sim", "--config", source + "/configs/sim.yaml", "--lcm-url", url}, log);
-  const auto pump = [&] { bus.handle(20); };
-  // The dashboard keeps the map for pages that connect later.
-  for (int i = 0; i < 5; ++i) {
-    bus.publish("MAP", grid(-1));
-    pump();
-  }
+  const std::string deployment = "/tmp/cairn_dashboard_test_" + std::to_string(getpid()) + ".yaml";
+  const std::string common = "env: ['LCM_DEFAULT_URL=" + url + "'], working_directory: " + source +
+                             ", auto_start: true, restart: on_failure, depends_on: [], stop_timeout_s: 3.0}\n";
+  std::ofstream(deployment) << "name: dashboard_test\nhosts: [local]\ncommands:\n"
+                            << "  - {name: sim, host: local, group: sim, exec: '" << testing::binDir()
+                            << "/cairn-sim --config configs/sim.yaml', " << common
+                            << "  - {name: dashboard, host: local, group: ui, exec: '" << testing::binDir()
+                            << "/cairn-dashboard --config configs/dashboard.yaml --port " << port << "', " << common;
+  testing::ChildProcess procman({testing::binDir() + "/cairn-procman", "up", deployment, "--lcm-url", url, "--no-stdin",
+                                 "--log-dir", "/tmp/cairn_dashboard_test_logs"}, log);
+  // A map published as a mapper would, a few times a second; unchanged tiles are not resent.
+  int changed_cell = -1;
+  const auto pump = [&] {
+    bus.publish("MAP", grid(changed_cell));
+    bus.handle(200);
+  };
   setenv("PLAYWRIGHT_CORE", (source + "/processes/dashboard/web/node_modules/playwright-core").c_str(), 1);
   testing::ChildProcess browser({"node", source + "/tests/dashboard/browser_check.mjs", "http://127.0.0.1:" + std::to_string(port) + "/",
                                  testing::binDir() + "/../dashboard.png"}, log);
   // Once the page has sent its goal, change one cell of tile (2, 1).
   REQUIRE(testing::waitUntil([&] { return goal || browser.poll().has_value(); }, pump, 60s));
   CHECK(goal);
-  bus.publish("MAP", grid(100 * 200 + 150));
+  changed_cell = 100 * 200 + 150;
   REQUIRE(testing::waitUntil([&] { return browser.poll().has_value(); }, pump, 60s));
   CHECK(*browser.poll() == 0);
-  CHECK_FALSE(dashboard.poll().has_value());
-  dashboard.signal(SIGINT);
-  sim.signal(SIGINT);
-  CHECK(dashboard.waitFor(5s).value_or(-1) == 0);
+  CHECK_FALSE(procman.poll().has_value());
+  procman.signal(SIGINT);
+  CHECK(procman.waitFor(15s).value_or(-1) == 0);
+  std::remove(deployment.c_str());
   if (*browser.poll() != 0) FAIL("browser check failed; see " << log);
 }
 

@@ -11,6 +11,8 @@ const canvas = document.getElementById("map");
 const ctx = canvas.getContext("2d");
 const view = { scale: 20, cx: 15, cy: 13 };  // pixels per metre, world point at the centre
 let socket = null;
+// Actions need the token the dashboard printed, when it printed one (?token=...).
+const token = new URLSearchParams(location.search).get("token") || "";
 
 function connect() {
   socket = new WebSocket(`ws://${location.host}/ws`);
@@ -27,7 +29,7 @@ function setConnection(ok) {
 }
 
 function send(request) {
-  if (socket && socket.readyState === WebSocket.OPEN) socket.send(JSON.stringify(request));
+  if (socket && socket.readyState === WebSocket.OPEN) socket.send(JSON.stringify({ ...request, token }));
 }
 
 const floats = (bytes) => new Float32Array(bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength));
