@@ -35,6 +35,13 @@ struct CircleGraph {
     }
   }
 
+  GraphOptimizationResult optimize(const std::string& initialization, const std::string& cost) {
+    GraphOptimizationOptions options;
+    options.initialization = initialization;
+    options.cost = cost;
+    return optimizeGraph(options, &graph);
+  }
+
   double maxError() const {
     double worst = 0.0;
     for (int k = 0; k < 60; ++k) {
@@ -84,10 +91,8 @@ TEST_CASE("chordal initialisation reaches the same optimum as a good guess") {
   CircleGraph from_truth(0.01);
   for (int k = 0; k < 60; ++k) from_truth.graph.vertices[k].pose = from_truth.truth[k];
   CircleGraph from_chordal(0.01);
-  GraphOptimizationOptions chordal;
-  chordal.initialization = "chordal";
-  const auto a = optimizeGraph(GraphOptimizationOptions{}, &from_truth.graph);
-  const auto b = optimizeGraph(chordal, &from_chordal.graph);
+  const auto a = from_truth.optimize("given", "g2o");
+  const auto b = from_chordal.optimize("chordal", "g2o");
   REQUIRE(a.ok);
   REQUIRE(b.ok);
   CHECK(b.sesync_objective_final == Approx(a.sesync_objective_final).epsilon(1e-4));
@@ -96,10 +101,8 @@ TEST_CASE("chordal initialisation reaches the same optimum as a good guess") {
 TEST_CASE("minimising the SE-Sync cost reaches a lower SE-Sync objective than g2o's cost") {
   CircleGraph g2o_cost(0.02);
   CircleGraph sesync_cost(0.02);
-  GraphOptimizationOptions sesync;
-  sesync.cost = "sesync";
-  const auto a = optimizeGraph(GraphOptimizationOptions{}, &g2o_cost.graph);
-  const auto b = optimizeGraph(sesync, &sesync_cost.graph);
+  const auto a = g2o_cost.optimize("given", "g2o");
+  const auto b = sesync_cost.optimize("given", "sesync");
   REQUIRE(b.ok);
   CHECK(b.sesync_objective_final <= a.sesync_objective_final);
   // Ceres' cost is half the objective.

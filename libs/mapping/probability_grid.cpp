@@ -33,32 +33,43 @@ Eigen::Vector2f ProbabilityGrid::cellCenter(const Eigen::Array2i& cell) const {
 }
 
 void ProbabilityGrid::growToInclude(const Eigen::Vector2f& min, const Eigen::Vector2f& max) {
-  Eigen::Array2i lo = cellIndex(min);
-  Eigen::Array2i hi = cellIndex(max);
+  const Eigen::Array2i lo = cellIndex(min);
+  const Eigen::Array2i hi = cellIndex(max);
   if (contains(lo) && contains(hi)) return;
-  int shift_x = 0;
-  int shift_y = 0;
-  int new_width = width_;
-  int new_height = height_;
-  // Double around the current grid until the box fits, keeping old cells in place.
-  while (lo.x() + shift_x < 0 || lo.y() + shift_y < 0 || hi.x() + shift_x >= new_width ||
-         hi.y() + shift_y >= new_height) {
-    shift_x += new_width / 2;
-    shift_y += new_height / 2;
-    new_width *= 2;
-    new_height *= 2;
-  }
+  const Eigen::Array2i size(width_, height_);
+  const Eigen::Array2i grow_low = (-lo).max(0);
+  const Eigen::Array2i grow_high = (hi - size + 1).max(0);
+  const Eigen::Array2i step = size / 2;
+  const Eigen::Array2i add_low = (grow_low > 0).select(grow_low.max(step), 0);
+  const Eigen::Array2i add_high = (grow_high > 0).select(grow_high.max(step), 0);
+  resize(-add_low, size + add_high, true);
+}
+
+void ProbabilityGrid::cropToKnown(int margin_cells) {
+  Eigen::Array2i lo, hi;
+  if (!knownBounds(&lo, &hi)) return;
+  resize((lo - margin_cells).max(0), (hi + 1 + margin_cells).min(Eigen::Array2i(width_, height_)), false);
+  updated_at_.clear();
+  updated_at_.shrink_to_fit();
+}
+
+void ProbabilityGrid::resize(const Eigen::Array2i& begin, const Eigen::Array2i& end, bool keep_update_marks) {
+  const int new_width = end.x() - begin.x();
+  const int new_height = end.y() - begin.y();
   std::vector<float> cells(static_cast<size_t>(new_width) * new_height, 0.f);
-  std::vector<uint32_t> updated(cells.size(), 0);
-  for (int y = 0; y < height_; ++y) {
-    const size_t from = static_cast<size_t>(y) * width_;
-    const size_t to = static_cast<size_t>(y + shift_y) * new_width + shift_x;
-    std::copy_n(cells_.begin() + from, width_, cells.begin() + to);
-    std::copy_n(updated_at_.begin() + from, width_, updated.begin() + to);
+  std::vector<uint32_t> updated(keep_update_marks ? cells.size() : 0, 0);
+  // Copy the overlap of old rows [0, height) x [0, width) and new [begin, end).
+  const int x0 = std::max(0, begin.x());
+  const int x1 = std::min(width_, end.x());
+  for (int y = std::max(0, begin.y()); y < std::min(height_, end.y()); ++y) {
+    const size_t from = static_cast<size_t>(y) * width_ + x0;
+    const size_t to = static_cast<size_t>(y - begin.y()) * new_width + (x0 - begin.x());
+    std::copy_n(cells_.begin() + from, x1 - x0, cells.begin() + to);
+    if (keep_update_marks) std::copy_n(updated_at_.begin() + from, x1 - x0, updated.begin() + to);
   }
   cells_.swap(cells);
   updated_at_.swap(updated);
-  origin_ -= Eigen::Vector2d(shift_x, shift_y) * options_.resolution_m;
+  origin_ += begin.cast<double>().matrix() * options_.resolution_m;
   width_ = new_width;
   height_ = new_height;
 }

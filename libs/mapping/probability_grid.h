@@ -57,8 +57,12 @@ class ProbabilityGrid {
   // Raw cells (0 = unknown), row-major, width() per row.
   const std::vector<float>& cells() const { return cells_; }
 
-  // Grows (doubling) until the box [min, max] lies inside.
+  // Grows until the box [min, max] lies inside; each side that must grow grows by at least
+  // half the current size, so repeated growth stays cheap.
   void growToInclude(const Eigen::Vector2f& min, const Eigen::Vector2f& max);
+  // Shrinks to the known cells (plus a margin) and drops the update marks: for a grid that
+  // will not change again.
+  void cropToKnown(int margin_cells = 1);
 
   void startUpdate() { ++update_stamp_; }
   // Multiplies the odds of a cell that must be inside; false if already updated.
@@ -70,6 +74,8 @@ class ProbabilityGrid {
 
  private:
   bool applyOdds(int flat_index, float odds);
+  // Keeps cells [begin, end) of the current index range (begin may be negative).
+  void resize(const Eigen::Array2i& begin, const Eigen::Array2i& end, bool keep_update_marks);
 
   ProbabilityGridOptions options_;
   Eigen::Vector2d origin_;

@@ -45,4 +45,18 @@ TEST_CASE("probability grid grows and keeps its cells in place") {
   CHECK((grid.cellCenter(lo) - point).norm() < 0.036f);
 }
 
+TEST_CASE("probability grid crops to its known cells and keeps them in place") {
+  ProbabilityGrid grid(ProbabilityGridOptions{}, Eigen::Vector2f::Zero(), 100);
+  grid.startUpdate();
+  for (const Eigen::Vector2f& p : {Eigen::Vector2f(0.52f, 0.13f), Eigen::Vector2f(-0.33f, 0.91f)}) {
+    grid.applyHit(grid.flatIndex(grid.cellIndex(p)));
+  }
+  grid.cropToKnown(1);
+  CHECK(grid.width() == 20);   // cells 43..60 in x, plus one each side
+  CHECK(grid.height() == 19);  // cells 52..68 in y, plus one each side
+  CHECK(grid.probability(grid.cellIndex({0.52f, 0.13f})) == Approx(0.55));
+  CHECK(grid.probability(grid.cellIndex({-0.33f, 0.91f})) == Approx(0.55));
+  CHECK_FALSE(grid.isKnown(grid.cellIndex({0.1f, 0.5f})));
+}
+
 }  // namespace cairn::mapping

@@ -12,6 +12,11 @@ void Submap::insert(const RangeData& data_local, bool insert_free_space) {
   ++num_range_data_;
 }
 
+void Submap::finish() {
+  grid_.cropToKnown();
+  finished_ = true;
+}
+
 std::vector<std::shared_ptr<Submap>> ActiveSubmaps::insert(const RangeData& data_local) {
   if (submaps_.empty() || submaps_.back()->numRangeData() == options_.num_range_data) {
     addSubmap(data_local.origin);

@@ -34,7 +34,8 @@ class Submap {
   bool finished() const { return finished_; }
 
   void insert(const RangeData& data_local, bool insert_free_space);
-  void finish() { finished_ = true; }
+  // Crops the grid to its known cells: finished submaps are kept for the whole run.
+  void finish();
 
  private:
   int id_;
