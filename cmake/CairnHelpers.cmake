@@ -32,3 +32,23 @@ function(cairn_process name)
   add_executable(cairn-${name} ${ARG_SOURCES})
   target_link_libraries(cairn-${name} PRIVATE ${ARG_DEPS})
 endfunction()
+
+# cairn_integration_test(NAME SOURCES a.cpp ... DEPS target ... NEEDS cairn-x ... [LABELS ...])
+# A Catch2 executable that starts real processes (NEEDS are built first); its test
+# cases run one at a time, since they share the machine's multicast and CPU.
+function(cairn_integration_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;NEEDS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE cairn::testing_main cairn::test_support ${ARG_DEPS})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  if(ARG_NEEDS)
+    add_dependencies(${name} ${ARG_NEEDS})
+  endif()
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS integration)
+  endif()
+  catch_discover_tests(${name}
+    TEST_PREFIX "integration: "
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+    PROPERTIES LABELS "${ARG_LABELS}" RUN_SERIAL TRUE)
+endfunction()

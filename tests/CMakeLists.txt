@@ -5,14 +5,7 @@ target_compile_definitions(cairn_test_support PRIVATE CAIRN_SOURCE_DIR="${CMAKE_
                                                       CAIRN_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
 add_library(cairn::test_support ALIAS cairn_test_support)
 
-add_executable(record_replay_test record_replay_test.cpp)
-target_link_libraries(record_replay_test PRIVATE cairn::testing_main cairn::test_support cairn::bus)
-set_target_properties(record_replay_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-add_dependencies(record_replay_test cairn-demo)
-catch_discover_tests(record_replay_test
-  TEST_PREFIX "integration: "
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-  PROPERTIES LABELS integration RUN_SERIAL TRUE)
+cairn_integration_test(record_replay_test SOURCES record_replay_test.cpp DEPS cairn::bus NEEDS cairn-demo)
 
 add_test(NAME "integration: cairn-spy loads every cairn type" COMMAND ${CMAKE_COMMAND}
   -DSPY=${CMAKE_BINARY_DIR}/bin/cairn-spy -DLCM_DIR=${CMAKE_SOURCE_DIR}/lcmtypes

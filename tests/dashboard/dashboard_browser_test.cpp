@@ -43,7 +43,7 @@ cairn::occupancy_grid_t grid(int changed_cell) {
 
 }  // namespace
 
-TEST_CASE("five browsers watch the simulator through the dashboard and send a goal") {
+TEST_CASE("browser: five browsers watch the simulator through the dashboard and send a goal") {
   const std::string url = "udpm://239.255.76.67:" + std::to_string(20000 + (getpid() + 11) % 20000) + "?ttl=0";
   const int port = 30000 + getpid() % 20000;
   const std::string log = "/tmp/cairn_dashboard_test_" + std::to_string(getpid()) + ".txt";
