@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include "io/relations_reader.h"
@@ -62,6 +63,7 @@ int main(int argc, char** argv) {
   addCommon(ate, &common);
   ate->add_option("--ground-truth", ground_truth_path, "TUM ground truth")->required()->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
+  spdlog::set_default_logger(spdlog::stderr_color_st("stderr"));  // stdout carries the results
 
   try {
     const cairn::eval::LookupOptions lookup{*cairn::eval::lookupFromName(common.lookup),

@@ -11,13 +11,19 @@ void ImportSink::addEncoded(const std::string& channel, Utime utime, std::vector
                             const std::string& where) {
   auto [it, is_new] = channels_.try_emplace(channel);
   ChannelStats& stats = it->second;
-  if (!is_new && utime < stats.last) {
+  if (is_new) stats.first = stats.last = utime;
+  if (utime < stats.last - reorder_window_us_) {
     skips_.add("non-monotonic timestamp on " + channel,
-               where + ": " + std::to_string(utime) + " us is before " + std::to_string(stats.last) + " us");
+               where + ": " + std::to_string(utime) + " us is more than the reorder window before " +
+                   std::to_string(stats.last) + " us");
     return;
   }
-  if (is_new) stats.first = utime;
-  stats.last = utime;
+  if (utime < stats.last) {
+    ++stats.reordered;
+    stats.max_reorder_us = std::max(stats.max_reorder_us, stats.last - utime);
+  }
+  stats.first = std::min(stats.first, utime);
+  stats.last = std::max(stats.last, utime);
   ++stats.messages;
   events_.push_back({utime, channel, std::move(data)});
 }

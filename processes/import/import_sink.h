@@ -1,7 +1,9 @@
 #pragma once
 
-// Collects the messages of one import, drops those whose stamp goes backwards on their
-// channel, and writes them to an LCM log in stamp order (event time = message utime).
+// Collects the messages of one import and writes them to an LCM log in stamp order
+// (event time = message utime). A stamp a little earlier than the latest on its channel
+// (within the reorder window; CARMEN loggers write some lines late) is kept and moved
+// into place; one further back is garbage (wrapped or uninitialised) and is dropped.
 
 #include <cstdint>
 #include <map>
@@ -25,6 +27,8 @@ template <class Msg> std::vector<uint8_t> encodeMsg(const Msg& msg) {
 
 class ImportSink {
  public:
+  explicit ImportSink(Utime reorder_window_us = 1000000) : reorder_window_us_(reorder_window_us) {}
+
   template <class Msg> void add(const std::string& channel, const Msg& msg, const std::string& where) {
     addEncoded(channel, msg.utime, encodeMsg(msg), where);
   }
@@ -42,10 +46,13 @@ class ImportSink {
 
   struct ChannelStats {
     int64_t messages = 0;
-    Utime first = 0;
-    Utime last = 0;
+    Utime first = 0;     // earliest stamp
+    Utime last = 0;      // latest stamp
+    int64_t reordered = 0;
+    Utime max_reorder_us = 0;
   };
   const std::map<std::string, ChannelStats>& channels() const { return channels_; }
+  Utime reorderWindow() const { return reorder_window_us_; }
   Utime firstUtime() const;
   Utime lastUtime() const;
 
@@ -59,6 +66,7 @@ class ImportSink {
     std::vector<uint8_t> data;
   };
 
+  Utime reorder_window_us_;
   std::vector<Event> events_;
   std::map<std::string, ChannelStats> channels_;
   std::optional<cairn::static_transform_t> mount_;

@@ -9,6 +9,7 @@
 #include <map>
 
 #include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include "importers.h"
@@ -37,6 +38,7 @@ std::string formatFromPath(const std::string& path) {
 int main(int argc, char** argv) {
   CLI::App app{"cairn-import: convert a recording into an LCM log"};
   std::string input, output, format, config_path;
+  double reorder_window_s = 1.0;
   app.add_option("input", input, "ROS bag (.bag), CARMEN log (.clf, .log, .log.gz) or Mines log (.dat)")
       ->required()->check(CLI::ExistingFile);
   app.add_option("-o,--output", output, "LCM log to write")->required();
@@ -44,7 +46,11 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"bag", "carmen", "mines"}));
   app.add_option("--config", config_path, "YAML with the lidar mount (lidar: {x_m, y_m, yaw_rad})")
       ->check(CLI::ExistingFile);
+  app.add_option("--reorder-window", reorder_window_s,
+                 "stamps up to this many seconds behind the latest on their channel are reordered, not dropped")
+      ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
+  spdlog::set_default_logger(spdlog::stderr_color_st("stderr"));  // stdout carries the results
 
   if (format.empty()) format = formatFromPath(input);
   if (format.empty()) {
@@ -59,7 +65,7 @@ int main(int argc, char** argv) {
     }
     const auto start = std::chrono::steady_clock::now();
     const auto input_bytes = static_cast<int64_t>(std::filesystem::file_size(input));
-    cairn::import::ImportSink sink;
+    cairn::import::ImportSink sink(cairn::secondsToUtime(reorder_window_s));
     cairn::import::Progress progress(input_bytes);
     kImporters.at(format)(input, settings, sink, progress);
     progress.finish();

@@ -19,12 +19,17 @@ std::string summary(const std::string& input, const ImportSink& sink, double inp
   for (const auto& [channel, stats] : sink.channels()) {
     out += format("  %-18s %10lld %20.6f %20.6f\n", channel.c_str(), static_cast<long long>(stats.messages),
                   utimeToSeconds(stats.first), utimeToSeconds(stats.last));
+    if (stats.reordered > 0) {
+      out += format("  %-18s %10lld stamps out of order (up to %.3f s back, within the %.3f s window): reordered\n",
+                    "", static_cast<long long>(stats.reordered), utimeToSeconds(stats.max_reorder_us),
+                    utimeToSeconds(sink.reorderWindow()));
+    }
   }
   out += format("  time span %.6f .. %.6f (%.1f s)\n", utimeToSeconds(sink.firstUtime()),
                 utimeToSeconds(sink.lastUtime()), utimeToSeconds(sink.lastUtime() - sink.firstUtime()));
   if (const auto& m = sink.mount()) {
     out += format("  mount T_%s_%s = (%.4f m, %.4f m, %.4f rad) on %s\n", m->frame_id.c_str(),
-                  m->child_frame_id.c_str(), m->x_m, m->y_m, m->yaw_rad, kMountChannel);
+                  m->child_frame_id.c_str(), m->x_m, m->y_m, m->yaw_rad + 0.0, kMountChannel);
   } else {
     out += "  mount: none in the recording and no --config\n";
   }

@@ -7,6 +7,7 @@
 // interpolated, never further than --tolerance away).
 
 #include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include "eval/trajectory_lookup.h"
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   app.add_option("--tolerance", tolerance_s, "with --at: largest gap (s) between a stamp and a pose used for it")
       ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
+  spdlog::set_default_logger(spdlog::stderr_color_st("stderr"));  // stdout carries the results
 
   try {
     const auto log = cairn::trajectory::readPoseLog(input, channel, at_channel);
