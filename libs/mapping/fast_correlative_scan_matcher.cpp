@@ -10,22 +10,19 @@ FastCorrelativeScanMatcher::FastCorrelativeScanMatcher(const ProbabilityGrid& gr
                                                        const FastCorrelativeScanMatcherOptions& options)
     : grid_(grid), options_(options), stack_(grid, options.branch_and_bound_depth) {}
 
-void FastCorrelativeScanMatcher::score(const std::vector<DiscreteScan>& scans, int level,
-                                       std::vector<Candidate>* candidates) const {
+void FastCorrelativeScanMatcher::score(const Scans& scans, int level, std::vector<Candidate>* candidates) const {
   const PrecomputationGrid& bound = stack_.at(level);
   for (auto& candidate : *candidates) {
-    int64_t sum = 0;
-    for (const auto& cell : scans[candidate.scan_index]) {
-      sum += bound.value(cell.x() + candidate.x_offset, cell.y() + candidate.y_offset);
-    }
-    candidate.score = bound.toScore(sum, scans[candidate.scan_index].size());
+    const int k = candidate.scan_index;
+    const int64_t sum = bound.sum(scans.cells[k], scans.lo[k], scans.hi[k], candidate.x_offset, candidate.y_offset);
+    candidate.score = bound.toScore(sum, scans.cells[k].size());
   }
   std::sort(candidates->begin(), candidates->end(),
             [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
 }
 
 FastCorrelativeScanMatcher::Candidate FastCorrelativeScanMatcher::branchAndBound(
-    const std::vector<DiscreteScan>& scans, const SearchWindow& window, std::vector<Candidate> candidates, int level,
+    const Scans& scans, const SearchWindow& window, std::vector<Candidate> candidates, int level,
     double min_score) const {
   if (level == 0) return candidates.empty() ? Candidate{0, 0, 0, min_score} : candidates.front();
   Candidate best{0, 0, 0, min_score};
@@ -55,7 +52,18 @@ ScanMatchResult FastCorrelativeScanMatcher::match(const Pose2& initial_T_grid_no
   const SearchWindow window = makeSearchWindow(options_.linear_search_window_m,
                                                degToRad(options_.angular_search_window_deg), points_node,
                                                grid_.resolution());
-  const std::vector<DiscreteScan> scans = discretizeScans(grid_, points_node, initial_T_grid_node, window);
+  Scans scans;
+  scans.cells = discretizeScans(grid_, points_node, initial_T_grid_node, window);
+  for (const auto& scan : scans.cells) {
+    Eigen::Array2i lo = scan.front();
+    Eigen::Array2i hi = scan.front();
+    for (const auto& cell : scan) {
+      lo = lo.min(cell);
+      hi = hi.max(cell);
+    }
+    scans.lo.push_back(lo);
+    scans.hi.push_back(hi);
+  }
   const int top = stack_.depth() - 1;
   const int step = 1 << top;
   std::vector<Candidate> candidates;

@@ -34,9 +34,14 @@ class FastCorrelativeScanMatcher {
     int y_offset;
     double score;
   };
-  void score(const std::vector<DiscreteScan>& scans, int level, std::vector<Candidate>* candidates) const;
-  Candidate branchAndBound(const std::vector<DiscreteScan>& scans, const SearchWindow& window,
-                           std::vector<Candidate> candidates, int level, double min_score) const;
+  struct Scans {
+    std::vector<DiscreteScan> cells;
+    std::vector<Eigen::Array2i> lo;  // bounding box of each scan's cells
+    std::vector<Eigen::Array2i> hi;
+  };
+  void score(const Scans& scans, int level, std::vector<Candidate>* candidates) const;
+  Candidate branchAndBound(const Scans& scans, const SearchWindow& window, std::vector<Candidate> candidates, int level,
+                           double min_score) const;
 
   const ProbabilityGrid& grid_;
   FastCorrelativeScanMatcherOptions options_;

@@ -21,6 +21,9 @@ class PrecomputationGrid {
     if (sx < 0 || sy < 0 || sx >= stride_ || sy >= rows_) return 0;
     return cells_[static_cast<size_t>(sy) * stride_ + sx];
   }
+  // Sums values at cells + (x_offset, y_offset), given the cells' bounding box [lo, hi].
+  int64_t sum(const std::vector<Eigen::Array2i>& cells, const Eigen::Array2i& lo, const Eigen::Array2i& hi,
+              int x_offset, int y_offset) const;
   // Turns a sum of values over n points into a mean probability.
   double toScore(int64_t sum, size_t n) const {
     return min_probability_ + (max_probability_ - min_probability_) * static_cast<double>(sum) / (255.0 * n);
