@@ -52,7 +52,7 @@ std::optional<BagMessage> BagReader::next() {
 }
 
 void BagReader::skip(const std::string& reason, size_t at, const std::string& detail) {
-  skips_.add(reason, atByte(path_, static_cast<int64_t>(at)) + (detail.empty() ? "" : ": " + detail));
+  skips_.add(reason, atByte(path_, static_cast<int64_t>(at)), detail);
 }
 
 void BagReader::readTopLevel() {

@@ -58,7 +58,7 @@ std::optional<CarmenRecord> CarmenReader::parse(const std::string& line) {
     skips_.add("record type " + std::string(tag) + " not read", where);
     return std::nullopt;
   }
-  if (!record) skips_.add("bad " + std::string(tag) + " line", where + ": " + error);
+  if (!record) skips_.add("bad " + std::string(tag) + " line", where, error);
   return record;
 }
 

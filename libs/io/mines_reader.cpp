@@ -12,7 +12,7 @@ std::optional<MinesRecord> MinesReader::next() {
     if (line.find_first_not_of(" \t") == std::string::npos) continue;
     std::string error;
     if (auto record = parse(line, &error)) return record;
-    skips_.add("bad scan line", atLine(lines_.path(), lines_.lineNumber()) + ": " + error);
+    skips_.add("bad scan line", atLine(lines_.path(), lines_.lineNumber()), error);
   }
   if (!lines_.error().empty()) skips_.add("damaged gzip stream", lines_.error());
   return std::nullopt;

@@ -77,7 +77,7 @@ PoseGraphReadResult readPoseGraph(const std::string& path, PoseGraphFormat forma
     int64_t ids[2] = {0, 0};
     if (tokens.size() < 1 + num_ids + num_values || !readIds(tokens, num_ids, ids) ||
         !parseFiniteRange(tokens, 1 + num_ids, num_values, &values)) {
-      return result.skips.add("bad " + std::string(tokens[0]) + " line", where + ": too few fields, bad id or NaN");
+      return result.skips.add("bad " + std::string(tokens[0]) + " line", where, "too few fields, bad id or NaN");
     }
     const Pose2 pose(values[0], values[1], values[2]);
     if (is_vertex) {

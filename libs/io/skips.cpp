@@ -2,10 +2,10 @@
 
 namespace cairn::io {
 
-void Skips::add(const std::string& reason, const std::string& where) {
+void Skips::add(const std::string& reason, const std::string& where, const std::string& detail) {
   ++total_;
   if (++by_reason_[reason] == 1 && examples_.size() < kMaxExamples) {
-    examples_.push_back(where + ": " + reason);
+    examples_.push_back(where + ": " + reason + (detail.empty() ? "" : " (" + detail + ")"));
     example_reasons_.push_back(reason);
   }
 }

@@ -14,14 +14,15 @@ class Skips {
  public:
   static constexpr size_t kMaxExamples = 20;
 
-  // `reason` is the short key counted in summaries; `where` names file and position.
-  void add(const std::string& reason, const std::string& where);
+  // `reason` is the short key counted in summaries; `where` names file and position;
+  // `detail` says what exactly was wrong there.
+  void add(const std::string& reason, const std::string& where, const std::string& detail = "");
   void merge(const Skips& other);
 
   int64_t total() const { return total_; }
   int64_t count(const std::string& reason) const;
   const std::map<std::string, int64_t>& byReason() const { return by_reason_; }
-  // "where: reason" for the first place of each reason, for up to kMaxExamples reasons.
+  // "where: reason (detail)" for the first place of each reason, for up to kMaxExamples reasons.
   const std::vector<std::string>& examples() const { return examples_; }
 
  private:

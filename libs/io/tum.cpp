@@ -15,7 +15,7 @@ TumReadResult readTum(const std::string& path) {
   std::vector<double> v;
   forEachRecordLine(path, &result.skips, [&](const std::vector<std::string_view>& tokens, const std::string& where) {
     if (tokens.size() != 8 || !parseFiniteRange(tokens, 0, 8, &v)) {
-      result.skips.add("bad TUM line", where + ": expected 8 numbers 'timestamp tx ty tz qx qy qz qw'");
+      result.skips.add("bad TUM line", where, "expected 8 numbers 'timestamp tx ty tz qx qy qz qw'");
       return;
     }
     const Utime utime = secondsToUtime(v[0]);

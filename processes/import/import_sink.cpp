@@ -14,7 +14,7 @@ void ImportSink::addEncoded(const std::string& channel, Utime utime, std::vector
   if (is_new) stats.first = stats.last = utime;
   if (utime < stats.last - reorder_window_us_) {
     skips_.add("non-monotonic timestamp on " + channel,
-               where + ": " + std::to_string(utime) + " us is more than the reorder window before " +
+               where, std::to_string(utime) + " us is more than the reorder window before " +
                    std::to_string(stats.last) + " us");
     return;
   }
