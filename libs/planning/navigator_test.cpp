@@ -1,0 +1,149 @@
+#include "planning/navigator.h"
+
+#include <cmath>
+
+#include "planning/test_grids.h"
+#include "testing/catch.h"
+
+namespace cairn::planning {
+namespace {
+
+NavigatorOptions testOptions() {
+  NavigatorOptions options;
+  options.global_planner.planner = "astar";
+  return options;
+}
+
+// Drives a perfect unicycle with the navigator's commands for up to `seconds`.
+Pose2 drive(Navigator& nav, Pose2 pose, double& t, double seconds) {
+  const double dt = 0.05;
+  for (double end = t + seconds; t < end; t += dt) {
+    nav.setPose(pose, t);
+    nav.setScan({}, t);
+    const Twist cmd = nav.step(t);
+    pose = pose * Pose2::exp({cmd.vx_mps * dt, 0.0, cmd.yaw_rate_radps * dt});
+    if (!nav.status().active) break;
+  }
+  return pose;
+}
+
+// A navigator on the empty box with a goal at its far end, driven for `seconds`.
+struct BoxRun {
+  Navigator nav{testOptions()};
+  double t = 0.0;
+  Pose2 pose;
+  explicit BoxRun(double seconds) {
+    REQUIRE(nav.setMap(test::boxGrid()));
+    REQUIRE(nav.setGoal({5.0, 2.0}, 0.1));
+    pose = drive(nav, Pose2(1.0, 2.0, 0.0), t, seconds);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("the navigator drives to a goal around a wall and reports it reached") {
+  for (const std::string controller : {"potential_field", "pure_pursuit"}) {
+    INFO(controller);
+    NavigatorOptions options = testOptions();
+    options.local_planner.controller = controller;
+    Navigator nav(options);
+    REQUIRE(nav.setMap(test::withWall(test::boxGrid(), 30, 0, 27)));
+    REQUIRE(nav.setGoal({5.0, 1.0}, 0.15));
+    double t = 0.0;
+    const Pose2 end = drive(nav, Pose2(1.0, 1.0, 0.0), t, 60.0);
+    CHECK(nav.status().state == "reached");
+    CHECK((end.translation() - Eigen::Vector2d(5.0, 1.0)).norm() < 0.2);
+    CHECK(nav.takePathChanged());
+    CHECK(nav.step(t).vx_mps == 0.0);
+  }
+}
+
+TEST_CASE("the navigator rejects bad goals and stops") {
+  Navigator nav(testOptions());
+  CHECK_FALSE(nav.setGoal({1.0, 1.0}, 0.1));
+  CHECK(nav.status().plan_status == "no_map");
+  REQUIRE(nav.setMap(test::boxGrid()));
+  CHECK_FALSE(nav.setGoal({50.0, 1.0}, 0.1));
+  CHECK(nav.status().plan_status == "goal_outside_map");
+  CHECK_FALSE(nav.setGoal({0.05, 1.0}, 0.1));
+  CHECK(nav.status().plan_status == "goal_in_collision");
+  CHECK_FALSE(nav.setGoal({std::nan(""), 1.0}, 0.1));
+  CHECK(nav.status().plan_status == "invalid_input");
+  CHECK(nav.status().state == "rejected");
+  CHECK(nav.status().goals_rejected == 4);
+  // A bad goal also cancels the one being followed.
+  REQUIRE(nav.setGoal({5.0, 2.0}, 0.1));
+  CHECK_FALSE(nav.setGoal({-3.0, 1.0}, 0.1));
+  nav.setPose(Pose2(1.0, 2.0, 0.0), 0.0);
+  nav.setScan({}, 0.0);
+  const Twist cmd = nav.step(0.0);
+  CHECK(cmd.vx_mps == 0.0);
+  CHECK_FALSE(nav.status().active);
+}
+
+TEST_CASE("the navigator rejects an inconsistent map and drops its goal on an empty one") {
+  Navigator nav(testOptions());
+  REQUIRE(nav.setMap(test::boxGrid()));
+  OccupancyGrid broken = test::boxGrid();
+  broken.cells.pop_back();
+  CHECK_FALSE(nav.setMap(broken));
+  CHECK(nav.status().maps_rejected == 1);
+  REQUIRE(nav.setGoal({5.0, 2.0}, 0.1));  // the old map is still there
+  CHECK(nav.setMap(OccupancyGrid{}));
+  CHECK(nav.status().state == "no_map");
+  CHECK_FALSE(nav.status().active);
+  nav.setPose(Pose2(1.0, 2.0, 0.0), 0.0);
+  CHECK(nav.step(0.0).vx_mps == 0.0);
+}
+
+TEST_CASE("a map that changes under the path makes the navigator replan, and stop when no path is left") {
+  BoxRun run(1.0);
+  auto& [nav, t, pose] = run;
+  REQUIRE(nav.status().state == "following");
+  const int replans = nav.status().replans;
+  // A new map with a wall across the room arrives while the robot follows the old path.
+  REQUIRE(nav.setMap(test::withWall(test::boxGrid(), 40, 0, 39)));
+  CHECK(nav.path().empty());  // the old path is not followed on the new map
+  pose = drive(nav, pose, t, 0.1);
+  CHECK(nav.status().replans == replans + 1);
+  CHECK(nav.status().reason == "map changed: no_path");
+  CHECK(nav.status().state == "no_path");
+  CHECK(nav.status().stopped);
+  CHECK(nav.status().active);  // it keeps trying
+  // The wall opens again: the retry finds a path.
+  REQUIRE(nav.setMap(test::withWall(test::boxGrid(), 40, 0, 25)));
+  drive(nav, pose, t, 60.0);
+  CHECK(nav.status().state == "reached");
+}
+
+TEST_CASE("the watchdog stops the robot when the pose or the scan goes stale") {
+  Navigator nav(testOptions());
+  REQUIRE(nav.setMap(test::boxGrid()));
+  REQUIRE(nav.setGoal({5.0, 2.0}, 0.1));
+  nav.step(0.0);
+  CHECK(nav.status().reason == "no pose yet");
+  double t = 0.0;
+  drive(nav, Pose2(1.0, 2.0, 0.0), t, 1.0);
+  nav.setScan({}, t);
+  CHECK(nav.step(t + 0.3).vx_mps > 0.0);
+  CHECK(nav.step(t + 1.0).vx_mps == 0.0);
+  CHECK(nav.status().state == "stale_input");
+  CHECK(nav.status().reason == "pose stale");
+  nav.setPose(Pose2(1.0, 2.0, 0.0), t + 1.0);
+  CHECK(nav.step(t + 1.0).vx_mps == 0.0);
+  CHECK(nav.status().reason == "scan stale");
+}
+
+TEST_CASE("an obstacle in the live scan across the path triggers a replan around it") {
+  BoxRun run(0.5);
+  auto& [nav, t, pose] = run;
+  const int replans = nav.status().replans;
+  nav.setPose(pose, t);
+  nav.setScan({{1.0, 0.0}, {1.0, 0.05}, {1.0, -0.05}}, t);  // a post 1 m ahead
+  nav.step(t);
+  CHECK(nav.status().replans == replans + 1);
+  CHECK(nav.status().reason == "path blocked");
+  CHECK(nav.status().state == "following");
+}
+
+}  // namespace cairn::planning

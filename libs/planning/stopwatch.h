@@ -1,0 +1,16 @@
+#pragma once
+
+#include <chrono>
+
+namespace cairn::planning {
+
+// Wall time since construction: planning budgets are real time, not bus time.
+class Stopwatch {
+ public:
+  double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace cairn::planning
