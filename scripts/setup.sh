@@ -11,7 +11,7 @@ packages=(
   libeigen3-dev libopencv-dev libopencv-contrib-dev libceres-dev libompl-dev
   libmsgpack-cxx-dev catch2 libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
   nlohmann-json3-dev libcpp-httplib-dev libboost-dev libbz2-dev zlib1g-dev
-  iproute2 procps
+  iproute2 procps python3
   chromium
 )
 

@@ -1,0 +1,11 @@
+# cairn-mapper on cairn-sim: the RPLIDAR A2 preset (12 m), mounted 0.1 m ahead of the base.
+extends: ../mapper.yaml
+local_slam: {max_range_m: 12.0}
+process:
+  scan_channel: LIDAR_SCAN
+  odometry_channel: ODOM_WHEEL
+  lidar_mount_xyyaw: [0.1, 0.0, 0.0]
+  map_period_s: 2.0
+  map_resolution_m: 0.05
+  trajectory_period_s: 2.0
+  background_when_offline: false

@@ -1,0 +1,153 @@
+#include "mapper_node.h"
+
+#include <sys/resource.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <chrono>
+#include <memory>
+
+#include <spdlog/spdlog.h>
+
+#include "bus/msg_conversion.h"
+#include "cairn/occupancy_grid_t.hpp"
+#include "cairn/slam_status_t.hpp"
+#include "cairn/trajectory_t.hpp"
+#include "cairn/wheel_odometry_t.hpp"
+#include "io/tum.h"
+#include "scan_conversion.h"
+
+namespace cairn::mapper {
+namespace {
+
+struct State {
+  explicit State(const MapperProcessOptions& o) : options(o), slam(o.slam) {}
+  MapperProcessOptions options;
+  mapping::GraphSlam slam;
+  std::vector<Utime> scan_utimes;
+  std::vector<double> latencies_s;
+  ConversionCounts beams;
+  Utime last_scan_utime = 0;
+};
+
+double percentile(std::vector<double> values, double p) {
+  if (values.empty()) return 0.0;
+  const auto k = static_cast<size_t>(p * static_cast<double>(values.size() - 1));
+  std::nth_element(values.begin(), values.begin() + static_cast<long>(k), values.end());
+  return values[k];
+}
+
+cairn::occupancy_grid_t toMsg(Utime utime, const mapping::OccupancyGrid& grid) {
+  cairn::occupancy_grid_t msg;
+  msg.utime = utime;
+  msg.frame_id = "map";
+  msg.resolution_m = static_cast<float>(grid.resolution_m);
+  msg.width = grid.width;
+  msg.height = grid.height;
+  msg.origin_x_m = grid.T_map_origin.x();
+  msg.origin_y_m = grid.T_map_origin.y();
+  msg.origin_yaw_rad = grid.T_map_origin.yaw();
+  msg.compression = 1;
+  uLongf size = compressBound(static_cast<uLong>(grid.cells.size()));
+  msg.data.resize(size);
+  compress2(msg.data.data(), &size, reinterpret_cast<const Bytef*>(grid.cells.data()),
+            static_cast<uLong>(grid.cells.size()), Z_BEST_SPEED);
+  msg.data.resize(size);
+  msg.num_bytes = static_cast<int32_t>(size);
+  return msg;
+}
+
+void publishMap(bus::Runtime& rt, State& state) {
+  const mapping::OccupancyGrid grid = state.slam.occupancyGrid();
+  if (grid.width > 0) rt.bus().publish("MAP", toMsg(rt.now(), grid));
+}
+
+void publishTrajectory(bus::Runtime& rt, State& state) {
+  cairn::trajectory_t msg;
+  msg.utime = rt.now();
+  msg.frame_id = "map";
+  for (const auto& point : state.slam.trajectory()) {
+    msg.pose_utimes.push_back(point.utime);
+    msg.poses.push_back(bus::toMsg(point.T_map_base));
+  }
+  msg.num_poses = static_cast<int32_t>(msg.poses.size());
+  rt.bus().publish("TRAJECTORY", msg);
+}
+
+void publishStatus(bus::Runtime& rt, State& state) {
+  const mapping::MapperStatus s = state.slam.status();
+  cairn::slam_status_t msg;
+  msg.utime = rt.now();
+  msg.algorithm = "graph_slam";
+  msg.num_scans = s.num_scans;
+  msg.num_dropped_scans = s.num_dropped_scans;
+  msg.num_nodes = s.num_nodes;
+  msg.num_submaps = s.num_submaps;
+  msg.num_constraints = s.num_constraints;
+  msg.num_loop_closures = s.num_loop_closures;
+  msg.num_optimizations = s.num_optimizations;
+  // Wall-clock figures would make offline output differ run to run: live only.
+  const bool live = !rt.offline();
+  msg.last_optimization_s = live ? s.last_optimization_s : 0.0;
+  msg.local_slam_latency_median_s = live ? percentile(state.latencies_s, 0.5) : 0.0;
+  msg.local_slam_latency_p99_s = live ? percentile(state.latencies_s, 0.99) : 0.0;
+  rt.bus().publish("SLAM_STATUS", msg);
+  rt.setState("nodes " + std::to_string(s.num_nodes) + ", submaps " + std::to_string(s.num_submaps) +
+              ", loop closures " + std::to_string(s.num_loop_closures));
+}
+
+void onScan(bus::Runtime& rt, State& state, const cairn::laser_scan_t& msg) {
+  const auto& mount = state.options.process.lidar_mount_xyyaw;
+  if (msg.utime <= state.last_scan_utime) {
+    rt.bus().countDropped(state.options.process.scan_channel, "scan stamp not after the previous one");
+    return;
+  }
+  state.last_scan_utime = msg.utime;
+  const auto range_data = toRangeData(msg, Pose2(mount[0], mount[1], mount[2]), &state.beams);
+  const auto start = std::chrono::steady_clock::now();
+  const mapping::ScanResult result = state.slam.addScan(msg.utime, range_data);
+  state.latencies_s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  state.scan_utimes.push_back(msg.utime);
+  rt.bus().publish("POSE_MAP", bus::toStampedMsg(msg.utime, "map", "base_link", result.T_map_base));
+}
+
+void finish(bus::Runtime& rt, State& state, const std::string& trajectory_out) {
+  state.slam.finish();
+  publishMap(rt, state);
+  publishTrajectory(rt, state);
+  publishStatus(rt, state);
+  if (!trajectory_out.empty()) {
+    io::Trajectory trajectory;
+    for (Utime utime : state.scan_utimes) {
+      if (auto pose = state.slam.poseAt(utime)) trajectory.push_back({utime, *pose});
+    }
+    io::writeTum(trajectory_out, trajectory);
+    spdlog::info("mapper: wrote {} poses to {}", trajectory.size(), trajectory_out);
+  }
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const mapping::MapperStatus s = state.slam.status();
+  spdlog::info("mapper: {} scans, {} nodes, {} submaps, {} loop closures; local SLAM per scan median {:.2f} ms, "
+               "p99 {:.2f} ms; peak RSS {:.0f} MB; beams: {} returns, {} misses, {} invalid",
+               s.num_scans, s.num_nodes, s.num_submaps, s.num_loop_closures, 1e3 * percentile(state.latencies_s, 0.5),
+               1e3 * percentile(state.latencies_s, 0.99), usage.ru_maxrss / 1024.0, state.beams.returns,
+               state.beams.misses, state.beams.invalid);
+}
+
+}  // namespace
+
+void attachMapper(bus::Runtime& rt, MapperProcessOptions options, const std::string& trajectory_out) {
+  if (rt.offline() && !options.process.background_when_offline) options.slam.pose_graph.run_in_background = false;
+  auto state = std::make_shared<State>(options);
+  rt.bus().subscribe<cairn::wheel_odometry_t>(options.process.odometry_channel, [state](const cairn::wheel_odometry_t& msg) {
+    state->slam.addOdometry(msg.utime, Pose2(msg.x_m, msg.y_m, msg.yaw_rad));
+  });
+  rt.bus().subscribe<cairn::laser_scan_t>(options.process.scan_channel,
+                                          [&rt, state](const cairn::laser_scan_t& msg) { onScan(rt, *state, msg); });
+  rt.every(options.process.map_period_s, [&rt, state] { publishMap(rt, *state); });
+  rt.every(options.process.trajectory_period_s, [&rt, state] { publishTrajectory(rt, *state); });
+  rt.every(1.0, [&rt, state] { publishStatus(rt, *state); });
+  rt.onShutdown([&rt, state, trajectory_out] { finish(rt, *state, trajectory_out); });
+}
+
+}  // namespace cairn::mapper

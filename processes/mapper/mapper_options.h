@@ -1,0 +1,40 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/options.h"
+#include "mapping/graph_slam.h"
+
+namespace cairn::mapper {
+
+struct ProcessOptions {
+  std::string scan_channel = "LIDAR_SCAN";
+  std::string odometry_channel = "ODOM_WHEEL";
+  std::vector<double> lidar_mount_xyyaw{0.0, 0.0, 0.0};  // T_base_laser
+  double map_period_s = 2.0;           // MAP rendering and publishing
+  double map_resolution_m = 0.05;
+  double trajectory_period_s = 2.0;    // TRAJECTORY publishing
+  bool background_when_offline = false;  // false: deterministic offline runs
+  template <class V> void visit(V& v) {
+    v("scan_channel", scan_channel);
+    v("odometry_channel", odometry_channel);
+    v("lidar_mount_xyyaw", lidar_mount_xyyaw, options::Size(3));
+    v("map_period_s", map_period_s, options::Range(0.1, 3600.0));
+    v("map_resolution_m", map_resolution_m, options::Range(0.01, 1.0));
+    v("trajectory_period_s", trajectory_period_s, options::Range(0.1, 3600.0));
+    v("background_when_offline", background_when_offline);
+  }
+};
+
+// A mapper config: the graph SLAM keys of configs/mapper.yaml plus this process's.
+struct MapperProcessOptions {
+  mapping::GraphSlamOptions slam;
+  ProcessOptions process;
+  template <class V> void visit(V& v) {
+    slam.visit(v);
+    v("process", process);
+  }
+};
+
+}  // namespace cairn::mapper
