@@ -45,7 +45,8 @@ Path2 shortcutPath(const Path2& path, const Traversability& traversable, double 
     for (size_t j = i + 2; j < path.size(); ++j) {
       if ((path[j] - path[i]).norm() > kMaxShortcutM || !segmentTraversable(traversable, path[i], path[j])) break;
       replaced += segmentCost(path[j - 1], path[j]);
-      if (segmentCost(path[i], path[j]) <= replaced + 1e-9) best = j;
+      if (segmentCost(path[i], path[j]) > replaced + 1e-9) break;
+      best = j;
     }
     out.push_back(path[best]);
     i = best;

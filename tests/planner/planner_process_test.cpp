@@ -1,0 +1,168 @@
+// cairn-planner with cairn-sim over real LCM: the robot reaches a sequence of goals
+// around the default world without touching a wall; bad goals and stale input stop it
+// with a clear PLANNER_STATUS.
+//
+// Without SLAM the planner follows ODOM_WHEEL (odom frame, identity at the sim's start
+// pose), so the test hands it the world rasterized in the odom frame; the test alone
+// reads GROUND_TRUTH, to judge.
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include "bus/lcm_bus.h"
+#include "cairn/goal_t.hpp"
+#include "cairn/planner_status_t.hpp"
+#include "cairn/pose2_stamped_t.hpp"
+#include "cairn/process_status_t.hpp"
+#include "cairn/twist_command_t.hpp"
+#include "planner_messages.h"
+#include "sim/sim_options.h"
+#include "sim/simulator.h"
+#include "support/process.h"
+#include "testing/catch.h"
+#include "world_grid.h"
+
+namespace cairn {
+namespace {
+
+using namespace std::chrono_literals;
+
+const char* kSimConfig = "configs/sim/planner_test.yaml";
+
+std::string tempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("cairn_planner_test_" + std::to_string(getpid()) + "_" + name)).string();
+}
+
+// cairn-sim and cairn-planner on one port, and what they publish.
+struct Stack {
+  bus::LcmBus bus;
+  Eigen::Vector2d p_world_odom;  // the sim's start: odom = world - p_world_odom
+  std::unique_ptr<testing::ChildProcess> sim, planner;
+  cairn::planner_status_t status{};
+  cairn::pose2_stamped_t truth{};
+  cairn::twist_command_t cmd{};
+  int collisions = -1;
+  int cmd_count = 0;
+  bool touched_wall = false;
+  std::shared_ptr<const sim::World> world;
+  cairn::occupancy_grid_t map;
+  Utime last_map = 0;
+
+  explicit Stack(int port_offset)
+      : bus("udpm://239.255.76.67:" + std::to_string(20000 + (getpid() + port_offset) % 20000) + "?ttl=0") {
+    const auto sim_options = options::loadFile<sim::SimOptions>(kSimConfig);
+    p_world_odom = {sim_options.initial_pose_xyyaw[0], sim_options.initial_pose_xyyaw[1]};
+    REQUIRE(sim_options.initial_pose_xyyaw[2] == 0.0);  // the grid cannot rotate
+    world = sim::loadWorld(sim_options.world);
+    map = planner::toMsg(0, planner_test::worldGrid(sim_options.world.segments_file, -p_world_odom), true);
+    bus.subscribe<cairn::planner_status_t>("PLANNER_STATUS", [this](const auto& msg) { status = msg; });
+    bus.subscribe<cairn::twist_command_t>("CMD_VEL", [this](const auto& msg) {
+      cmd = msg;
+      ++cmd_count;
+    });
+    bus.subscribe<cairn::pose2_stamped_t>("GROUND_TRUTH", [this](const auto& msg) {
+      truth = msg;
+      if (!world->isFree({msg.x_m, msg.y_m}, 0.2)) touched_wall = true;  // the robot's footprint
+    });
+    bus.subscribe<cairn::process_status_t>("STATUS_SIM", [this](const auto& msg) {
+      const auto at = msg.state.find("collisions: ");
+      if (at != std::string::npos) collisions = std::stoi(msg.state.substr(at + 12));
+    });
+    const std::string url = bus.url(), log = tempPath("children.txt");
+    sim = std::make_unique<testing::ChildProcess>(
+        std::vector<std::string>{testing::binDir() + "/cairn-sim", "--config", kSimConfig, "--lcm-url", url, "--speed", "2"}, log);
+    planner = std::make_unique<testing::ChildProcess>(
+        std::vector<std::string>{testing::binDir() + "/cairn-planner", "--config", "tests/planner/planner_sim.yaml", "--lcm-url", url},
+        log);
+    // The planner has the map once it rejects no goal for want of one.
+    REQUIRE(testing::waitUntil([this] { return collisions >= 0 && status.utime != 0; }, [this] { pump(); }, 15s));
+  }
+
+  void pump() {
+    // MAP is republished as a mapper would; the same map again changes nothing.
+    if (wallUtime() - last_map > 1'000'000) {
+      bus.publish("MAP", map);
+      last_map = wallUtime();
+    }
+    bus.handle(10);
+  }
+
+  void sendGoal(double x_world, double y_world, double tolerance = 0.2) {
+    cairn::goal_t goal{};
+    goal.utime = wallUtime();
+    goal.frame_id = "map";
+    goal.x_m = x_world - p_world_odom.x();
+    goal.y_m = y_world - p_world_odom.y();
+    goal.tolerance_m = tolerance;
+    bus.publish("GOAL", goal);
+  }
+
+  bool waitFor(const std::function<bool()>& done, std::chrono::milliseconds deadline) {
+    return testing::waitUntil(done, [this] { pump(); }, deadline);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("cairn-planner drives cairn-sim through a sequence of goals without touching a wall") {
+  Stack stack(11);
+  // Along the south corridor, up the east one, into the hall and back west on the north.
+  const std::vector<Eigen::Vector2d> goals{{15.0, 5.0}, {25.0, 9.5}, {33.0, 18.0}, {25.0, 17.0}, {14.0, 21.0}};
+  int reached = 0;
+  for (const Eigen::Vector2d& goal : goals) {
+    INFO("goal " << goal.transpose());
+    const int accepted = stack.status.goals_accepted;
+    stack.sendGoal(goal.x(), goal.y());
+    REQUIRE(stack.waitFor([&] { return stack.status.goals_accepted == accepted + 1; }, 5s));
+    REQUIRE(stack.waitFor([&] { return stack.status.state == "reached" || stack.status.state == "failed"; }, 90s));
+    CHECK(stack.status.state == "reached");
+    CHECK((Eigen::Vector2d(stack.truth.x_m, stack.truth.y_m) - goal).norm() < 0.35);
+    ++reached;
+  }
+  CHECK(reached == static_cast<int>(goals.size()));
+  CHECK_FALSE(stack.touched_wall);
+  REQUIRE(stack.waitFor([&] { return stack.collisions >= 0; }, 2s));
+  CHECK(stack.collisions == 0);
+  stack.planner->signal(SIGINT);
+  CHECK(stack.planner->waitFor(5s).value_or(-1) == 0);
+}
+
+TEST_CASE("bad goals and stale input stop the robot with a clear PLANNER_STATUS") {
+  Stack stack(13);
+  const auto expectRejected = [&](double x, double y, const std::string& why) {
+    INFO(why);
+    const int rejected = stack.status.goals_rejected;
+    stack.sendGoal(x, y);
+    REQUIRE(stack.waitFor([&] { return stack.status.goals_rejected == rejected + 1; }, 5s));
+    CHECK(stack.status.state == "rejected");
+    CHECK(stack.status.plan_status == why);
+    CHECK_FALSE(stack.status.active);
+  };
+  expectRejected(100.0, 5.0, "goal_outside_map");
+  expectRejected(12.0, 8.0, "goal_in_collision");  // on the wall x = 12
+  expectRejected(std::nan(""), 5.0, "invalid_input");
+
+  // A good goal, then a bad one: the bad one cancels it and the robot is told to stop.
+  stack.sendGoal(20.0, 5.0);
+  REQUIRE(stack.waitFor([&] { return stack.status.state == "following" && stack.cmd.vx_mps > 0.1; }, 10s));
+  expectRejected(100.0, 5.0, "goal_outside_map");
+  REQUIRE(stack.waitFor([&] { return stack.cmd.vx_mps == 0.0 && stack.cmd.yaw_rate_radps == 0.0; }, 2s));
+
+  // The simulator dies while the robot drives: the watchdog stops it.
+  stack.sendGoal(20.0, 5.0);
+  REQUIRE(stack.waitFor([&] { return stack.status.state == "following" && stack.cmd.vx_mps > 0.1; }, 10s));
+  stack.sim->signal(SIGINT);
+  REQUIRE(stack.sim->waitFor(5s).value_or(-1) == 0);
+  REQUIRE(stack.waitFor([&] { return stack.status.state == "stale_input"; }, 5s));
+  CHECK(stack.status.reason == "pose stale");
+  const int sent = stack.cmd_count;
+  REQUIRE(stack.waitFor([&] { return stack.cmd_count > sent + 3; }, 3s));
+  CHECK(stack.cmd.vx_mps == 0.0);
+  CHECK(stack.cmd.yaw_rate_radps == 0.0);
+}
+
+}  // namespace cairn
