@@ -20,7 +20,7 @@ using namespace cairn::io::testing;
 namespace {
 
 constexpr int kIterations = 400;
-constexpr auto kTimeBudget = std::chrono::seconds(4);
+constexpr auto kTimeBudget = std::chrono::milliseconds(1500);  // per file kind; a reader test stays < 5 s
 
 Bytes mutate(const Bytes& seed, std::mt19937& rng) {
   Bytes b = seed;
@@ -85,8 +85,8 @@ void readBag(const std::string& path) {
 }  // namespace
 
 TEST_CASE("fuzz: bag reader survives damaged bz2 and uncompressed bags") {
-  CHECK(fuzz("fuzz_bz2.bag", seedBag("bz2"), readBag) > 50);
-  CHECK(fuzz("fuzz_none.bag", seedBag("none"), readBag) > 50);
+  CHECK(fuzz("fuzz_bz2.bag", seedBag("bz2"), readBag) > 20);
+  CHECK(fuzz("fuzz_none.bag", seedBag("none"), readBag) > 20);
 }
 
 TEST_CASE("fuzz: CARMEN reader survives damaged logs") {
@@ -99,13 +99,13 @@ TEST_CASE("fuzz: CARMEN reader survives damaged logs") {
           CarmenReader reader(path);
           while (reader.next()) {
           }
-        }) > 50);
+        }) > 20);
   const Bytes gz = readFile(writeTempGzip("fuzz_seed.log.gz", log + log));
   CHECK(fuzz("fuzz.log.gz", gz, [](const std::string& path) {
           CarmenReader reader(path);
           while (reader.next()) {
           }
-        }) > 50);
+        }) > 20);
 }
 
 TEST_CASE("fuzz: Mines reader survives damaged logs") {
@@ -115,17 +115,17 @@ TEST_CASE("fuzz: Mines reader survives damaged logs") {
           MinesReader reader(path);
           while (reader.next()) {
           }
-        }) > 50);
+        }) > 20);
 }
 
 TEST_CASE("fuzz: pose graph, relations and TUM readers survive damaged files") {
   const std::string graph = "VERTEX_SE2 0 0 0 0\nVERTEX2 1 1 0 0.1\nEDGE_SE2 0 1 1 0 0.1 1 0 0 1 0 1\n"
                             "EDGE2 0 1 1 0 0.1 1 0 1 1 0 0\nODOMETRY 0 1 1 0 0 100 0 0 500 0 500\n";
   for (auto format : {PoseGraphFormat::kG2o, PoseGraphFormat::kToro, PoseGraphFormat::kIsam}) {
-    CHECK(fuzz("fuzz.g2o", text(graph), [format](const std::string& path) { readPoseGraph(path, format); }) > 50);
+    CHECK(fuzz("fuzz.g2o", text(graph), [format](const std::string& path) { readPoseGraph(path, format); }) > 20);
   }
   CHECK(fuzz("fuzz.relations", text("976052905.167303 976052911.885496 -0.05 -0.12 0 0 0 -1.68\n1 2 3 4 0 0 0 1\n"),
-             [](const std::string& path) { readRelations(path); }) > 50);
+             [](const std::string& path) { readRelations(path); }) > 20);
   CHECK(fuzz("fuzz.tum", text("# t\n1.0 0 0 0 0 0 0 1\n2.0 1 0 0 0 0 0.1 0.99\n"),
-             [](const std::string& path) { readTum(path); }) > 50);
+             [](const std::string& path) { readTum(path); }) > 20);
 }
