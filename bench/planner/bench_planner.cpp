@@ -42,6 +42,10 @@ int main(int argc, char** argv) {
   app.add_option("--sim", sim_config)->check(CLI::ExistingFile);
   app.add_option("--pairs", pairs)->check(CLI::Range(1, 100000));
   app.add_option("--controllers", controllers);
+  // 0: each leg is planned once (replanned only on deviation or a blocked path), so the
+  // deviation is measured against the path as first planned.
+  double replan_period_s = 0.0;
+  app.add_option("--replan-period", replan_period_s, "periodic replanning in the deviation study (s, 0 off)");
   app.add_option("--json", json_path);
   CLI11_PARSE(app, argc, argv);
 
@@ -68,16 +72,18 @@ int main(int argc, char** argv) {
             << fixed(p["astar_path_length_m_median"], 1) << " m, longest " << fixed(p["astar_path_length_m_max"], 1)
             << " m)\n";
 
-  std::cout << "\n## Route deviation (ground truth to planned path), " << sim_config << " route, one lap\n\n"
+  std::cout << "\n## Route deviation (ground truth to planned path), " << sim_config << " route, one lap, periodic replanning " << (replan_period_s > 0 ? fixed(replan_period_s, 1) + " s" : std::string("off")) << "\n\n"
             << "| controller | speed m/s | max dev m | mean dev m | reference max m | goals | collisions | sim s |\n"
             << "|---|---|---|---|---|---|---|---|\n";
   for (const std::string& controller : controllers) {
     auto options = planner.navigator;
     options.local_planner.controller = controller;
+    options.replan.period_s = replan_period_s;
     for (int i = 0; i < 5; ++i) {
       const double speed = 0.1 * (i + 1);
       auto row = cairn::bench::routeDeviation(sim_options, world, grid, options, speed);
       row["controller"] = controller;
+      row["replan_period_s"] = replan_period_s;
       row["reference_max_deviation_m"] = kReference[i];
       std::cout << "| " << controller << " | " << fixed(speed, 1) << " | " << fixed(row["max_deviation_m"], 3) << " | "
                 << fixed(row["mean_deviation_m"], 3) << " | " << kReference[i] << " | " << row["goals_reached"] << "/"

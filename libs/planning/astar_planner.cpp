@@ -16,9 +16,11 @@ struct Node {
   bool operator>(const Node& other) const { return f > other.f; }
 };
 
-double octile(int dx, int dy) {
+// Octile distance, scaled a hair above 1: among the many equal-f cells of open space
+// the one nearer the goal goes first (costs at most 0.1 % in path cost).
+double heuristic(int dx, int dy) {
   const int a = std::abs(dx), b = std::abs(dy);
-  return std::max(a, b) + (std::sqrt(2.0) - 1.0) * std::min(a, b);
+  return 1.001 * (std::max(a, b) + (std::sqrt(2.0) - 1.0) * std::min(a, b));
 }
 
 }  // namespace
@@ -36,7 +38,7 @@ PlanStatus AStarPlanner::search(const Traversability& traversable, const Eigen::
   std::vector<int> parent(g.size(), -1);
   std::priority_queue<Node, std::vector<Node>, std::greater<>> open;
   g[static_cast<size_t>(sy * w + sx)] = 0.0;
-  open.push({octile(gx - sx, gy - sy), sy * w + sx});
+  open.push({heuristic(gx - sx, gy - sy), sy * w + sx});
   const double weight = options().cost_weight / Costmap::kMaxBand;
   int expansions = 0;
   while (!open.empty()) {
@@ -52,7 +54,7 @@ PlanStatus AStarPlanner::search(const Traversability& traversable, const Eigen::
     if (++expansions % 4096 == 0 && clock.seconds() > options().timeout_s) return PlanStatus::kTimeout;
     const int x = node.index % w, y = node.index / w;
     const double g_here = g[static_cast<size_t>(node.index)];
-    if (node.f - octile(gx - x, gy - y) > g_here + 1e-9) continue;  // a stale queue entry
+    if (node.f - heuristic(gx - x, gy - y) > g_here + 1e-9) continue;  // a stale queue entry
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
         const int nx = x + dx, ny = y + dy;
@@ -62,7 +64,7 @@ PlanStatus AStarPlanner::search(const Traversability& traversable, const Eigen::
         if (g_here + step >= g[n]) continue;
         g[n] = g_here + step;
         parent[n] = node.index;
-        open.push({g[n] + octile(gx - nx, gy - ny), ny * w + nx});
+        open.push({g[n] + heuristic(gx - nx, gy - ny), ny * w + nx});
       }
     }
   }
