@@ -28,7 +28,7 @@ gps:
 fusion:
   filter:
     type: ekf                    # ekf | ukf | aukf
-    process_noise_density: [1.0e-6, 1.0e-6, 1.0e-6, 0.5, 0.01, 1.0, 1.0, 1.0e-8]
+    process_noise_density: [1.0e-6, 1.0e-6, 1.0e-6, 0.05, 0.001, 0.001, 0.1, 1.0e-8]
     initial_state: [0, 0, 0, 0, 0, 0, 0, 0]
     initial_variance: [1.0e-6, 1.0e-6, 1.0e-6, 1.0, 1.0, 1.0, 1.0, 1.0e-4]
     sigma_points: {alpha: 1.0, beta: 2.0, kappa: 0.0}

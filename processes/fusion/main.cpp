@@ -12,5 +12,6 @@ int main(int argc, char** argv) {
     auto node = std::make_shared<cairn::fusion::FusionNode>(rt, options);
     rt.every(1.0 / options.publish_rate_hz, [node] { node->publishEstimate(); });
     rt.every(1.0, [node] { node->publishStatus(); });
+    rt.onShutdown([node] { node->publishStatus(); });  // the final counts, for offline runs
   });
 }

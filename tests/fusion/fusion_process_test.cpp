@@ -1,0 +1,130 @@
+// cairn-fusion as a process over a short simulated log: deterministic offline output,
+// POSE_ODOM at the configured rate near the ground truth, status with statistics, and
+// bad messages dropped and counted without a NaN in the output.
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "bus/log_file.h"
+#include "cairn/fusion_status_t.hpp"
+#include "cairn/imu_t.hpp"
+#include "cairn/pose2_stamped_t.hpp"
+#include "cairn/process_status_t.hpp"
+#include "support/process.h"
+#include "testing/catch.h"
+
+namespace cairn {
+namespace {
+
+using namespace std::chrono_literals;
+
+std::string tempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("cairn_fusion_test_" + std::to_string(getpid()) + "_" + name))
+      .string();
+}
+
+int runChild(const std::vector<std::string>& argv) {
+  testing::ChildProcess child(argv, tempPath("children.txt"));
+  return child.waitFor(60s).value_or(-1);
+}
+
+std::vector<uint8_t> readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+template <class Msg> std::vector<Msg> messages(const std::string& log, const std::string& channel) {
+  std::vector<Msg> out;
+  bus::LogReader reader(log);
+  while (auto event = reader.next()) {
+    Msg msg;
+    if (event->channel == channel && msg.decode(event->data.data(), 0, static_cast<int>(event->data.size())) > 0) {
+      out.push_back(msg);
+    }
+  }
+  return out;
+}
+
+// Copies a log, making every 10th IMU message NaN and every 25th go back 5 s in time.
+void corrupt(const std::string& in, const std::string& out) {
+  bus::LogReader reader(in);
+  bus::LogWriter writer(out);
+  int n = 0;
+  while (auto event = reader.next()) {
+    cairn::imu_t imu;
+    if (event->channel == "IMU" && imu.decode(event->data.data(), 0, static_cast<int>(event->data.size())) > 0) {
+      ++n;
+      if (n % 10 == 0) imu.angular_velocity_radps[2] = NAN;
+      if (n % 25 == 0) imu.utime -= 5'000'000;
+      imu.encode(event->data.data(), 0, static_cast<int>(event->data.size()));
+    }
+    writer.write(event->utime, event->channel, event->data.data(), event->data.size());
+  }
+}
+
+std::string fusion() { return testing::binDir() + "/cairn-fusion"; }
+
+}  // namespace
+
+TEST_CASE("cairn-fusion offline follows the simulated robot, deterministically") {
+  const std::string sim = tempPath("sim.lcmlog"), a = tempPath("a.lcmlog"), b = tempPath("b.lcmlog");
+  REQUIRE(runChild({testing::binDir() + "/cairn-sim", "--config", "configs/sim.yaml", "--duration", "20", "-o", sim}) == 0);
+  REQUIRE(runChild({fusion(), "--config", "configs/fusion/ukf.yaml", "--offline", sim, "-o", a}) == 0);
+  REQUIRE(runChild({fusion(), "--config", "configs/fusion/ukf.yaml", "--offline", sim, "-o", b}) == 0);
+  CHECK(readAll(a) == readAll(b));
+
+  const auto poses = messages<cairn::pose2_stamped_t>(a, "POSE_ODOM");
+  CHECK(poses.size() == Approx(20 * 50).epsilon(0.02));
+  const auto truth = messages<cairn::pose2_stamped_t>(sim, "GROUND_TRUTH");
+  REQUIRE(!poses.empty());
+  REQUIRE(!truth.empty());
+  // The odom frame starts at the first truth pose (5, 5, 0) of configs/sim.yaml.
+  const double dx = poses.back().x_m + 5.0 - truth.back().x_m, dy = poses.back().y_m + 5.0 - truth.back().y_m;
+  CHECK(std::hypot(dx, dy) < 0.1);
+
+  const auto status = messages<cairn::fusion_status_t>(a, "FUSION_STATUS");
+  REQUIRE(!status.empty());
+  const auto& last = status.back();
+  CHECK(last.filter == "ukf");
+  CHECK(last.resets == 0);
+  REQUIRE(last.num_inputs == 4);
+  CHECK(last.inputs[0].input == "odom");
+  CHECK(last.inputs[0].fused > 900);
+  CHECK(last.inputs[1].fused > 3900);
+  CHECK(last.inputs[1].mean_nis_per_dof > 0.1);
+  CHECK(last.inputs[1].mean_nis_per_dof < 10.0);
+  for (const std::string& path : {sim, a, b}) std::filesystem::remove(path);
+}
+
+TEST_CASE("cairn-fusion drops NaN and stale IMU messages, counts them, and never publishes NaN") {
+  const std::string sim = tempPath("sim2.lcmlog"), bad = tempPath("bad.lcmlog"), out = tempPath("out.lcmlog");
+  REQUIRE(runChild({testing::binDir() + "/cairn-sim", "--config", "configs/sim.yaml", "--duration", "10", "-o", sim}) == 0);
+  corrupt(sim, bad);
+  REQUIRE(runChild({fusion(), "--config", "configs/fusion/aukf.yaml", "--offline", bad, "-o", out}) == 0);
+  for (const auto& pose : messages<cairn::pose2_stamped_t>(out, "POSE_ODOM")) {
+    REQUIRE(std::isfinite(pose.x_m + pose.y_m + pose.yaw_rad));
+    for (double c : pose.covariance) REQUIRE(std::isfinite(c));
+  }
+  const auto status = messages<cairn::fusion_status_t>(out, "FUSION_STATUS");
+  REQUIRE(!status.empty());
+  const auto& imu = status.back().inputs[1];
+  // 1999 IMU messages: every 10th NaN (199), every 25th 5 s stale (79, of which those
+  // also NaN, every 50th, count as NaN: 39).
+  CHECK(imu.rejected_invalid == 199);
+  CHECK(imu.dropped_late == 79 - 39);
+  CHECK(status.back().resets == 0);
+  const auto heartbeats = messages<cairn::process_status_t>(out, "STATUS_FUSION");
+  REQUIRE(!heartbeats.empty());
+  bool counted = false;
+  for (const auto& ch : heartbeats.back().channels) {
+    if (ch.channel == "IMU") counted = ch.dropped == 199 + 40;
+  }
+  CHECK(counted);
+  for (const std::string& path : {sim, bad, out}) std::filesystem::remove(path);
+}
+
+}  // namespace cairn
