@@ -14,6 +14,26 @@ commands:
     restart: on_failure
     depends_on: []
     stop_timeout_s: 3.0
+  - name: fusion
+    host: local
+    group: estimation
+    exec: build/bin/cairn-fusion --config configs/fusion.yaml
+    env: []
+    working_directory: ""
+    auto_start: true
+    restart: on_failure
+    depends_on: [sim]
+    stop_timeout_s: 3.0
+  - name: mapper
+    host: local
+    group: mapping
+    exec: build/bin/cairn-mapper --config configs/mapper/sim.yaml
+    env: []
+    working_directory: ""
+    auto_start: true
+    restart: on_failure
+    depends_on: [sim]
+    stop_timeout_s: 10.0
   - name: logger
     host: local
     group: logging

@@ -1,5 +1,7 @@
 #include "control/deployment.h"
 
+#include <cstdlib>
+
 #include "testing/catch.h"
 
 namespace cairn::procman {
@@ -43,6 +45,35 @@ TEST_CASE("bad deployments are refused with the reason") {
   std::string unknown = kHead + command("a", "robot");
   unknown.insert(unknown.find("stop_timeout_s"), "colour: red, ");
   CHECK(errorOf(unknown).find("colour: unknown key") != std::string::npos);
+}
+
+}  // namespace cairn::procman
+
+#include <filesystem>
+#include <unistd.h>
+
+namespace cairn::procman {
+
+TEST_CASE("every bundled deployment loads and names programs that exist") {
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator("configs/procman")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++files;
+    INFO(entry.path().string());
+    const Deployment d = loadDeployment(entry.path().string());
+    CHECK_FALSE(d.commands.empty());
+    for (const auto& c : d.commands) {
+      const CommandOrder order = toOrder(c, true, 0);
+      const std::string& program = order.spec.argv.front();
+      INFO(c.name << ": " << program);
+      if (program.find('/') != std::string::npos) {
+        CHECK(::access(program.c_str(), X_OK) == 0);  // built by now: tests run after the build
+      } else {
+        CHECK(std::system(("command -v " + program + " >/dev/null").c_str()) == 0);
+      }
+    }
+  }
+  CHECK(files >= 4);
 }
 
 }  // namespace cairn::procman
