@@ -51,6 +51,7 @@ struct Stack {
   std::shared_ptr<const sim::World> world;
   cairn::occupancy_grid_t map;
   Utime last_map = 0;
+  bool republish_map = true;
 
   explicit Stack(int port_offset)
       : bus("udpm://239.255.76.67:" + std::to_string(20000 + (getpid() + port_offset) % 20000) + "?ttl=0") {
@@ -84,7 +85,7 @@ struct Stack {
 
   void pump() {
     // MAP is republished as a mapper would; the same map again changes nothing.
-    if (wallUtime() - last_map > 1'000'000) {
+    if (republish_map && wallUtime() - last_map > 1'000'000) {
       bus.publish("MAP", map);
       last_map = wallUtime();
     }
@@ -131,7 +132,7 @@ TEST_CASE("cairn-planner drives cairn-sim through a sequence of goals without to
   CHECK(stack.planner->waitFor(5s).value_or(-1) == 0);
 }
 
-TEST_CASE("bad goals and stale input stop the robot with a clear PLANNER_STATUS") {
+TEST_CASE("cairn-planner stops the robot with a clear PLANNER_STATUS on bad goals, an empty map and stale input") {
   Stack stack(13);
   const auto expectRejected = [&](double x, double y, const std::string& why) {
     INFO(why);
@@ -145,6 +146,18 @@ TEST_CASE("bad goals and stale input stop the robot with a clear PLANNER_STATUS"
   expectRejected(100.0, 5.0, "goal_outside_map");
   expectRejected(12.0, 8.0, "goal_in_collision");  // on the wall x = 12
   expectRejected(std::nan(""), 5.0, "invalid_input");
+
+  // An empty map replaces the world: no goal can be accepted until the map returns.
+  stack.republish_map = false;
+  cairn::occupancy_grid_t empty = stack.map;
+  empty.width = empty.height = 0;
+  empty.compression = 0;
+  empty.num_bytes = 0;
+  empty.data.clear();
+  stack.bus.publish("MAP", empty);
+  expectRejected(20.0, 5.0, "no_map");
+  stack.republish_map = true;
+  stack.bus.publish("MAP", stack.map);  // before the next goal, on the same socket
 
   // A good goal, then a bad one: the bad one cancels it and the robot is told to stop.
   stack.sendGoal(20.0, 5.0);
