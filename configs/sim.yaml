@@ -47,6 +47,16 @@ gps:
   datum_longitude_deg: 2.3522
   datum_altitude_m: 35.0
   outages_s: []
+sonar:
+  enabled: false
+  rate_hz: 10.0
+  count: 8
+  ring_radius_m: 0.2
+  fov_deg: 25.0
+  range_min_m: 0.05
+  range_max_m: 5.0
+  noise_m: 0.01
+  rays_per_cone: 5
 route:
   # The corridor loop, out along the featureless corridor, up into the hall and back.
   waypoints_xy_m: [[5, 5], [25, 5], [25, 13], [37, 13], [33, 13], [33, 22], [33, 13], [25, 13], [25, 21], [5, 21]]

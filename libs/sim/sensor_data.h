@@ -58,6 +58,8 @@ class SensorSink {
   virtual void onImu(const ImuSample& imu) = 0;
   virtual void onGps(const GpsFix& fix) = 0;
   virtual void onGroundTruth(const GroundTruth& truth) = 0;
+  // Only sinks that care about the sonar ring override this.
+  virtual void onSonar(const struct SonarReading& sonar) { (void)sonar; }
 };
 
 }  // namespace cairn::sim

@@ -9,6 +9,7 @@
 #include "sim/lidar_model.h"
 #include "sim/robot_model.h"
 #include "sim/route.h"
+#include "sim/sonar_model.h"
 
 namespace cairn::sim {
 
@@ -38,6 +39,7 @@ struct SimOptions {
   LidarOptions lidar;
   ImuOptions imu;
   GpsOptions gps;
+  SonarOptions sonar;
   RouteOptions route;
   EffectsOptions effects;
   template <class V> void visit(V& v) {
@@ -52,6 +54,7 @@ struct SimOptions {
     v("lidar", lidar);
     v("imu", imu);
     v("gps", gps);
+    v("sonar", sonar);
     v("route", route);
     v("effects", effects);
   }

@@ -32,13 +32,14 @@ Simulator::Simulator(const SimOptions& options, std::shared_ptr<const World> wor
       lidar_(options.lidar, options.effects, static_cast<uint32_t>(options.seed) * 3 + 1),
       imu_(options.imu, options.effects, static_cast<uint32_t>(options.seed) * 3 + 2),
       gps_(options.gps, static_cast<uint32_t>(options.seed) * 3 + 3),
+      sonar_(options.sonar, static_cast<uint32_t>(options.seed) * 3 + 4),
       route_(options.route),
       odometry_(declaredOdometry(options.robot)),
       start_utime_(start_utime),
       now_(start_utime),
       dt_us_(periodUs(options.physics_rate_hz)),
       T_world_base_(options.initial_pose_xyyaw[0], options.initial_pose_xyyaw[1], options.initial_pose_xyyaw[2]) {
-  next_sweep_ = next_encoder_ = next_imu_ = next_gps_ = next_truth_ = last_imu_ = start_utime;
+  next_sweep_ = next_encoder_ = next_imu_ = next_gps_ = next_truth_ = next_sonar_ = last_imu_ = start_utime;
 }
 
 bool Simulator::command(Utime utime, double vx_mps, double yaw_rate_radps) {
@@ -65,6 +66,7 @@ void Simulator::advanceTo(Utime utime, SensorSink& sink) {
           else if constexpr (std::is_same_v<T, WheelOdometrySample>) sink.onOdometry(o);
           else if constexpr (std::is_same_v<T, ImuSample>) sink.onImu(o);
           else if constexpr (std::is_same_v<T, GpsFix>) sink.onGps(o);
+          else if constexpr (std::is_same_v<T, SonarReading>) sink.onSonar(o);
           else sink.onGroundTruth(o);
         },
         output);
@@ -151,6 +153,10 @@ void Simulator::sensorsStep(const BaseMotion& motion, double dt) {
   if (options_.gps.enabled && now_ >= next_gps_) {
     next_gps_ += periodUs(options_.gps.rate_hz);
     if (auto fix = gps_.sample(now_, utimeToSeconds(now_ - start_utime_), T_world_base_.translation())) emit(now_, *fix);
+  }
+  if (options_.sonar.enabled && now_ >= next_sonar_) {
+    next_sonar_ += periodUs(options_.sonar.rate_hz);
+    emit(now_, sonar_.measure(now_, *world_, T_world_base_));
   }
   if (now_ >= next_truth_) {
     next_truth_ += periodUs(options_.ground_truth_rate_hz);

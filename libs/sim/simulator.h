@@ -13,6 +13,7 @@
 #include "sim/robot_model.h"
 #include "sim/route.h"
 #include "sim/sim_options.h"
+#include "sim/sonar_model.h"
 #include "sim/world.h"
 
 namespace cairn::sim {
@@ -40,7 +41,7 @@ class Simulator {
   bool routeDone() const { return route_.done(); }
 
  private:
-  using Output = std::variant<LaserScan, WheelTicks, WheelOdometrySample, ImuSample, GpsFix, GroundTruth>;
+  using Output = std::variant<LaserScan, WheelTicks, WheelOdometrySample, ImuSample, GpsFix, GroundTruth, SonarReading>;
 
   void step();
   void emit(Utime utime, Output output);
@@ -53,6 +54,7 @@ class Simulator {
   LidarModel lidar_;
   ImuModel imu_;
   GpsModel gps_;
+  SonarModel sonar_;
   RouteFollower route_;
   sensors::WheelOdometry odometry_;
 
@@ -64,7 +66,7 @@ class Simulator {
   Utime last_command_utime_ = INT64_MIN / 2;
   int collisions_ = 0;
 
-  Utime next_sweep_ = 0, next_encoder_ = 0, next_imu_ = 0, next_gps_ = 0, next_truth_ = 0;
+  Utime next_sweep_ = 0, next_encoder_ = 0, next_imu_ = 0, next_gps_ = 0, next_truth_ = 0, next_sonar_ = 0;
   Utime sweep_start_ = 0;
   int next_beam_ = -1;  // -1: no sweep in progress
   Utime last_imu_ = 0;

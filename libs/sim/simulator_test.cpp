@@ -22,6 +22,8 @@ struct Recorder : SensorSink {
   void onImu(const ImuSample& i) override { imu.push_back(i); }
   void onGps(const GpsFix& g) override { gps.push_back(g); }
   void onGroundTruth(const GroundTruth& g) override { truth.push_back(g); }
+  void onSonar(const SonarReading& s) override { sonar.push_back(s); }
+  std::vector<SonarReading> sonar;
 
   // Ground truth at t, interpolated between the samples around it.
   Pose2 truthAt(Utime t) const {
@@ -190,6 +192,25 @@ TEST_CASE("the robot follows a closed route and comes back") {
   CHECK(r.truth.back().T_world_base.translation().x() < 0);
   // 32 m of route at 0.6 m/s with turns: done within 70 s, close to the start.
   CHECK((r.truth.back().T_world_base.translation() - Eigen::Vector2d(-4, -4)).norm() < 1.0);
+}
+
+TEST_CASE("a sonar ring reports the nearest wall in each cone") {
+  SimOptions o = squareRoute();
+  o.route.waypoints_xy_m.clear();
+  o.initial_pose_xyyaw = {-4, -4, 0};  // 2 m from the west and south walls of the 12 m room
+  o.sonar.enabled = true;
+  o.sonar.count = 4;
+  o.sonar.ring_radius_m = 0.2;
+  o.sonar.noise_m = 0.0;
+  o.sonar.range_max_m = 9.0;
+  const Recorder r = run(o, 1.0);
+  REQUIRE(r.sonar.size() == 11);  // 10 Hz, including the first step
+  const auto& ranges = r.sonar.back().ranges_m;
+  REQUIRE(ranges.size() == 4);
+  CHECK(std::isinf(ranges[0]));                          // forward: the east wall, 9.8 m, beyond 9 m
+  CHECK(std::isinf(ranges[1]));                          // left: the north wall, 9.8 m
+  CHECK(ranges[2] == Approx(2.0 - 0.2).margin(1e-4));   // backward: the west wall at x = -6
+  CHECK(ranges[3] == Approx(2.0 - 0.2).margin(1e-4));   // right: the south wall at y = -6
 }
 
 TEST_CASE("the same seed gives the same data") {

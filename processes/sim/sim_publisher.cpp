@@ -5,6 +5,7 @@
 #include "bus/msg_conversion.h"
 #include "cairn/gps_fix_t.hpp"
 #include "cairn/imu_t.hpp"
+#include "cairn/sonar_ranges_t.hpp"
 #include "cairn/wheel_odometry_t.hpp"
 #include "cairn/wheel_ticks_t.hpp"
 
@@ -77,6 +78,26 @@ void SimPublisher::onGps(const GpsFix& fix) {
 
 void SimPublisher::onGroundTruth(const GroundTruth& truth) {
   bus_.publish("GROUND_TRUTH", bus::toStampedMsg(truth.utime, "world", "base_link", truth.T_world_base));
+}
+
+}  // namespace cairn::sim
+
+namespace cairn::sim {
+
+void SimPublisher::onSonar(const SonarReading& sonar) {
+  cairn::sonar_ranges_t msg;
+  msg.utime = sonar.utime;
+  msg.range_min_m = sonar.range_min_m;
+  msg.range_max_m = sonar.range_max_m;
+  msg.fov_rad = sonar.fov_rad;
+  msg.ranges_m = sonar.ranges_m;
+  for (const Pose2& T : sonar.T_base_sonar) {
+    msg.angle_rad.push_back(static_cast<float>(T.yaw()));
+    msg.x_m.push_back(static_cast<float>(T.x()));
+    msg.y_m.push_back(static_cast<float>(T.y()));
+  }
+  msg.num_sonars = static_cast<int32_t>(msg.ranges_m.size());
+  bus_.publish("SONAR", msg);
 }
 
 }  // namespace cairn::sim

@@ -2,6 +2,7 @@
 
 #include "bus/bus.h"
 #include "sim/sensor_data.h"
+#include "sim/sonar_model.h"
 
 namespace cairn::sim {
 
@@ -16,6 +17,7 @@ class SimPublisher : public SensorSink {
   void onImu(const ImuSample& imu) override;
   void onGps(const GpsFix& fix) override;
   void onGroundTruth(const GroundTruth& truth) override;
+  void onSonar(const SonarReading& sonar) override;
 
  private:
   bus::Bus& bus_;
