@@ -146,6 +146,12 @@ void attachDashboard(bus::Runtime& rt, const DashboardOptions& options) {
   rt.bus().subscribe<cairn::pm_deputy_info_t>("PM_DEPUTY_INFO", [state](const cairn::pm_deputy_info_t& msg) { state->deputies[msg.host] = msg; });
   rt.bus().subscribe<cairn::process_status_t>("STATUS_.*", [state](const cairn::process_status_t& msg) { state->statuses[msg.name] = msg; });
 
+  rt.bus().subscribe<cairn::fusion_status_t>("FUSION_STATUS", [state](const cairn::fusion_status_t& msg) {
+    state->send("fusion", fusionFrame(msg));
+  });
+  rt.bus().subscribe<cairn::slam_status_t>("SLAM_STATUS", [state](const cairn::slam_status_t& msg) {
+    state->send("slam", slamFrame(msg));
+  });
   rt.every(0.05, [&rt, state] { handleRequests(rt, *state); });
   rt.every(1.0, [&rt, state] {
     state->send("channels", channelsFrame(state->meter.rows(rt.now())));

@@ -154,4 +154,32 @@ std::string statusFrame(const std::vector<cairn::process_status_t>& statuses) {
   return frame.str();
 }
 
+std::string fusionFrame(const cairn::fusion_status_t& status) {
+  Frame frame("fusion", 3);
+  frame.field("filter", status.filter).field("resets", status.resets);
+  frame.packer().pack(std::string("inputs"));
+  frame.packer().pack_array(static_cast<uint32_t>(status.inputs.size()));
+  for (const auto& i : status.inputs) {
+    frame.packer().pack_map(5);
+    put(frame.packer(), "input", i.input);
+    put(frame.packer(), "fused", i.fused);
+    put(frame.packer(), "rejected", i.rejected_gate + i.rejected_invalid + i.dropped_late);
+    put(frame.packer(), "nis", i.mean_nis);
+    put(frame.packer(), "nis_per_dof", i.mean_nis_per_dof);
+  }
+  return frame.str();
+}
+
+std::string slamFrame(const cairn::slam_status_t& s) {
+  return Frame("slam", 7)
+      .field("algorithm", s.algorithm)
+      .field("scans", s.num_scans)
+      .field("nodes", s.num_nodes)
+      .field("submaps", s.num_submaps)
+      .field("loop_closures", s.num_loop_closures)
+      .field("optimizations", s.num_optimizations)
+      .field("latency_p99_ms", 1e3 * s.local_slam_latency_p99_s)
+      .str();
+}
+
 }  // namespace cairn::dashboard

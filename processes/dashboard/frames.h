@@ -6,11 +6,13 @@
 #include <string>
 #include <vector>
 
+#include "cairn/fusion_status_t.hpp"
 #include "cairn/laser_scan_t.hpp"
 #include "cairn/path_t.hpp"
 #include "cairn/pm_deputy_info_t.hpp"
 #include "cairn/pose2_stamped_t.hpp"
 #include "cairn/process_status_t.hpp"
+#include "cairn/slam_status_t.hpp"
 #include "cairn/trajectory_t.hpp"
 #include "channel_meter.h"
 #include "map_tiles.h"
@@ -26,5 +28,7 @@ std::string tileFrame(const Tile& tile);
 std::string channelsFrame(const std::vector<ChannelRow>& rows);
 std::string processesFrame(const std::vector<cairn::pm_deputy_info_t>& deputies);
 std::string statusFrame(const std::vector<cairn::process_status_t>& statuses);
+std::string fusionFrame(const cairn::fusion_status_t& status);
+std::string slamFrame(const cairn::slam_status_t& status);
 
 }  // namespace cairn::dashboard

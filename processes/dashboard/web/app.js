@@ -3,7 +3,7 @@
 
 const poseColors = { POSE_MAP: "#d62728", POSE_ODOM: "#1f77b4", GROUND_TRUTH: "#2ca02c", POSE_LOCALIZED: "#9467bd" };
 const pathColors = { TRAJECTORY: "#d62728", PATH: "#ff7f0e" };
-const state = { mapInfo: null, tiles: new Map(), scan: null, poses: {}, paths: {}, cpu: {} };
+const state = { mapInfo: null, tiles: new Map(), scan: null, poses: {}, paths: {}, cpu: {}, nis: {} };
 // Counters for tests and for the curious (window.cairnStats in the console).
 const stats = (window.cairnStats = { frames: 0, scans: 0, tiles: 0, goals: 0, channels: [], processes: [] });
 
@@ -45,6 +45,12 @@ function onFrame(f) {
     case "channels": stats.channels = f.rows; fillTable("channels", f.rows, channelRow); break;
     case "processes": stats.processes = f.rows; recordCpu(f.rows); fillTable("processes", f.rows, processRow); break;
     case "status": fillTable("status", f.rows, statusRow); break;
+    case "fusion": onFusion(f); break;
+    case "slam":
+      document.getElementById("slam").textContent =
+        `${f.algorithm}: ${f.scans} scans, ${f.nodes} nodes, ${f.submaps} submaps, ${f.loop_closures} loop closures, ` +
+        `${f.optimizations} optimisations, local SLAM p99 ${f.latency_p99_ms.toFixed(1)} ms`;
+      break;
   }
 }
 
@@ -177,20 +183,31 @@ function processRow(r) {
   return tr;
 }
 
-function recordCpu(rows) {
-  for (const r of rows) (state.cpu[r.name] = state.cpu[r.name] || []).push(r.cpu);
-  const plot = document.getElementById("cpu");
+function onFusion(f) {
+  fillTable("fusion", f.inputs, (r) => cells(document.createElement("tr"), [r.input, r.fused, r.rejected, r.nis_per_dof]));
+  for (const r of f.inputs) (state.nis[r.input] = state.nis[r.input] || []).push(r.nis_per_dof);
+  plotSeries("nis", state.nis, 5);
+}
+
+// Sparklines of the last 120 values of each series, scaled to max.
+function plotSeries(id, seriesByName, max) {
+  const plot = document.getElementById(id);
   const g = plot.getContext("2d");
   g.clearRect(0, 0, plot.width, plot.height);
   let hue = 0;
-  for (const series of Object.values(state.cpu)) {
+  for (const series of Object.values(seriesByName)) {
     if (series.length > 120) series.shift();
     g.strokeStyle = `hsl(${hue}, 70%, 45%)`;
     hue += 67;
     g.beginPath();
-    series.forEach((v, i) => g.lineTo((i / 120) * plot.width, plot.height - (Math.min(v, 100) / 100) * plot.height));
+    series.forEach((v, i) => g.lineTo((i / 120) * plot.width, plot.height - (Math.min(v, max) / max) * plot.height));
     g.stroke();
   }
+}
+
+function recordCpu(rows) {
+  for (const r of rows) (state.cpu[r.name] = state.cpu[r.name] || []).push(r.cpu);
+  plotSeries("cpu", state.cpu, 100);
 }
 
 // Pan with a drag, zoom with the wheel, a click without a drag sends a goal.
