@@ -9,7 +9,7 @@ cairn_library(planning
           path_smoothing.cpp path_tracker.cpp velocity_limiter.cpp stuck_detector.cpp
           potential_field_controller.cpp pure_pursuit_controller.cpp local_controller.cpp
           scan_points.cpp segment_raster.cpp navigator.cpp
-  DEPS cairn::core ${CAIRN_OMPL_LIBRARY})
+  DEPS cairn::core cairn::io ${CAIRN_OMPL_LIBRARY})
 target_include_directories(cairn_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 cairn_tests(planning
   SOURCES costmap_test.cpp occupancy_grid_test.cpp global_planner_test.cpp path_smoothing_test.cpp

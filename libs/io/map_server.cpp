@@ -1,0 +1,114 @@
+#include "io/map_server.h"
+
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+namespace cairn::io {
+namespace {
+
+struct Pgm {
+  int width = 0, height = 0, max_value = 0;
+  std::vector<int> pixels;  // row-major, top row first, as stored
+};
+
+// The next header token, skipping whitespace and '#' comments.
+std::string token(std::istream& in) {
+  std::string t;
+  while (in && t.empty()) {
+    const int c = in.peek();
+    if (c == '#') {
+      std::string comment;
+      std::getline(in, comment);
+    } else if (std::isspace(c)) {
+      in.get();
+    } else {
+      in >> t;
+    }
+  }
+  return t;
+}
+
+Pgm readPgm(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open map image");
+  Pgm pgm;
+  const std::string magic = token(in);
+  if (magic != "P5" && magic != "P2") throw std::runtime_error(path + ": not a PGM image (magic '" + magic + "')");
+  try {
+    pgm.width = std::stoi(token(in));
+    pgm.height = std::stoi(token(in));
+    pgm.max_value = std::stoi(token(in));
+  } catch (const std::exception&) {
+    throw std::runtime_error(path + ": bad PGM header");
+  }
+  if (pgm.width <= 0 || pgm.height <= 0 || pgm.max_value <= 0 || pgm.max_value > 65535 ||
+      static_cast<long>(pgm.width) * pgm.height > 100'000'000L) {
+    throw std::runtime_error(path + ": bad PGM size or depth");
+  }
+  const size_t n = static_cast<size_t>(pgm.width) * static_cast<size_t>(pgm.height);
+  pgm.pixels.resize(n);
+  if (magic == "P5") {
+    in.get();  // the single whitespace after the header
+    const int bytes = pgm.max_value > 255 ? 2 : 1;
+    std::vector<unsigned char> raw(n * static_cast<size_t>(bytes));
+    if (!in.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(raw.size()))) {
+      throw std::runtime_error(path + ": PGM pixel data is truncated");
+    }
+    for (size_t i = 0; i < n; ++i) pgm.pixels[i] = bytes == 1 ? raw[i] : (raw[2 * i] << 8) | raw[2 * i + 1];
+  } else {
+    for (size_t i = 0; i < n; ++i) {
+      if (!(in >> pgm.pixels[i])) throw std::runtime_error(path + ": PGM pixel data is truncated");
+    }
+  }
+  return pgm;
+}
+
+}  // namespace
+
+MapServerGrid readMapServer(const std::string& yaml_path) {
+  YAML::Node yaml;
+  try {
+    yaml = YAML::LoadFile(yaml_path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(yaml_path + ": " + e.what());
+  }
+  MapServerGrid grid;
+  double occupied = 0.65, free = 0.196;
+  bool negate = false;
+  std::string image;
+  try {
+    image = yaml["image"].as<std::string>();
+    grid.resolution_m = yaml["resolution"].as<double>();
+    grid.origin_x_m = yaml["origin"][0].as<double>();
+    grid.origin_y_m = yaml["origin"][1].as<double>();
+    if (yaml["occupied_thresh"]) occupied = yaml["occupied_thresh"].as<double>();
+    if (yaml["free_thresh"]) free = yaml["free_thresh"].as<double>();
+    if (yaml["negate"]) negate = yaml["negate"].as<int>() != 0;
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(yaml_path + ": map YAML needs image, resolution and origin: " + e.what());
+  }
+  if (!(grid.resolution_m > 0.0)) throw std::runtime_error(yaml_path + ": resolution must be positive");
+  const std::filesystem::path image_path =
+      std::filesystem::path(yaml_path).parent_path() / image;  // an absolute image path replaces the folder
+  const Pgm pgm = readPgm(image_path.string());
+  grid.width = pgm.width;
+  grid.height = pgm.height;
+  grid.cells.resize(pgm.pixels.size());
+  for (int row = 0; row < pgm.height; ++row) {
+    for (int col = 0; col < pgm.width; ++col) {
+      const double value = static_cast<double>(pgm.pixels[static_cast<size_t>(row * pgm.width + col)]) / pgm.max_value;
+      const double p = negate ? value : 1.0 - value;  // dark pixels are occupied
+      int8_t cell = -1;
+      if (p > occupied) cell = 100;
+      else if (p < free) cell = 0;
+      grid.cells[static_cast<size_t>((pgm.height - 1 - row) * pgm.width + col)] = cell;  // top row last
+    }
+  }
+  return grid;
+}
+
+}  // namespace cairn::io
