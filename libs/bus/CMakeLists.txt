@@ -1,8 +1,9 @@
+find_package(ZLIB REQUIRED)
 # The only library that knows about LCM: bus implementations, log files, the process
 # runtime and conversions between messages and library types.
 cairn_library(bus
-  SOURCES bus.cpp memory_bus.cpp lcm_bus.cpp log_file.cpp runtime.cpp status.cpp msg_conversion.cpp
-  DEPS cairn::core cairn::lcmtypes spdlog::spdlog CLI11::CLI11)
+  SOURCES bus.cpp memory_bus.cpp lcm_bus.cpp log_file.cpp runtime.cpp status.cpp msg_conversion.cpp grid_conversion.cpp
+  DEPS cairn::core cairn::lcmtypes spdlog::spdlog CLI11::CLI11 ZLIB::ZLIB)
 cairn_tests(bus
-  SOURCES bus_test.cpp log_file_test.cpp runtime_test.cpp msg_conversion_test.cpp
+  SOURCES bus_test.cpp log_file_test.cpp runtime_test.cpp msg_conversion_test.cpp grid_conversion_test.cpp
   DEPS cairn::bus)

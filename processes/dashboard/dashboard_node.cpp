@@ -1,7 +1,5 @@
 #include "dashboard_node.h"
 
-#include <zlib.h>
-
 #include <cstdio>
 #include <map>
 #include <random>
@@ -10,6 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "browser_commands.h"
+#include "bus/grid_conversion.h"
 #include "bus/msg_conversion.h"
 #include "cairn/goal_t.hpp"
 #include "cairn/occupancy_grid_t.hpp"
@@ -45,25 +44,11 @@ struct State {
   }
 };
 
-bool inflate(const cairn::occupancy_grid_t& msg, std::vector<int8_t>* cells) {
-  const size_t n = static_cast<size_t>(msg.width) * static_cast<size_t>(msg.height);
-  if (msg.width <= 0 || msg.height <= 0 || n > 100'000'000) return false;
-  cells->resize(n);
-  if (msg.compression == 0) {
-    if (msg.data.size() != n) return false;
-    std::copy(msg.data.begin(), msg.data.end(), reinterpret_cast<uint8_t*>(cells->data()));
-    return true;
-  }
-  uLongf size = static_cast<uLongf>(n);
-  return uncompress(reinterpret_cast<Bytef*>(cells->data()), &size, msg.data.data(), static_cast<uLong>(msg.data.size())) ==
-             Z_OK &&
-         size == n;
-}
-
 void onMap(bus::Runtime& rt, State& state, const cairn::occupancy_grid_t& msg) {
   std::vector<int8_t> cells;
-  if (!inflate(msg, &cells)) {
-    rt.bus().countDropped("MAP", "grid size and data do not match");
+  std::string error;
+  if (!bus::gridCells(msg, &cells, &error)) {
+    rt.bus().countDropped("MAP", error);
     return;
   }
   bool geometry_changed = false;

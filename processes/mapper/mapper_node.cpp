@@ -1,7 +1,6 @@
 #include "mapper_node.h"
 
 #include <sys/resource.h>
-#include <zlib.h>
 
 #include <algorithm>
 #include <chrono>
@@ -9,6 +8,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "bus/grid_conversion.h"
 #include "bus/msg_conversion.h"
 #include "cairn/occupancy_grid_t.hpp"
 #include "cairn/slam_status_t.hpp"
@@ -38,23 +38,15 @@ double percentile(std::vector<double> values, double p) {
 }
 
 cairn::occupancy_grid_t toMsg(Utime utime, const mapping::OccupancyGrid& grid) {
-  cairn::occupancy_grid_t msg;
-  msg.utime = utime;
-  msg.frame_id = "map";
-  msg.resolution_m = static_cast<float>(grid.resolution_m);
-  msg.width = grid.width;
-  msg.height = grid.height;
-  msg.origin_x_m = grid.T_map_origin.x();
-  msg.origin_y_m = grid.T_map_origin.y();
-  msg.origin_yaw_rad = grid.T_map_origin.yaw();
-  msg.compression = 1;
-  uLongf size = compressBound(static_cast<uLong>(grid.cells.size()));
-  msg.data.resize(size);
-  compress2(msg.data.data(), &size, reinterpret_cast<const Bytef*>(grid.cells.data()),
-            static_cast<uLong>(grid.cells.size()), Z_BEST_SPEED);
-  msg.data.resize(size);
-  msg.num_bytes = static_cast<int32_t>(size);
-  return msg;
+  bus::GridHeader header;
+  header.utime = utime;
+  header.resolution_m = grid.resolution_m;
+  header.origin_x_m = grid.T_map_origin.x();
+  header.origin_y_m = grid.T_map_origin.y();
+  header.origin_yaw_rad = grid.T_map_origin.yaw();
+  header.width = grid.width;
+  header.height = grid.height;
+  return bus::toGridMsg(header, grid.cells);
 }
 
 void publishMap(bus::Runtime& rt, State& state) {

@@ -2,71 +2,35 @@
 
 #include <cmath>
 
-#include <zlib.h>
 
+#include "bus/grid_conversion.h"
 #include "core/angles.h"
 
 namespace cairn::planner {
 
 bool fromMsg(const cairn::occupancy_grid_t& msg, planning::OccupancyGrid* grid, std::string* error) {
-  if (msg.width < 0 || msg.height < 0 || msg.num_bytes != static_cast<int32_t>(msg.data.size())) {
-    *error = "bad size fields";
-    return false;
-  }
   if (std::abs(wrapAngle(msg.origin_yaw_rad)) > 1e-9) {
     *error = "rotated maps are not supported";
     return false;
   }
-  const size_t n = static_cast<size_t>(msg.width) * static_cast<size_t>(msg.height);
   grid->width = msg.width;
   grid->height = msg.height;
   grid->resolution_m = msg.resolution_m;
   grid->origin_x_m = msg.origin_x_m;
   grid->origin_y_m = msg.origin_y_m;
-  grid->cells.assign(n, -1);
-  if (msg.compression == 0) {
-    if (msg.data.size() != n) {
-      *error = "cell count does not match width * height";
-      return false;
-    }
-    std::copy(msg.data.begin(), msg.data.end(), reinterpret_cast<uint8_t*>(grid->cells.data()));
-  } else if (msg.compression == 1) {
-    uLongf size = static_cast<uLongf>(n);
-    if (n > 0 && (uncompress(reinterpret_cast<Bytef*>(grid->cells.data()), &size, msg.data.data(),
-                             static_cast<uLong>(msg.data.size())) != Z_OK ||
-                  size != n)) {
-      *error = "zlib data does not inflate to width * height cells";
-      return false;
-    }
-  } else {
-    *error = "unknown compression " + std::to_string(msg.compression);
-    return false;
-  }
+  if (!bus::gridCells(msg, &grid->cells, error)) return false;
   return grid->isValid(error);
 }
 
 cairn::occupancy_grid_t toMsg(Utime utime, const planning::OccupancyGrid& grid, bool compress) {
-  cairn::occupancy_grid_t msg;
-  msg.utime = utime;
-  msg.frame_id = "map";
-  msg.resolution_m = static_cast<float>(grid.resolution_m);
-  msg.width = grid.width;
-  msg.height = grid.height;
-  msg.origin_x_m = grid.origin_x_m;
-  msg.origin_y_m = grid.origin_y_m;
-  msg.origin_yaw_rad = 0.0;
-  msg.compression = compress ? 1 : 0;
-  const auto* cells = reinterpret_cast<const Bytef*>(grid.cells.data());
-  if (compress) {
-    uLongf size = compressBound(static_cast<uLong>(grid.cells.size()));
-    msg.data.resize(size);
-    compress2(msg.data.data(), &size, cells, static_cast<uLong>(grid.cells.size()), Z_BEST_SPEED);
-    msg.data.resize(size);
-  } else {
-    msg.data.assign(cells, cells + grid.cells.size());
-  }
-  msg.num_bytes = static_cast<int32_t>(msg.data.size());
-  return msg;
+  bus::GridHeader header;
+  header.utime = utime;
+  header.resolution_m = grid.resolution_m;
+  header.origin_x_m = grid.origin_x_m;
+  header.origin_y_m = grid.origin_y_m;
+  header.width = grid.width;
+  header.height = grid.height;
+  return bus::toGridMsg(header, grid.cells, compress);
 }
 
 Pose2 fromMsg(const cairn::wheel_odometry_t& msg) { return Pose2(msg.x_m, msg.y_m, msg.yaw_rad); }
