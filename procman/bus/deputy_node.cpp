@@ -1,5 +1,7 @@
 #include "bus/deputy_node.h"
 
+#include "control/monotonic_clock.h"
+
 #include <unistd.h>
 
 #include <chrono>
@@ -8,14 +10,6 @@
 #include "cairn/pm_output_t.hpp"
 
 namespace cairn::procman {
-namespace {
-
-double monotonicSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-}  // namespace
-
 void attachDeputy(bus::Runtime& rt, std::shared_ptr<Deputy> deputy) {
   auto received = std::make_shared<int64_t>(0);
   auto ignored = std::make_shared<int64_t>(0);

@@ -1,5 +1,7 @@
 #include "bus/sheriff_node.h"
 
+#include "control/monotonic_clock.h"
+
 #include <poll.h>
 #include <unistd.h>
 
@@ -17,10 +19,6 @@
 
 namespace cairn::procman {
 namespace {
-
-double monotonicSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 // Reads whole lines from stdin without blocking.
 bool readStdinLine(std::string* buffer, std::string* line) {

@@ -1,18 +1,12 @@
 #include "control/deputy.h"
 
+#include "control/monotonic_clock.h"
+
 #include <chrono>
 #include <filesystem>
 #include <thread>
 
 namespace cairn::procman {
-namespace {
-
-double monotonicSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-}  // namespace
-
 Deputy::Deputy(std::string host, std::string log_dir, BackOffOptions back_off)
     : host_(std::move(host)), log_dir_(std::move(log_dir)), back_off_(back_off) {
   if (!log_dir_.empty()) std::filesystem::create_directories(log_dir_);

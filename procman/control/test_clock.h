@@ -4,11 +4,11 @@
 #include <functional>
 #include <thread>
 
+#include "control/monotonic_clock.h"
+
 namespace cairn::procman::testing {
 
-inline double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+inline double now() { return monotonicSeconds(); }
 
 // Calls tick(now) until done() or timeout_s; returns done(). Child processes change
 // state asynchronously, so the loop yields briefly between polls.
