@@ -5,17 +5,13 @@
 #include <iterator>
 
 #include "testing/catch.h"
+#include "testing/read_file.h"
 
 namespace cairn::bus {
 namespace {
 
 std::string tempPath(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("cairn_log_test_" + name)).string();
-}
-
-std::vector<uint8_t> readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 void writeAll(const std::string& path, const std::vector<uint8_t>& bytes) {
@@ -55,7 +51,7 @@ TEST_CASE("log files round-trip events") {
 
 TEST_CASE("a truncated log keeps the intact events and names the offset") {
   const std::string path = writeSample("truncated");
-  auto bytes = readAll(path);
+  auto bytes = cairn::testing::readFileBytes(path);
   const size_t full = bytes.size();
   bytes.resize(full - 5);
   writeAll(path, bytes);
@@ -69,7 +65,7 @@ TEST_CASE("a truncated log keeps the intact events and names the offset") {
 
 TEST_CASE("garbage between events is skipped and counted") {
   const std::string path = writeSample("garbage");
-  auto bytes = readAll(path);
+  auto bytes = cairn::testing::readFileBytes(path);
   bytes.insert(bytes.begin() + 39, {0xde, 0xad, 0xbe, 0xef, 0x00});
   writeAll(path, bytes);
   LogReader reader(path);
@@ -82,7 +78,7 @@ TEST_CASE("garbage between events is skipped and counted") {
 
 TEST_CASE("a damaged header does not hide the events after it") {
   const std::string path = writeSample("badheader");
-  auto bytes = readAll(path);
+  auto bytes = cairn::testing::readFileBytes(path);
   // Channel length of event 2 (offset 39 + 20) set to a huge value.
   bytes[39 + 20] = 0x7f;
   writeAll(path, bytes);
@@ -96,7 +92,7 @@ TEST_CASE("a damaged header does not hide the events after it") {
 
 TEST_CASE("random damage never crashes the reader") {
   const std::string path = writeSample("fuzz");
-  const auto original = readAll(path);
+  const auto original = cairn::testing::readFileBytes(path);
   uint32_t state = 12345;
   for (int round = 0; round < 300; ++round) {
     auto bytes = original;

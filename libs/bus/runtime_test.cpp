@@ -8,17 +8,13 @@
 #include "cairn/process_status_t.hpp"
 #include "cairn/twist_command_t.hpp"
 #include "testing/catch.h"
+#include "testing/read_file.h"
 
 namespace cairn::bus {
 namespace {
 
 std::string tempPath(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("cairn_runtime_test_" + name)).string();
-}
-
-std::vector<uint8_t> readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 // 5 s of CMD_VEL at 10 Hz, plus one undecodable message.
@@ -59,7 +55,7 @@ TEST_CASE("offline mode feeds the handlers in log order and is deterministic") {
   int calls_a = 0, calls_b = 0;
   runDoubler(input, tempPath("out_a.lcmlog"), &calls_a);
   runDoubler(input, tempPath("out_b.lcmlog"), &calls_b);
-  CHECK(readAll(tempPath("out_a.lcmlog")) == readAll(tempPath("out_b.lcmlog")));
+  CHECK(cairn::testing::readFileBytes(tempPath("out_a.lcmlog")) == cairn::testing::readFileBytes(tempPath("out_b.lcmlog")));
   // Log time spans 4.9 s: timers at 0.5 s steps fire 9 times.
   CHECK(calls_a == 9);
   CHECK(calls_b == 9);
@@ -120,7 +116,7 @@ TEST_CASE("a source runs offline for a duration of log time") {
   };
   CHECK(generate(tempPath("gen_a.lcmlog")) == 20);
   CHECK(generate(tempPath("gen_b.lcmlog")) == 20);
-  CHECK(readAll(tempPath("gen_a.lcmlog")) == readAll(tempPath("gen_b.lcmlog")));
+  CHECK(cairn::testing::readFileBytes(tempPath("gen_a.lcmlog")) == cairn::testing::readFileBytes(tempPath("gen_b.lcmlog")));
   LogReader reader(tempPath("gen_a.lcmlog"));
   auto first = reader.next();
   REQUIRE(first);

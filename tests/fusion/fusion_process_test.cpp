@@ -16,6 +16,7 @@
 #include "cairn/process_status_t.hpp"
 #include "support/process.h"
 #include "testing/catch.h"
+#include "testing/read_file.h"
 
 namespace cairn {
 namespace {
@@ -30,11 +31,6 @@ std::string tempPath(const std::string& name) {
 int runChild(const std::vector<std::string>& argv) {
   testing::ChildProcess child(argv, tempPath("children.txt"));
   return child.waitFor(60s).value_or(-1);
-}
-
-std::vector<uint8_t> readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 template <class Msg> std::vector<Msg> messages(const std::string& log, const std::string& channel) {
@@ -75,7 +71,7 @@ TEST_CASE("cairn-fusion offline follows the simulated robot, deterministically")
   REQUIRE(runChild({testing::binDir() + "/cairn-sim", "--config", "configs/sim.yaml", "--duration", "20", "-o", sim}) == 0);
   REQUIRE(runChild({fusion(), "--config", "configs/fusion/ukf.yaml", "--offline", sim, "-o", a}) == 0);
   REQUIRE(runChild({fusion(), "--config", "configs/fusion/ukf.yaml", "--offline", sim, "-o", b}) == 0);
-  CHECK(readAll(a) == readAll(b));
+  CHECK(cairn::testing::readFileBytes(a) == cairn::testing::readFileBytes(b));
 
   const auto poses = messages<cairn::pose2_stamped_t>(a, "POSE_ODOM");
   CHECK(poses.size() == Approx(20 * 50).epsilon(0.02));

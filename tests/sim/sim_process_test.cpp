@@ -16,6 +16,7 @@
 #include "cairn/twist_command_t.hpp"
 #include "support/process.h"
 #include "testing/catch.h"
+#include "testing/read_file.h"
 
 namespace cairn {
 namespace {
@@ -24,11 +25,6 @@ using namespace std::chrono_literals;
 
 std::string tempPath(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("cairn_sim_test_" + std::to_string(getpid()) + "_" + name)).string();
-}
-
-std::vector<uint8_t> readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 int generate(const std::string& config, double seconds, const std::string& out) {
@@ -44,7 +40,7 @@ TEST_CASE("cairn-sim writes a deterministic log with every sensor channel") {
   const std::string a = tempPath("a.lcmlog"), b = tempPath("b.lcmlog");
   REQUIRE(generate("configs/sim.yaml", 20.0, a) == 0);
   REQUIRE(generate("configs/sim.yaml", 20.0, b) == 0);
-  CHECK(readAll(a) == readAll(b));
+  CHECK(cairn::testing::readFileBytes(a) == cairn::testing::readFileBytes(b));
   std::map<std::string, int> counts;
   bus::LogReader reader(a);
   Utime last = 0;
