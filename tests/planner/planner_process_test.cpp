@@ -171,7 +171,8 @@ TEST_CASE("cairn-planner stops the robot with a clear PLANNER_STATUS on bad goal
   stack.sim->signal(SIGINT);
   REQUIRE(stack.sim->waitFor(5s).value_or(-1) == 0);
   REQUIRE(stack.waitFor([&] { return stack.status.state == "stale_input"; }, 5s));
-  CHECK(stack.status.reason == "pose stale");
+  // Both the pose and the scan stop with the simulator; whichever times out first is named.
+  CHECK((stack.status.reason == "pose stale" || stack.status.reason == "scan stale"));
   const int sent = stack.cmd_count;
   REQUIRE(stack.waitFor([&] { return stack.cmd_count > sent + 3; }, 3s));
   CHECK(stack.cmd.vx_mps == 0.0);
