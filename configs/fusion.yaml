@@ -13,12 +13,15 @@ channels:
   imu: IMU
   gps: GPS
   pose: POSE_CORRECTION          # later: SLAM poses as corrections
+  tf_static: TF_STATIC           # static_transform_t: an IMU mount's yaw (child frame = the IMU's frame_id)
   pose_out: POSE_ODOM            # pose2_stamped_t
   estimate_out: ODOM_ESTIMATE    # odometry_estimate_t: pose, twist, full covariance
   status_out: FUSION_STATUS      # fusion_status_t: per-input counts and mean NIS
 imu:
   remove_gravity: true           # only possible when the IMU gives its orientation
   gravity_mps2: 9.80665
+  mount_rpy_rad: [0.0, 0.0, 0.0]   # R_base_imu = Rz(yaw) Ry(pitch) Rx(roll)
+  mount_yaw_from_tf_static: true   # a TF_STATIC for the IMU's frame replaces the yaw above
 gps:
   datum_from_first_fix: true     # else the datum below
   datum_latitude_deg: 0.0

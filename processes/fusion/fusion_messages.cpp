@@ -30,28 +30,48 @@ Observation fromMsg(const cairn::wheel_odometry_t& msg) {
   return o;
 }
 
+Eigen::Matrix3d mountRotation(const ImuConversion& options) {
+  const std::vector<double>& rpy = options.mount_rpy_rad;
+  return (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
 Observation fromMsg(const cairn::imu_t& msg, const ImuConversion& options) {
   Observation o;
   o.utime = msg.utime;
+  const Eigen::Matrix3d R_base_imu = mountRotation(options);
+  using RowMajor3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
   Eigen::Vector3d accel(msg.linear_acceleration_mps2);
   if (msg.has_orientation) {
     const Eigen::Quaterniond q_world_imu(msg.orientation_wxyz[0], msg.orientation_wxyz[1], msg.orientation_wxyz[2],
                                          msg.orientation_wxyz[3]);
     const double norm = q_world_imu.norm();
-    o.z(kObsYaw) = norm > 0.5 ? yawOf(q_world_imu.normalized()) : NAN;  // not a rotation: rejected
+    const bool rotation = norm > 0.5 && std::isfinite(norm);
+    if (rotation) {
+      const Eigen::Quaterniond q_world_base = q_world_imu.normalized() * Eigen::Quaterniond(R_base_imu.transpose());
+      o.z(kObsYaw) = yawOf(q_world_base);
+    } else {
+      o.z(kObsYaw) = NAN;  // not a rotation: rejected
+    }
+    // The orientation error is taken about the world axes, so the mount leaves it alone.
     o.covariance(kObsYaw, kObsYaw) = msg.orientation_covariance[8];
     o.present.set(kObsYaw);
-    if (options.remove_gravity && norm > 0.5) {
+    if (options.remove_gravity && rotation) {
       accel -= q_world_imu.normalized().conjugate() * Eigen::Vector3d(0.0, 0.0, options.gravity_mps2);
     }
   }
-  o.z(kObsYawRate) = msg.angular_velocity_radps[2];
-  o.covariance(kObsYawRate, kObsYawRate) = msg.angular_velocity_covariance[8];
-  o.z(kObsAx) = accel.x();
-  o.z(kObsAy) = accel.y();
-  for (int r = 0; r < 2; ++r) {
-    for (int c = 0; c < 2; ++c) o.covariance(kObsAx + r, kObsAx + c) = msg.linear_acceleration_covariance[3 * r + c];
-  }
+  const Eigen::Vector3d rate_base = R_base_imu * Eigen::Vector3d(msg.angular_velocity_radps);
+  const Eigen::Vector3d accel_base = R_base_imu * accel;
+  const Eigen::Matrix3d rate_cov =
+      R_base_imu * Eigen::Map<const RowMajor3>(msg.angular_velocity_covariance) * R_base_imu.transpose();
+  const Eigen::Matrix3d accel_cov =
+      R_base_imu * Eigen::Map<const RowMajor3>(msg.linear_acceleration_covariance) * R_base_imu.transpose();
+  o.z(kObsYawRate) = rate_base.z();
+  o.covariance(kObsYawRate, kObsYawRate) = rate_cov(2, 2);
+  o.z(kObsAx) = accel_base.x();
+  o.z(kObsAy) = accel_base.y();
+  o.covariance.block<2, 2>(kObsAx, kObsAx) = accel_cov.topLeftCorner<2, 2>();
   o.present.set(kObsYawRate).set(kObsAx).set(kObsAy);
   return o;
 }

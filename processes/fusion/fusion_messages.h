@@ -5,11 +5,14 @@
 #include <optional>
 #include <string>
 
+#include <Eigen/Core>
+
 #include "cairn/fusion_status_t.hpp"
 #include "cairn/gps_fix_t.hpp"
 #include "cairn/imu_t.hpp"
 #include "cairn/odometry_estimate_t.hpp"
 #include "cairn/pose2_stamped_t.hpp"
+#include "cairn/static_transform_t.hpp"
 #include "cairn/wheel_odometry_t.hpp"
 #include "fusion/enu.h"
 #include "fusion/fuser.h"
@@ -19,8 +22,11 @@ namespace cairn::fusion {
 
 // Pose (x, y, yaw) and twist (vx, vy, yaw rate) with their 3x3 covariances.
 Observation fromMsg(const cairn::wheel_odometry_t& msg);
-// Yaw when the orientation is given, yaw rate, and ax, ay (gravity removed when the
-// orientation allows it and the options ask).
+// R_base_imu from the configured mount.
+Eigen::Matrix3d mountRotation(const ImuConversion& options);
+// Yaw of the base when the orientation is given, yaw rate, and ax, ay, all rotated
+// from the IMU into base_link by the mount (gravity removed when the orientation
+// allows it and the options ask).
 Observation fromMsg(const cairn::imu_t& msg, const ImuConversion& options);
 // x, y, yaw with the message covariance (a SLAM or localizer correction).
 Observation fromMsg(const cairn::pose2_stamped_t& msg);

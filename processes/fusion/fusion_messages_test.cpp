@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 
+#include "core/angles.h"
 #include "testing/catch.h"
 
 namespace cairn::fusion {
@@ -86,6 +87,54 @@ TEST_CASE("an IMU orientation that is not a rotation gives a yaw the fuser rejec
   msg.has_orientation = true;
   msg.orientation_wxyz[0] = 0.0;
   CHECK(std::isnan(fromMsg(msg, ImuConversion{}).z(kObsYaw)));
+}
+
+TEST_CASE("a rotated IMU mount gives the base's yaw, yaw rate and accelerations") {
+  // The Husky of robot_localization's test1.bag: imu_link is base_link turned by
+  // roll +90 deg, then yaw -90 deg; its y axis points up.
+  ImuConversion mount;
+  mount.mount_rpy_rad = {M_PI / 2, 0.0, -M_PI / 2};
+  const Eigen::Matrix3d R_base_imu = mountRotation(mount);
+  CHECK((R_base_imu * Eigen::Vector3d::UnitY() - Eigen::Vector3d::UnitZ()).norm() < 1e-12);
+  // The base heads 0.6 rad, turns at 0.3 rad/s and speeds up at 1 m/s^2.
+  const Eigen::Quaterniond q_world_base(Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ()));
+  const Eigen::Quaterniond q_world_imu = q_world_base * Eigen::Quaterniond(R_base_imu);
+  const Eigen::Vector3d rate_imu = R_base_imu.transpose() * Eigen::Vector3d(0.0, 0.0, 0.3);
+  const Eigen::Vector3d specific_force_imu =
+      R_base_imu.transpose() * (Eigen::Vector3d(1.0, 0.0, 0.0) + q_world_base.conjugate() * Eigen::Vector3d(0, 0, 9.80665));
+  cairn::imu_t msg = restingImu();
+  msg.has_orientation = true;
+  msg.orientation_wxyz[0] = q_world_imu.w();
+  msg.orientation_wxyz[1] = q_world_imu.x();
+  msg.orientation_wxyz[2] = q_world_imu.y();
+  msg.orientation_wxyz[3] = q_world_imu.z();
+  for (int i = 0; i < 3; ++i) {
+    msg.angular_velocity_radps[i] = rate_imu(i);
+    msg.linear_acceleration_mps2[i] = specific_force_imu(i);
+  }
+  msg.angular_velocity_covariance[0] = 1e-6;  // the IMU's x axis is the base's -y
+  msg.angular_velocity_covariance[4] = 4e-4;  // its y axis, the base's z
+  msg.angular_velocity_covariance[8] = 1e-6;
+  const Observation o = fromMsg(msg, mount);
+  CHECK(o.z(kObsYaw) == Approx(0.6));
+  CHECK(o.z(kObsYawRate) == Approx(0.3));
+  CHECK(o.covariance(kObsYawRate, kObsYawRate) == Approx(4e-4));
+  CHECK(o.z(kObsAx) == Approx(1.0));
+  CHECK(o.z(kObsAy) == Approx(0.0).margin(1e-9));
+  // Without the mount the same message says something else: the yaw rate is about a
+  // horizontal axis of the base.
+  const Observation unmounted = fromMsg(msg, ImuConversion{});
+  CHECK(std::abs(unmounted.z(kObsYawRate)) < 1e-9);
+  CHECK(std::abs(angleDiff(unmounted.z(kObsYaw), 0.6)) > 0.5);
+}
+
+TEST_CASE("a mount with an angle that is not finite is refused by the options") {
+  ImuConversion mount;
+  std::string error;
+  CHECK(mount.isValid(&error));
+  mount.mount_rpy_rad = {0.0, NAN, 0.0};
+  CHECK_FALSE(mount.isValid(&error));
+  CHECK(error.find("mount_rpy_rad") != std::string::npos);
 }
 
 TEST_CASE("GPS fixes project into the odom frame from the first fix, and bad fixes are refused") {

@@ -1,9 +1,11 @@
 #include "fusion_node.h"
 
+#include <cmath>
+
 namespace cairn::fusion {
 
 FusionNode::FusionNode(bus::Runtime& rt, FusionProcessOptions options)
-    : rt_(rt), options_(std::move(options)), fuser_(options_.fusion), gps_(options_.gps) {
+    : rt_(rt), options_(std::move(options)), fuser_(options_.fusion), gps_(options_.gps), imu_(options_.imu) {
   const FusionChannels& ch = options_.channels;
   bus::Bus& bus = rt_.bus();
   if (options_.fusion.odom.enabled) {
@@ -11,9 +13,16 @@ FusionNode::FusionNode(bus::Runtime& rt, FusionProcessOptions options)
         ch.odom, [this](const cairn::wheel_odometry_t& msg) { fuse(Input::kOdom, options_.channels.odom, fromMsg(msg)); });
   }
   if (options_.fusion.imu.enabled) {
-    bus.subscribe<cairn::imu_t>(ch.imu, [this](const cairn::imu_t& msg) {
-      fuse(Input::kImu, options_.channels.imu, fromMsg(msg, options_.imu));
-    });
+    bus.subscribe<cairn::imu_t>(ch.imu, [this](const cairn::imu_t& msg) { onImu(msg); });
+    if (options_.imu.mount_yaw_from_tf_static) {
+      bus.subscribe<cairn::static_transform_t>(ch.tf_static, [this](const cairn::static_transform_t& msg) {
+        if (std::isfinite(msg.yaw_rad)) {
+          mount_yaws_[msg.child_frame_id] = msg.yaw_rad;
+        } else {
+          rt_.bus().countDropped(options_.channels.tf_static, "mount yaw not finite");
+        }
+      });
+    }
   }
   if (options_.fusion.gps.enabled) {
     bus.subscribe<cairn::gps_fix_t>(ch.gps, [this](const cairn::gps_fix_t& msg) {
@@ -29,6 +38,12 @@ FusionNode::FusionNode(bus::Runtime& rt, FusionProcessOptions options)
     bus.subscribe<cairn::pose2_stamped_t>(
         ch.pose, [this](const cairn::pose2_stamped_t& msg) { fuse(Input::kPose, options_.channels.pose, fromMsg(msg)); });
   }
+}
+
+void FusionNode::onImu(const cairn::imu_t& msg) {
+  const auto mount = mount_yaws_.find(msg.frame_id);
+  if (mount != mount_yaws_.end()) imu_.mount_rpy_rad[2] = mount->second;
+  fuse(Input::kImu, options_.channels.imu, fromMsg(msg, imu_));
 }
 
 void FusionNode::fuse(Input input, const std::string& channel, const Observation& observation) {

@@ -3,7 +3,9 @@
 // Options of cairn-fusion: channels, output rates and frames, how IMU and GPS
 // messages become observations, and the fusion library's own options.
 
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include "core/options.h"
 #include "fusion/fusion_options.h"
@@ -15,6 +17,7 @@ struct FusionChannels {
   std::string imu = "IMU";
   std::string gps = "GPS";
   std::string pose = "POSE_CORRECTION";
+  std::string tf_static = "TF_STATIC";  // static_transform_t: the IMU's mounting yaw
   std::string pose_out = "POSE_ODOM";
   std::string estimate_out = "ODOM_ESTIMATE";
   std::string status_out = "FUSION_STATUS";
@@ -23,6 +26,7 @@ struct FusionChannels {
     v("imu", imu);
     v("gps", gps);
     v("pose", pose);
+    v("tf_static", tf_static);
     v("pose_out", pose_out);
     v("estimate_out", estimate_out);
     v("status_out", status_out);
@@ -32,9 +36,28 @@ struct FusionChannels {
 struct ImuConversion {
   bool remove_gravity = true;  // with orientation: subtract gravity rotated into the IMU frame
   double gravity_mps2 = 9.80665;
+  // How the IMU is mounted: the rotation R_base_imu as fixed-axis roll, pitch, yaw
+  // (R = Rz(yaw) Ry(pitch) Rx(roll), ROS static_transform_publisher's yaw pitch roll).
+  // Rates, accelerations and their covariances are rotated into base_link, and the
+  // orientation becomes the base's (q_world_base = q_world_imu R_base_imu^T).
+  std::vector<double> mount_rpy_rad{0.0, 0.0, 0.0};
+  // A TF_STATIC static_transform_t whose child_frame_id is the IMU messages' frame_id
+  // replaces the mount's yaw (the 2D message has no roll or pitch: those stay).
+  bool mount_yaw_from_tf_static = true;
   template <class V> void visit(V& v) {
     v("remove_gravity", remove_gravity);
     v("gravity_mps2", gravity_mps2, options::Range(0.0, 20.0));
+    v("mount_rpy_rad", mount_rpy_rad, options::Size(3));
+    v("mount_yaw_from_tf_static", mount_yaw_from_tf_static);
+  }
+  bool isValid(std::string* error) const {
+    for (double a : mount_rpy_rad) {
+      if (!(std::abs(a) <= 7.0)) {
+        *error = "mount_rpy_rad: angles must be finite and within [-7, 7] rad";
+        return false;
+      }
+    }
+    return true;
   }
 };
 
