@@ -9,3 +9,4 @@ process:
   map_resolution_m: 0.05
   trajectory_period_s: 2.0
   background_when_offline: false
+  odometry_wait_s: 0.5      # scans wait for the odometry that covers their stamp

@@ -7,7 +7,7 @@ cairn_library(mapping
     precomputation_grid.cpp fast_correlative_scan_matcher.cpp
     relative_pose_cost.cpp sparse_pose_adjustment.cpp
     constraint_builder.cpp pose_graph.cpp local_slam.cpp occupancy_grid.cpp graph_slam.cpp
-    pose_graph_2d.cpp sesync_objective.cpp chordal_initialization.cpp
+    pose_graph_2d.cpp sesync_objective.cpp chordal_initialization.cpp scan_collator.cpp
   DEPS cairn::core Ceres::ceres Eigen3::Eigen)
 
 # Test-only helpers: a line-segment world and a simulated lidar.
@@ -21,5 +21,5 @@ cairn_tests(mapping
     precomputation_grid_test.cpp fast_correlative_scan_matcher_test.cpp
     relative_pose_cost_test.cpp sparse_pose_adjustment_test.cpp
     local_slam_test.cpp occupancy_grid_test.cpp graph_slam_test.cpp graph_slam_options_test.cpp
-    pose_graph_2d_test.cpp
+    pose_graph_2d_test.cpp scan_collator_test.cpp
   DEPS cairn::mapping cairn_mapping_testing)

@@ -28,7 +28,15 @@ void GraphSlam::addOdometry(Utime utime, const Pose2& T_odom_base) {
 std::optional<Pose2> GraphSlam::odometryAt(Utime utime) const {
   if (odometry_.empty()) return std::nullopt;
   if (utime <= odometry_.front().first) return odometry_.front().second;
-  if (utime >= odometry_.back().first) return odometry_.back().second;
+  if (utime >= odometry_.back().first) {
+    // Past the newest sample: extrapolate its velocity, for at most half a second.
+    if (odometry_.size() < 2 || utime == odometry_.back().first) return odometry_.back().second;
+    const auto& [t1, T1] = odometry_.back();
+    const auto& [t0, T0] = odometry_[odometry_.size() - 2];
+    if (t1 - t0 < secondsToUtime(1e-3)) return T1;
+    const double horizon = static_cast<double>(std::min<Utime>(utime - t1, secondsToUtime(0.5)));
+    return T1 * Pose2::exp((horizon / static_cast<double>(t1 - t0)) * T0.between(T1).log());
+  }
   const auto after = std::lower_bound(odometry_.begin(), odometry_.end(), utime,
                                       [](const auto& sample, Utime t) { return sample.first < t; });
   const auto before = after - 1;
@@ -36,17 +44,20 @@ std::optional<Pose2> GraphSlam::odometryAt(Utime utime) const {
   return Pose2::interpolate(before->second, after->second, t);
 }
 
-Pose2 GraphSlam::predict(Utime utime) const {
-  if (scans_.empty()) return Pose2();
+Pose2 GraphSlam::constantVelocity(Utime utime) const {
   const Pose2& last = scans_.back().T_local_base;
-  const auto odometry = odometryAt(utime);
-  if (odometry && last_odometry_at_scan_) return last * last_odometry_at_scan_->between(*odometry);
   if (scans_.size() < 2) return last;
-  // No odometry: constant velocity over the last two scans.
   const ScanRecord& previous = scans_[scans_.size() - 2];
   const double dt_previous = static_cast<double>(scans_.back().utime - previous.utime);
   const double t = dt_previous > 0 ? static_cast<double>(utime - scans_.back().utime) / dt_previous : 0.0;
-  return last * Pose2::exp(t * previous.T_local_base.between(last).log());
+  return last * Pose2::exp(std::min(t, 2.0) * previous.T_local_base.between(last).log());
+}
+
+Pose2 GraphSlam::predict(Utime utime) const {
+  if (scans_.empty()) return Pose2();
+  const auto odometry = odometryAt(utime);
+  if (odometry && last_odometry_at_scan_) return scans_.back().T_local_base * last_odometry_at_scan_->between(*odometry);
+  return constantVelocity(utime);  // no odometry
 }
 
 ScanResult GraphSlam::addScan(Utime utime, const RangeData& scan_base) {
@@ -59,7 +70,10 @@ ScanResult GraphSlam::addScan(Utime utime, const RangeData& scan_base) {
     result.T_map_base = snapshot->T_global_local * result.T_local_base;
     return result;
   }
-  LocalSlamResult local = local_slam_.addScan(utime, scan_base, predict(utime));
+  // Odometry can stall and then jump (MIT CSAIL): constant velocity is the second guess.
+  std::vector<Pose2> alternatives;
+  if (!scans_.empty()) alternatives.push_back(constantVelocity(utime));
+  LocalSlamResult local = local_slam_.addScan(utime, scan_base, predict(utime), alternatives);
   last_odometry_at_scan_ = odometryAt(utime);
   result.T_local_base = local.T_local_base;
   result.T_map_base = snapshot->T_global_local * local.T_local_base;

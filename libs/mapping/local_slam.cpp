@@ -1,5 +1,7 @@
 #include "mapping/local_slam.h"
 
+#include "core/angles.h"
+
 namespace cairn::mapping {
 
 LocalSlam::LocalSlam(const LocalSlamOptions& options)
@@ -35,14 +37,29 @@ RangeData LocalSlam::filterRanges(const RangeData& scan_base) const {
   return filtered;
 }
 
-Pose2 LocalSlam::match(const Pose2& predicted_T_local_base, const PointCloud& points_base, double* score) const {
+Pose2 LocalSlam::match(const Pose2& predicted_T_local_base, const std::vector<Pose2>& alternatives,
+                       const PointCloud& points_base, double* score) const {
   const Submap& submap = *active_submaps_.matchingSubmap();
   const Pose2 T_submap_local = submap.T_local_submap().inverse();
-  const Pose2 predicted_T_submap_base = T_submap_local * predicted_T_local_base;
+  Pose2 predicted_T_submap_base = T_submap_local * predicted_T_local_base;
   Pose2 initial = predicted_T_submap_base;
   if (options_.use_online_correlative_scan_matching) {
-    const ScanMatchResult coarse = real_time_matcher_.match(initial, points_base, submap.grid());
-    if (coarse.found) initial = coarse.T_grid_node;
+    const auto& window = options_.real_time_correlative_scan_matcher;
+    ScanMatchResult coarse = real_time_matcher_.match(initial, points_base, submap.grid());
+    for (const Pose2& alternative : alternatives) {
+      const Pose2 delta = predicted_T_local_base.between(alternative);
+      if (delta.translation().norm() < 0.5 * window.linear_search_window_m &&
+          std::abs(delta.yaw()) < 0.5 * degToRad(window.angular_search_window_deg)) {
+        continue;  // already covered by the search around the prediction
+      }
+      const Pose2 alternative_T_submap_base = T_submap_local * alternative;
+      const ScanMatchResult other = real_time_matcher_.match(alternative_T_submap_base, points_base, submap.grid());
+      if (other.found && (!coarse.found || other.score > coarse.score)) {
+        coarse = other;
+        predicted_T_submap_base = alternative_T_submap_base;
+      }
+    }
+    initial = coarse.found ? coarse.T_grid_node : predicted_T_submap_base;
     *score = coarse.score;
   }
   const CeresScanMatchResult fine =
@@ -50,14 +67,15 @@ Pose2 LocalSlam::match(const Pose2& predicted_T_local_base, const PointCloud& po
   return submap.T_local_submap() * fine.T_grid_node;
 }
 
-LocalSlamResult LocalSlam::addScan(Utime utime, const RangeData& scan_base, const Pose2& predicted_T_local_base) {
+LocalSlamResult LocalSlam::addScan(Utime utime, const RangeData& scan_base, const Pose2& predicted_T_local_base,
+                                   const std::vector<Pose2>& alternatives) {
   LocalSlamResult result;
   result.T_local_base = predicted_T_local_base;
   const RangeData filtered = filterRanges(scan_base);
   if (filtered.returns.empty()) return result;
   const PointCloud points = adaptiveVoxelFilter(filtered.returns, options_.adaptive_voxel_filter);
   if (active_submaps_.matchingSubmap() != nullptr) {
-    result.T_local_base = match(predicted_T_local_base, points, &result.match_score);
+    result.T_local_base = match(predicted_T_local_base, alternatives, points, &result.match_score);
   }
   result.matched = true;
   if (motion_filter_.isSimilar(utime, result.T_local_base)) return result;

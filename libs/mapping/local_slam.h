@@ -57,15 +57,20 @@ class LocalSlam {
  public:
   explicit LocalSlam(const LocalSlamOptions& options);
 
-  // `scan_base`: origin = sensor position, points in the base frame.
-  LocalSlamResult addScan(Utime utime, const RangeData& scan_base, const Pose2& predicted_T_local_base);
+  // `scan_base`: origin = sensor position, points in the base frame. `alternatives` are
+  // other predictions (e.g. constant velocity when odometry stalls or jumps): where one lies
+  // outside the correlative window around `predicted`, it is searched too and the better
+  // score wins.
+  LocalSlamResult addScan(Utime utime, const RangeData& scan_base, const Pose2& predicted_T_local_base,
+                          const std::vector<Pose2>& alternatives = {});
   const ActiveSubmaps& activeSubmaps() const { return active_submaps_; }
 
   // Returns beyond max range become misses; misses are cut to missing_data_ray_length_m.
   RangeData filterRanges(const RangeData& scan_base) const;
 
  private:
-  Pose2 match(const Pose2& predicted_T_local_base, const PointCloud& points_base, double* score) const;
+  Pose2 match(const Pose2& predicted_T_local_base, const std::vector<Pose2>& alternatives,
+              const PointCloud& points_base, double* score) const;
 
   LocalSlamOptions options_;
   RealTimeCorrelativeScanMatcher real_time_matcher_;

@@ -15,15 +15,17 @@
 #include "cairn/trajectory_t.hpp"
 #include "cairn/wheel_odometry_t.hpp"
 #include "io/tum.h"
+#include "mapping/scan_collator.h"
 #include "scan_conversion.h"
 
 namespace cairn::mapper {
 namespace {
 
 struct State {
-  explicit State(const MapperProcessOptions& o) : options(o), slam(o.slam) {}
+  explicit State(const MapperProcessOptions& o) : options(o), slam(o.slam), collator(o.process.odometry_wait_s) {}
   MapperProcessOptions options;
   mapping::GraphSlam slam;
+  mapping::ScanCollator collator;
   std::vector<Utime> scan_utimes;
   std::vector<double> latencies_s;
   ConversionCounts beams;
@@ -88,6 +90,16 @@ void publishStatus(bus::Runtime& rt, State& state) {
               ", loop closures " + std::to_string(s.num_loop_closures));
 }
 
+void process(bus::Runtime& rt, State& state, const std::vector<mapping::TimedScan>& scans) {
+  for (const mapping::TimedScan& scan : scans) {
+    const auto start = std::chrono::steady_clock::now();
+    const mapping::ScanResult result = state.slam.addScan(scan.utime, scan.scan_base);
+    state.latencies_s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    state.scan_utimes.push_back(scan.utime);
+    rt.bus().publish("POSE_MAP", bus::toStampedMsg(scan.utime, "map", "base_link", result.T_map_base));
+  }
+}
+
 void onScan(bus::Runtime& rt, State& state, const cairn::laser_scan_t& msg) {
   const auto& mount = state.options.process.lidar_mount_xyyaw;
   if (msg.utime <= state.last_scan_utime) {
@@ -95,15 +107,11 @@ void onScan(bus::Runtime& rt, State& state, const cairn::laser_scan_t& msg) {
     return;
   }
   state.last_scan_utime = msg.utime;
-  const auto range_data = toRangeData(msg, Pose2(mount[0], mount[1], mount[2]), &state.beams);
-  const auto start = std::chrono::steady_clock::now();
-  const mapping::ScanResult result = state.slam.addScan(msg.utime, range_data);
-  state.latencies_s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  state.scan_utimes.push_back(msg.utime);
-  rt.bus().publish("POSE_MAP", bus::toStampedMsg(msg.utime, "map", "base_link", result.T_map_base));
+  process(rt, state, state.collator.addScan(msg.utime, toRangeData(msg, Pose2(mount[0], mount[1], mount[2]), &state.beams)));
 }
 
 void finish(bus::Runtime& rt, State& state, const std::string& trajectory_out) {
+  process(rt, state, state.collator.flush());
   state.slam.finish();
   publishMap(rt, state);
   publishTrajectory(rt, state);
@@ -131,8 +139,9 @@ void finish(bus::Runtime& rt, State& state, const std::string& trajectory_out) {
 void attachMapper(bus::Runtime& rt, MapperProcessOptions options, const std::string& trajectory_out) {
   if (rt.offline() && !options.process.background_when_offline) options.slam.pose_graph.run_in_background = false;
   auto state = std::make_shared<State>(options);
-  rt.bus().subscribe<cairn::wheel_odometry_t>(options.process.odometry_channel, [state](const cairn::wheel_odometry_t& msg) {
+  rt.bus().subscribe<cairn::wheel_odometry_t>(options.process.odometry_channel, [&rt, state](const cairn::wheel_odometry_t& msg) {
     state->slam.addOdometry(msg.utime, Pose2(msg.x_m, msg.y_m, msg.yaw_rad));
+    process(rt, *state, state->collator.addOdometry(msg.utime));
   });
   rt.bus().subscribe<cairn::laser_scan_t>(options.process.scan_channel,
                                           [&rt, state](const cairn::laser_scan_t& msg) { onScan(rt, *state, msg); });

@@ -16,6 +16,7 @@ struct ProcessOptions {
   double map_resolution_m = 0.05;
   double trajectory_period_s = 2.0;    // TRAJECTORY publishing
   bool background_when_offline = false;  // false: deterministic offline runs
+  double odometry_wait_s = 0.5;  // a scan waits this long (in scan time) for odometry covering its stamp
   template <class V> void visit(V& v) {
     v("scan_channel", scan_channel);
     v("odometry_channel", odometry_channel);
@@ -24,6 +25,7 @@ struct ProcessOptions {
     v("map_resolution_m", map_resolution_m, options::Range(0.01, 1.0));
     v("trajectory_period_s", trajectory_period_s, options::Range(0.1, 3600.0));
     v("background_when_offline", background_when_offline);
+    v("odometry_wait_s", odometry_wait_s, options::Range(0.0, 5.0));
   }
 };
 
