@@ -1,0 +1,12 @@
+# ArUco-marker localization: camera model, field layout, rendering, detection,
+# analytical and learned localizers, Bayesian optimisation and datasets. Pure C++ on
+# OpenCV (core, imgproc, calib3d, aruco from contrib, ml); no bus.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco ml)
+cairn_library(markers
+  SOURCES camera_model.cpp field_layout.cpp aruco_dictionary.cpp image_effects.cpp marker_renderer.cpp
+          marker_detector.cpp localization.cpp setup.cpp
+  DEPS cairn::core ${OpenCV_LIBS})
+target_include_directories(cairn_markers SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+cairn_tests(markers
+  SOURCES round_trip_test.cpp
+  DEPS cairn::markers)
