@@ -1,0 +1,133 @@
+#include "particle_slam/rbpf_mapper.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_set>
+
+namespace cairn::particle_slam {
+
+RbpfMapper::RbpfMapper(const RbpfOptions& options) : options_(options), filter_(options.filter) {}
+
+void RbpfMapper::addOdometry(Utime utime, const Pose2& T_odom_base) {
+  if (!odometry_.empty() && utime <= odometry_.back().first) return;  // out of order: keep the older
+  odometry_.emplace_back(utime, T_odom_base);
+}
+
+std::optional<Pose2> RbpfMapper::odometryAt(Utime utime) const {
+  if (odometry_.empty()) return std::nullopt;
+  if (utime <= odometry_.front().first) return odometry_.front().second;
+  if (utime >= odometry_.back().first) return odometry_.back().second;
+  const auto after = std::lower_bound(odometry_.begin(), odometry_.end(), utime,
+                                      [](const auto& sample, Utime t) { return sample.first < t; });
+  const auto before = after - 1;
+  const double t = static_cast<double>(utime - before->first) / static_cast<double>(after->first - before->first);
+  return Pose2::interpolate(before->second, after->second, t);
+}
+
+mapping::ScanResult RbpfMapper::addScan(Utime utime, const mapping::RangeData& scan_base) {
+  mapping::ScanResult result;
+  if (!scans_.empty() && utime <= scans_.back().utime) {
+    ++num_dropped_scans_;
+    result.status = mapping::ScanStatus::kOutOfOrder;
+    if (auto pose = poseAt(scans_.back().utime)) result.T_map_base = result.T_local_base = *pose;
+    return result;
+  }
+  const Pose2 odometry = odometryAt(utime).value_or(last_scan_odometry_);
+  if (!scans_.empty()) {
+    const Pose2 moved = last_scan_odometry_.between(odometry);
+    linear_since_step_ += std::hypot(moved.x(), moved.y());
+    angular_since_step_ += std::abs(moved.yaw());
+  }
+  last_scan_odometry_ = odometry;
+  const bool has_points = !scan_base.returns.empty();
+  const UpdateGateOptions& gate = options_.update;
+  bool step = false;
+  if (has_points && !filter_.initialized()) {
+    filter_.initialize(Pose2(), scan_base);
+    steps_.push_back({utime, odometry});
+    step = true;
+  } else if (has_points && filter_.initialized()) {
+    const double since_s = utimeToSeconds(utime - steps_.back().utime);
+    step = linear_since_step_ >= gate.linear_update_m || angular_since_step_ >= gate.angular_update_rad ||
+           (gate.temporal_update_s >= 0.0 && since_s >= gate.temporal_update_s);
+    if (step) {
+      const StepStats stats = filter_.update(steps_.back().T_odom_base.between(odometry), since_s, scan_base);
+      steps_.push_back({utime, odometry});
+      num_fallbacks_ += stats.num_fallbacks;
+      num_matched_ += stats.num_matched;
+      last_neff_ = stats.effective_sample_size;
+      result.match_score = stats.best_score;
+    }
+  }
+  if (step) {
+    linear_since_step_ = 0.0;
+    angular_since_step_ = 0.0;
+  }
+  scans_.push_back({utime, static_cast<int>(steps_.size()) - 1, odometry});
+  result.status = step ? mapping::ScanStatus::kInserted
+                       : (has_points ? mapping::ScanStatus::kMotionFiltered : mapping::ScanStatus::kNoValidPoints);
+  if (auto pose = poseAt(utime)) result.T_map_base = result.T_local_base = *pose;
+  return result;
+}
+
+const std::vector<Pose2>& RbpfMapper::bestPath() const {
+  if (best_path_steps_ == static_cast<int>(steps_.size())) return best_path_;
+  best_path_.assign(steps_.size(), Pose2());
+  if (filter_.initialized()) {
+    for (const TrajectoryNode* node = filter_.particles()[static_cast<size_t>(filter_.bestIndex())].node.get();
+         node != nullptr; node = node->parent.get()) {
+      if (node->step < static_cast<int>(best_path_.size())) best_path_[static_cast<size_t>(node->step)] = node->pose;
+    }
+  }
+  best_path_steps_ = static_cast<int>(steps_.size());
+  return best_path_;
+}
+
+std::vector<mapping::TrajectoryPoint> RbpfMapper::trajectory() const {
+  const std::vector<Pose2>& path = bestPath();
+  std::vector<mapping::TrajectoryPoint> out;
+  out.reserve(path.size());
+  for (size_t i = 0; i < path.size(); ++i) out.push_back({steps_[i].utime, path[i]});
+  return out;
+}
+
+std::optional<Pose2> RbpfMapper::poseAt(Utime utime) const {
+  if (steps_.empty() || scans_.empty()) return std::nullopt;
+  auto it = std::upper_bound(scans_.begin(), scans_.end(), utime,
+                             [](Utime t, const ScanRecord& scan) { return t < scan.utime; });
+  if (it == scans_.begin()) return std::nullopt;
+  const ScanRecord& scan = *(it - 1);
+  if (scan.step < 0) return std::nullopt;
+  const StepRecord& step = steps_[static_cast<size_t>(scan.step)];
+  return bestPath()[static_cast<size_t>(scan.step)] * step.T_odom_base.between(scan.T_odom_base);
+}
+
+mapping::OccupancyGrid RbpfMapper::occupancyGrid() const {
+  if (!filter_.initialized()) return {};
+  return filter_.particles()[static_cast<size_t>(filter_.bestIndex())].map.toOccupancyGrid();
+}
+
+mapping::MapperStatus RbpfMapper::status() const {
+  mapping::MapperStatus s;
+  s.num_scans = static_cast<int>(scans_.size()) + num_dropped_scans_;
+  s.num_dropped_scans = num_dropped_scans_;
+  s.num_nodes = static_cast<int>(steps_.size());
+  return s;
+}
+
+RbpfStatus RbpfMapper::rbpfStatus() const {
+  RbpfStatus s;
+  s.num_particles = static_cast<int>(filter_.particles().size());
+  s.num_steps = filter_.numSteps();
+  s.num_resamples = filter_.numResamples();
+  s.num_fallbacks = num_fallbacks_;
+  s.num_matched = num_matched_;
+  s.effective_sample_size = last_neff_;
+  std::unordered_set<const CowGrid::Tile*> tiles;
+  for (const Particle& particle : filter_.particles()) particle.map.collectTiles(&tiles);
+  s.num_tiles = static_cast<int>(tiles.size());
+  s.map_memory_mb = static_cast<double>(tiles.size() * sizeof(CowGrid::Tile)) / (1024.0 * 1024.0);
+  return s;
+}
+
+}  // namespace cairn::particle_slam

@@ -1,0 +1,96 @@
+#pragma once
+
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "mapping/mapper_interface.h"
+#include "particle_slam/particle_filter.h"
+
+namespace cairn::particle_slam {
+
+// When a scan runs a filter step (GMapping's linearUpdate, angularUpdate, temporalUpdate):
+// after the odometry has travelled linear_update_m or turned angular_update_rad in total
+// since the last step, or temporal_update_s has passed (a negative value turns that off).
+struct UpdateGateOptions {
+  double linear_update_m = 1.0;
+  double angular_update_rad = 0.5;
+  double temporal_update_s = -1.0;
+  template <class V> void visit(V& v) {
+    v("linear_update_m", linear_update_m, options::Range(0.0, 1000.0));
+    v("angular_update_rad", angular_update_rad, options::Range(0.0, 100.0));
+    v("temporal_update_s", temporal_update_s, options::Range(-1.0, 1e6));
+  }
+};
+
+struct RbpfOptions {
+  ParticleFilterOptions filter;
+  UpdateGateOptions update;
+  template <class V> void visit(V& v) {
+    v("filter", filter);
+    v("update", update);
+  }
+};
+
+struct RbpfStatus {
+  int num_particles = 0;
+  int num_steps = 0;
+  int num_resamples = 0;
+  int num_fallbacks = 0;  // particle draws that fell back to the motion model
+  int num_matched = 0;    // particle draws from the improved proposal
+  double effective_sample_size = 0.0;  // after the last step, before its resampling
+  int num_tiles = 0;            // distinct map tiles over all particles
+  double map_memory_mb = 0.0;   // their cells
+};
+
+// GMapping-style SLAM behind the Mapper interface. The best particle (highest accumulated
+// weight) gives POSE_MAP, the trajectory and the map; a scan that does not run a filter
+// step is placed by odometry from the last step's pose.
+class RbpfMapper : public mapping::Mapper {
+ public:
+  explicit RbpfMapper(const RbpfOptions& options);
+
+  void addOdometry(Utime utime, const Pose2& T_odom_base) override;
+  mapping::ScanResult addScan(Utime utime, const mapping::RangeData& scan_base) override;
+  void finish() override {}
+
+  std::vector<mapping::TrajectoryPoint> trajectory() const override;
+  std::optional<Pose2> poseAt(Utime utime) const override;
+  mapping::OccupancyGrid occupancyGrid() const override;
+  mapping::MapperStatus status() const override;
+  RbpfStatus rbpfStatus() const;
+  const ParticleFilter& filter() const { return filter_; }
+
+ private:
+  struct StepRecord {
+    Utime utime;
+    Pose2 T_odom_base;
+  };
+  struct ScanRecord {
+    Utime utime;
+    int step;  // the last filter step at or before this scan
+    Pose2 T_odom_base;
+  };
+
+  std::optional<Pose2> odometryAt(Utime utime) const;
+  // The best particle's pose at every step (cached until the next step).
+  const std::vector<Pose2>& bestPath() const;
+
+  RbpfOptions options_;
+  ParticleFilter filter_;
+  std::vector<std::pair<Utime, Pose2>> odometry_;
+  std::vector<StepRecord> steps_;
+  std::vector<ScanRecord> scans_;
+  int num_dropped_scans_ = 0;
+  int num_fallbacks_ = 0;
+  int num_matched_ = 0;
+  double last_neff_ = 0.0;
+  double linear_since_step_ = 0.0;
+  double angular_since_step_ = 0.0;
+  Pose2 last_scan_odometry_;
+  mutable std::vector<Pose2> best_path_;
+  mutable int best_path_steps_ = -1;
+  mutable int best_path_particle_ = -1;
+};
+
+}  // namespace cairn::particle_slam

@@ -1,0 +1,111 @@
+#include "particle_slam/scan_matcher.h"
+
+#include <cmath>
+#include <limits>
+
+namespace cairn::particle_slam {
+
+MatchScan makeMatchScan(const mapping::RangeData& scan_base, double max_usable_range_m, int beam_skip,
+                        double resolution_m) {
+  MatchScan scan;
+  const Eigen::Vector2d origin = scan_base.origin.cast<double>();
+  int index = 0;
+  for (const Eigen::Vector2f& point : scan_base.returns) {
+    if (index++ % (beam_skip + 1) != 0) continue;
+    const Eigen::Vector2d end = point.cast<double>();
+    const Eigen::Vector2d ray = end - origin;
+    const double range = ray.norm();
+    if (range > max_usable_range_m || range <= resolution_m) continue;
+    scan.ends.push_back(end);
+    scan.frees.push_back(end - ray * (resolution_m / range));
+  }
+  return scan;
+}
+
+template <bool kLikelihood>
+ScoreAndLikelihood ScanMatcher::evaluate(const CowGrid& grid, const Pose2& T, const MatchScan& scan) const {
+  ScoreAndLikelihood out;
+  const double c = std::cos(T.yaw()), s = std::sin(T.yaw());
+  const double inv_sigma = 1.0 / options_.sigma;
+  const double inv_lsigma = 1.0 / options_.likelihood_sigma;
+  const double no_hit = options_.null_likelihood * inv_lsigma;
+  const float threshold = static_cast<float>(options_.fullness_threshold);
+  const int k = options_.kernel_size;
+  const double half = 0.5 * grid.resolution();
+  for (size_t i = 0; i < scan.ends.size(); ++i) {
+    const Eigen::Vector2d& e = scan.ends[i];
+    const Eigen::Vector2d& f = scan.frees[i];
+    const Eigen::Vector2d hit(T.x() + c * e.x() - s * e.y(), T.y() + s * e.x() + c * e.y());
+    const Eigen::Vector2d free(T.x() + c * f.x() - s * f.y(), T.y() + s * f.x() + c * f.y());
+    const Eigen::Array2i ihit = grid.cellIndex(hit);
+    const Eigen::Array2i dfree = grid.cellIndex(free) - ihit;
+    double best = std::numeric_limits<double>::max();
+    bool found = false;
+    for (int xx = -k; xx <= k; ++xx) {
+      for (int yy = -k; yy <= k; ++yy) {
+        const int x = ihit.x() + xx, y = ihit.y() + yy;
+        const Cell& cell = grid.cell(x, y);
+        if (static_cast<float>(cell.hits) <= threshold * static_cast<float>(cell.visits) || cell.hits == 0) continue;
+        const Cell& front = grid.cell(x + dfree.x(), y + dfree.y());
+        if (front.hits > 0 && static_cast<float>(front.hits) > threshold * static_cast<float>(front.visits)) continue;
+        const double mx = (x * grid.resolution() + half) + cell.sum_dx / cell.hits;
+        const double my = (y * grid.resolution() + half) + cell.sum_dy / cell.hits;
+        const double d2 = (hit.x() - mx) * (hit.x() - mx) + (hit.y() - my) * (hit.y() - my);
+        if (d2 < best) {
+          best = d2;
+          found = true;
+        }
+      }
+    }
+    if (found) {
+      out.score += std::exp(-best * inv_sigma);
+      ++out.num_matched;
+    }
+    if constexpr (kLikelihood) out.log_likelihood += found ? -best * inv_lsigma : no_hit;
+  }
+  return out;
+}
+
+double ScanMatcher::score(const CowGrid& grid, const Pose2& T_grid_base, const MatchScan& scan) const {
+  return evaluate<false>(grid, T_grid_base, scan).score;
+}
+
+ScoreAndLikelihood ScanMatcher::scoreAndLikelihood(const CowGrid& grid, const Pose2& T_grid_base,
+                                                   const MatchScan& scan) const {
+  return evaluate<true>(grid, T_grid_base, scan);
+}
+
+double ScanMatcher::optimize(const CowGrid& grid, const Pose2& initial, const MatchScan& scan, Pose2* best) const {
+  Pose2 current = initial;
+  double current_score = score(grid, current, scan);
+  double best_score = -1.0;
+  double ldelta = options_.linear_step_m;
+  double adelta = options_.angular_step_rad;
+  int refinement = 0;
+  // As GMapping: climb while a neighbour improves; when none does, halve the steps.
+  do {
+    if (best_score >= current_score) {
+      ++refinement;
+      ldelta *= 0.5;
+      adelta *= 0.5;
+    }
+    best_score = current_score;
+    Pose2 best_local = current;
+    const Pose2 moves[6] = {
+        Pose2(current.x() + ldelta, current.y(), current.yaw()), Pose2(current.x() - ldelta, current.y(), current.yaw()),
+        Pose2(current.x(), current.y() + ldelta, current.yaw()), Pose2(current.x(), current.y() - ldelta, current.yaw()),
+        Pose2(current.x(), current.y(), current.yaw() + adelta), Pose2(current.x(), current.y(), current.yaw() - adelta)};
+    for (const Pose2& candidate : moves) {
+      const double candidate_score = score(grid, candidate, scan);
+      if (candidate_score > current_score) {
+        current_score = candidate_score;
+        best_local = candidate;
+      }
+    }
+    current = best_local;
+  } while (current_score > best_score || refinement < options_.refinements);
+  *best = current;
+  return best_score;
+}
+
+}  // namespace cairn::particle_slam

@@ -1,0 +1,83 @@
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/options.h"
+#include "core/pose2.h"
+#include "mapping/range_data.h"
+#include "particle_slam/cow_grid.h"
+
+namespace cairn::particle_slam {
+
+// GMapping's beam endpoint matcher. For each beam end point the cells
+// within +-kernel_size of its cell are searched for an occupied cell (hits/visits above
+// fullness_threshold) whose neighbour one cell back along the beam is not occupied; d is
+// the distance from the end point to that cell's mean hit point.
+//   score      = sum over beams that found one of exp(-d^2 / sigma)     (GMapping's units:
+//                at most the number of beams used, so minimum_score reads the same)
+//   likelihood = sum over beams of -d^2 / likelihood_sigma, or null_likelihood / likelihood_sigma
+//                for a beam that found none.
+// Defaults are GMapping's except sigma 0.01 (GMapping 0.05) and kernel_size 2 (GMapping 1):
+// with GMapping's values the score is nearly flat within a cell and hill climbing stops
+// 2-3 cm from the true pose on a simulated scan; with these it converges within 3 mm.
+// A beam within 5 cm of its cell's mean hit point scores >= 0.78 here (0.95 in GMapping),
+// so minimum_score keeps GMapping's meaning: about that many well-matched beams.
+struct ScanMatcherOptions {
+  double sigma = 0.01;             // m^2 (GMapping sigma, 0.05)
+  int kernel_size = 2;             // cells (GMapping kernelSize, 1)
+  double likelihood_sigma = 0.075;  // m^2 (GMapping lsigma)
+  double null_likelihood = -0.5;   // GMapping's nullLikelihood
+  double fullness_threshold = 0.1;
+  double linear_step_m = 0.05;     // first hill-climbing steps (GMapping lstep, astep)
+  double angular_step_rad = 0.05;
+  int refinements = 5;             // step halvings (GMapping iterations)
+  int beam_skip = 0;               // use every (beam_skip + 1)-th beam (GMapping lskip)
+  template <class V> void visit(V& v) {
+    v("sigma", sigma, options::Range(1e-6, 10.0));
+    v("kernel_size", kernel_size, options::Range(0, 10));
+    v("likelihood_sigma", likelihood_sigma, options::Range(1e-6, 10.0));
+    v("null_likelihood", null_likelihood, options::Range(-100.0, 0.0));
+    v("fullness_threshold", fullness_threshold, options::Range(0.0, 1.0));
+    v("linear_step_m", linear_step_m, options::Range(1e-4, 1.0));
+    v("angular_step_rad", angular_step_rad, options::Range(1e-4, 1.0));
+    v("refinements", refinements, options::Range(0, 20));
+    v("beam_skip", beam_skip, options::Range(0, 100));
+  }
+};
+
+// The beams a matcher uses, in the base frame: end points, and points one cell short of
+// them along the beam.
+struct MatchScan {
+  std::vector<Eigen::Vector2d> ends;
+  std::vector<Eigen::Vector2d> frees;
+  bool empty() const { return ends.empty(); }
+};
+// Returns within max_usable_range_m of the sensor origin, every (beam_skip + 1)-th.
+MatchScan makeMatchScan(const mapping::RangeData& scan_base, double max_usable_range_m, int beam_skip,
+                        double resolution_m);
+
+struct ScoreAndLikelihood {
+  double score = 0.0;
+  double log_likelihood = 0.0;
+  int num_matched = 0;
+};
+
+class ScanMatcher {
+ public:
+  explicit ScanMatcher(const ScanMatcherOptions& options) : options_(options) {}
+
+  double score(const CowGrid& grid, const Pose2& T_grid_base, const MatchScan& scan) const;
+  ScoreAndLikelihood scoreAndLikelihood(const CowGrid& grid, const Pose2& T_grid_base, const MatchScan& scan) const;
+  // GMapping's optimize(): hill climbing in x, y and yaw from `initial`, halving the steps
+  // `refinements` times; returns the best score and writes its pose.
+  double optimize(const CowGrid& grid, const Pose2& initial, const MatchScan& scan, Pose2* best) const;
+
+ private:
+  template <bool kLikelihood>
+  ScoreAndLikelihood evaluate(const CowGrid& grid, const Pose2& T_grid_base, const MatchScan& scan) const;
+  ScanMatcherOptions options_;
+};
+
+}  // namespace cairn::particle_slam
