@@ -1,0 +1,104 @@
+#include "localization/localization_map.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "io/map_server.h"
+
+namespace cairn::localization {
+
+Eigen::Array2i LocalizationMap::cellOf(double x_m, double y_m) const {
+  return {static_cast<int>(std::floor((x_m - origin_x_m) / resolution_m)),
+          static_cast<int>(std::floor((y_m - origin_y_m) / resolution_m))};
+}
+
+Eigen::Vector2d LocalizationMap::cellCenter(int x, int y) const {
+  return {origin_x_m + (x + 0.5) * resolution_m, origin_y_m + (y + 0.5) * resolution_m};
+}
+
+bool LocalizationMap::isFreeAt(double x_m, double y_m) const {
+  if (!std::isfinite(x_m) || !std::isfinite(y_m)) return false;
+  const Eigen::Array2i cell = cellOf(x_m, y_m);
+  return free(cell.x(), cell.y());
+}
+
+Eigen::Vector2d LocalizationMap::center() const {
+  return {origin_x_m + 0.5 * width * resolution_m, origin_y_m + 0.5 * height * resolution_m};
+}
+
+bool LocalizationMap::isValid(std::string* error) const {
+  if (width <= 0 || height <= 0) {
+    *error = "the map is empty";
+    return false;
+  }
+  if (cells.size() != static_cast<size_t>(width) * static_cast<size_t>(height)) {
+    *error = "the map has " + std::to_string(cells.size()) + " cells for " + std::to_string(width) + " x " +
+             std::to_string(height);
+    return false;
+  }
+  if (!(resolution_m > 0.0) || !std::isfinite(origin_x_m) || !std::isfinite(origin_y_m)) {
+    *error = "the map has a bad resolution or origin";
+    return false;
+  }
+  for (int8_t c : cells) {
+    if (c == 0) return true;
+  }
+  *error = "the map has no free cell";
+  return false;
+}
+
+MapLoadResult loadMap(const std::string& path) {
+  MapLoadResult result;
+  try {
+    const io::MapServerGrid grid = io::readMapServer(path);
+    LocalizationMap map{grid.width, grid.height, grid.resolution_m, grid.origin_x_m, grid.origin_y_m, grid.cells};
+    std::string error;
+    if (!map.isValid(&error)) {
+      result.error = path + ": " + error;
+      return result;
+    }
+    result.map = std::move(map);
+  } catch (const std::exception& e) {
+    result.error = e.what();
+  }
+  return result;
+}
+
+LocalizationMap fromOccupancyPercent(int width, int height, double resolution_m, double origin_x_m, double origin_y_m,
+                                     const std::vector<int8_t>& cells, int occupied_percent, int free_percent) {
+  LocalizationMap map{width, height, resolution_m, origin_x_m, origin_y_m, {}};
+  map.cells.reserve(cells.size());
+  for (int8_t c : cells) {
+    if (c < 0) map.cells.push_back(-1);
+    else if (c >= occupied_percent) map.cells.push_back(100);
+    else if (c <= free_percent) map.cells.push_back(0);
+    else map.cells.push_back(-1);
+  }
+  return map;
+}
+
+void writeMapServer(const std::string& yaml_path, const LocalizationMap& map) {
+  const std::filesystem::path yaml(yaml_path);
+  std::filesystem::path pgm = yaml;
+  pgm.replace_extension(".pgm");
+  std::ofstream image(pgm, std::ios::binary);
+  if (!image) throw std::runtime_error(pgm.string() + ": cannot write map image");
+  image << "P5\n" << map.width << " " << map.height << "\n255\n";
+  // map_server's convention (negate 0): 254 free, 0 occupied, 205 unknown; top row first.
+  for (int y = map.height - 1; y >= 0; --y) {
+    for (int x = 0; x < map.width; ++x) {
+      const int8_t c = map.at(x, y);
+      image.put(static_cast<char>(c < 0 ? 205 : (c >= 50 ? 0 : 254)));
+    }
+  }
+  std::ofstream out(yaml);
+  if (!out) throw std::runtime_error(yaml_path + ": cannot write map yaml");
+  out.precision(10);
+  out << "image: " << pgm.filename().string() << "\nresolution: " << map.resolution_m << "\norigin: ["
+      << map.origin_x_m << ", " << map.origin_y_m << ", 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.15\n";
+  if (!out || !image) throw std::runtime_error(yaml_path + ": write failed");
+}
+
+}  // namespace cairn::localization
