@@ -242,7 +242,7 @@ double AnalyticalLocalizer::solvePlanar(const std::vector<Candidate>& candidates
 }
 
 void AnalyticalLocalizer::planar(std::vector<Candidate> candidates, LocalizationResult* result) const {
-  for (int pass = 0; pass < 2; ++pass) {
+  while (true) {
     // From the fused pose and from each marker's own: one of them starts in the right basin.
     std::vector<Pose2> starts = {result->T_field_base};
     for (size_t i = 0; i < candidates.size() && i < 4; ++i) starts.push_back(candidates[i].pose);
@@ -264,23 +264,25 @@ void AnalyticalLocalizer::planar(std::vector<Candidate> candidates, Localization
       result->status = LocalizationStatus::kNotConverged;
       return;
     }
-    // Markers whose corners still do not fit (a wrong id, a bad refinement) go, once.
-    std::vector<Candidate> kept;
-    for (size_t m = 0; m < candidates.size(); ++m) {
-      const double rms = best_r.segment(8 * static_cast<Eigen::Index>(m), 8).norm() / 2.0;
-      if (rms <= options_.max_marker_reprojection_px) kept.push_back(candidates[m]);
-    }
     result->T_field_base = best_pose;
     result->covariance = options_.corner_sigma_px * options_.corner_sigma_px *
                          (best_J.transpose() * best_J + 1e-12 * Eigen::Matrix3d::Identity()).inverse();
     result->used = static_cast<int>(candidates.size());
-    if (kept.empty()) {
+    // The marker whose corners fit worst (a wrong id, a bad refinement) goes, and the
+    // fit is redone, until every marker fits.
+    size_t worst = 0;
+    double worst_rms = -1.0;
+    for (size_t m = 0; m < candidates.size(); ++m) {
+      const double rms = best_r.segment(8 * static_cast<Eigen::Index>(m), 8).norm() / 2.0;
+      if (rms > worst_rms) worst_rms = rms, worst = m;
+    }
+    if (worst_rms <= options_.max_marker_reprojection_px) return;
+    ++result->outliers;
+    if (candidates.size() == 1) {
       result->status = LocalizationStatus::kAllOutliers;
       return;
     }
-    if (kept.size() == candidates.size()) return;
-    result->outliers += static_cast<int>(candidates.size() - kept.size());
-    candidates = std::move(kept);
+    candidates.erase(candidates.begin() + static_cast<long>(worst));
   }
 }
 

@@ -1,0 +1,64 @@
+#pragma once
+
+// Datasets from the simulated camera: robot poses on a grid (a step in x and y over a
+// region, and a list of headings) or along a trajectory, each rendered with declared
+// image effects from seed + frame index, detected, and kept as frames. Written as CSV
+// (one row per detected marker) beside a manifest (YAML) that says how to make it again.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/options.h"
+#include "core/pose2.h"
+#include "markers/image_effects.h"
+#include "markers/marker_detector.h"
+#include "markers/marker_renderer.h"
+#include "markers/mlp_localizer.h"
+
+namespace cairn::markers {
+
+struct GridSpec {
+  double x_min_m = 0.6, x_max_m = 0.7;
+  double y_min_m = 0.5, y_max_m = 0.6;
+  double step_m = 0.01;
+  std::vector<double> headings_rad = {0.0, 1.5708, 3.1416, -1.5708};
+  template <class V> void visit(V& v) {
+    v("x_min_m", x_min_m);
+    v("x_max_m", x_max_m);
+    v("y_min_m", y_min_m);
+    v("y_max_m", y_max_m);
+    v("step_m", step_m, options::Range(1e-4, 10.0));
+    v("headings_rad", headings_rad);
+  }
+};
+
+std::vector<Pose2> gridPoses(const GridSpec& grid);
+// A closed smooth loop inside the grid's region (a Lissajous figure), heading along the path.
+std::vector<Pose2> trajectoryPoses(const GridSpec& region, int frames);
+
+struct Frame {
+  Pose2 truth;
+  DetectionResult detection;
+};
+
+std::vector<Frame> renderFrames(const std::vector<Pose2>& poses, const MarkerRenderer& renderer,
+                                const MarkerDetector& detector, const ImageEffects& effects, uint64_t seed);
+// One sample per detected known marker with a pose.
+std::vector<MarkerSample> samplesFrom(const std::vector<Frame>& frames);
+
+struct DatasetManifest {
+  std::string name;
+  uint64_t seed = 0;
+  GridSpec grid;
+  ImageEffects effects;
+  std::string field_file;
+  int frames = 0;
+  int samples = 0;
+  std::string csv_file;
+};
+
+// Writes <dir>/<name>.csv and <dir>/<name>.manifest.yaml.
+void writeDataset(const std::string& dir, DatasetManifest manifest, const std::vector<Frame>& frames);
+
+}  // namespace cairn::markers
