@@ -1,0 +1,10 @@
+# The closed-loop calibrator: residuals of the declared model against a SLAM reference,
+# their causes, an effect library, joint re-estimation in Ceres, and the report.
+find_package(Ceres REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+cairn_library(calib
+  SOURCES
+    calib_data.cpp wheel_effects.cpp sensor_effects.cpp model.cpp windows.cpp estimator.cpp diagnosis.cpp
+    calibrator.cpp truth_metrics.cpp svg_plot.cpp report.cpp
+  DEPS cairn::core cairn::sensors cairn::io cairn::eval Ceres::ceres Eigen3::Eigen nlohmann_json::nlohmann_json)

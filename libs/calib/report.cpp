@@ -1,0 +1,257 @@
+#include "calib/report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "calib/svg_plot.h"
+
+namespace cairn::calib {
+namespace {
+
+nlohmann::json finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+nlohmann::json toJson(const TruthMetrics& m) {
+  if (!m.available) return nullptr;
+  return {{"ate_rmse_m", m.ate_rmse_m},
+          {"ate_heading_rmse_deg", m.ate_heading_rmse_deg},
+          {"relations", m.relations},
+          {"relation_translation_rmse_m", m.relation_translation_rmse_m},
+          {"relation_heading_rmse_deg", m.relation_heading_rmse_deg}};
+}
+
+nlohmann::json toJson(const SelectionRound& round) {
+  nlohmann::json scores = nlohmann::json::array();
+  for (const auto& s : round.scores) {
+    scores.push_back({{"effect", s.name},
+                      {"delta_bic", s.delta_bic},
+                      {"heldout_improvement", s.heldout_improvement},
+                      {"accepted", s.accepted}});
+  }
+  return {{"model", round.model}, {"candidates", scores}, {"chosen", round.chosen}};
+}
+
+nlohmann::json relationsJson(const std::vector<CauseRelation>& relations) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& r : relations) {
+    out.push_back({{"residual", r.residual}, {"cause", r.cause}, {"slope", r.slope}, {"r2", r.r2}, {"n", r.count}});
+  }
+  return out;
+}
+
+// Patch entries grouped by file, later entries of the same key winning.
+std::map<std::string, std::map<std::string, std::vector<double>>> patchByFile(const std::vector<EffectEstimate>& effects) {
+  std::map<std::string, std::map<std::string, std::vector<double>>> out;
+  for (const auto& e : effects) {
+    for (const auto& p : e.patch) out[p.file][p.key] = p.value;
+  }
+  return out;
+}
+
+std::string fmt(const char* format, double v) {
+  char text[64];
+  std::snprintf(text, sizeof(text), format, v);
+  return text;
+}
+
+std::string figuresRow(const std::string& name, const ErrorFigures& f) {
+  return "| " + name + " | " + std::to_string(f.windows) + " | " + fmt("%.4f", f.translation_rmse_m) + " | " +
+         fmt("%.2f", f.translation_per_path_percent) + " | " + fmt("%.3f", f.heading_rmse_deg) + " | " +
+         fmt("%.3f", f.gyro_heading_rmse_deg) + " |\n";
+}
+
+std::string truthRow(const std::string& name, const TruthMetrics& m) {
+  return "| " + name + " | " + fmt("%.4f", m.ate_rmse_m) + " | " + fmt("%.3f", m.ate_heading_rmse_deg) + " | " +
+         fmt("%.4f", m.relation_translation_rmse_m) + " | " + fmt("%.3f", m.relation_heading_rmse_deg) + " |\n";
+}
+
+void writeFile(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error(path.string() + ": cannot write");
+}
+
+}  // namespace
+
+nlohmann::json toJson(const LoopReport& report) {
+  const CalibrationResult& r = report.final;
+  nlohmann::json effects = nlohmann::json::array();
+  for (const auto& e : r.effects) {
+    nlohmann::json parameters = nlohmann::json::object(), stddev = nlohmann::json::object(),
+                   raw = nlohmann::json::object(), raw_stddev = nlohmann::json::object();
+    for (size_t i = 0; i < e.reported.size(); ++i) {
+      parameters[e.reported[i].name] = e.reported[i].value;
+      stddev[e.reported[i].name] = finite(e.reported_stddev[i]);
+    }
+    for (size_t i = 0; i < e.parameters.size(); ++i) {
+      raw[e.parameter_names[i]] = e.parameters[i];
+      raw_stddev[e.parameter_names[i]] = finite(e.stddev[i]);
+    }
+    effects.push_back({{"name", e.name},
+                       {"description", e.description},
+                       {"parameters", parameters},
+                       {"stddev", stddev},
+                       {"model_parameters", raw},
+                       {"model_stddev", raw_stddev}});
+  }
+  nlohmann::json before = nlohmann::json(r.before.asMap()), after = nlohmann::json(r.after.asMap());
+  nlohmann::json iterations = nlohmann::json::array();
+  for (const auto& it : report.iterations) {
+    nlohmann::json rounds = nlohmann::json::array();
+    for (const auto& round : it.rounds) rounds.push_back(toJson(round));
+    iterations.push_back({{"index", it.index},
+                          {"reference_poses", it.reference_poses},
+                          {"effects", it.effects},
+                          {"yaw_rate_lag_s", it.lag.valid ? nlohmann::json(it.lag.lag_s) : nlohmann::json(nullptr)},
+                          {"selection", rounds},
+                          {"slam_vs_ground_truth", toJson(it.slam_truth)}});
+  }
+  nlohmann::json patch = nlohmann::json::object();
+  for (const auto& [file, keys] : patchByFile(r.effects)) {
+    for (const auto& [key, value] : keys) patch[file][key] = value.size() == 1 ? nlohmann::json(value[0]) : nlohmann::json(value);
+  }
+  nlohmann::json slam = nlohmann::json::object();
+  if (!report.iterations.empty()) {
+    slam["before"] = toJson(report.iterations.front().slam_truth);
+    slam["after"] = toJson(report.iterations.back().slam_truth);
+  }
+  return {{"log", report.log_path},
+          {"config", report.config_dir},
+          {"declared",
+           {{"wheel_radius_left_m", report.declared.odometry.wheel_radius_left_m},
+            {"wheel_radius_right_m", report.declared.odometry.wheel_radius_right_m},
+            {"track_width_m", report.declared.odometry.track_width_m},
+            {"ticks_per_revolution", report.declared.odometry.ticks_per_revolution},
+            {"lidar_mount_xyyaw", {report.declared.T_base_laser.x(), report.declared.T_base_laser.y(),
+                                   report.declared.T_base_laser.yaw()}}}},
+          {"effects", effects},
+          {"significant_effects_remaining", !report.converged},
+          {"before", before},
+          {"after", after},
+          {"heldout",
+           {{"fit_windows", r.num_fit_windows},
+            {"test_windows", r.num_test_windows},
+            {"note", "errors over windows of fixed path length in the held-out part of the log, against the final SLAM "
+                     "reference; 'before' is the declared model, 'after' the model fitted on the other part"}}},
+          {"slam_vs_ground_truth", slam},
+          {"config_patch", patch},
+          {"diagnosis", {{"before", relationsJson(r.relations_before)}, {"after", relationsJson(r.relations_after)}}},
+          {"iterations", iterations},
+          {"fit_summary", r.fit_summary}};
+}
+
+std::string configPatchYaml(const std::vector<EffectEstimate>& effects) {
+  std::ostringstream out;
+  out << "# Corrections found by cairn-calibrate, by config file and dotted key. calibration.yaml\n"
+         "# holds quantities the stack has no key for yet.\n";
+  const auto by_file = patchByFile(effects);
+  if (by_file.empty()) out << "{}\n";
+  for (const auto& [file, keys] : by_file) {
+    out << file << ":\n";
+    for (const auto& [key, value] : keys) {
+      out << "  " << key << ": ";
+      if (value.size() == 1) {
+        out << fmt("%.9g", value[0]);
+      } else {
+        out << "[";
+        for (size_t i = 0; i < value.size(); ++i) out << (i ? ", " : "") << fmt("%.9g", value[i]);
+        out << "]";
+      }
+      out << "\n";
+    }
+  }
+  return out.str();
+}
+
+std::string toMarkdown(const LoopReport& report) {
+  const CalibrationResult& r = report.final;
+  std::ostringstream md;
+  md << "# Calibration report\n\nLog: `" << report.log_path << "`, declared configs: `" << report.config_dir << "`.\n\n";
+  md << "## Effects found\n\n";
+  if (r.effects.empty()) md << "No significant effect: the declared model explains the data.\n\n";
+  for (const auto& e : r.effects) {
+    md << "- **" << e.name << "**: " << e.description << ".";
+    for (size_t i = 0; i < e.reported.size(); ++i) {
+      md << " " << e.reported[i].name << " = " << fmt("%.6g", e.reported[i].value);
+      if (std::isfinite(e.reported_stddev[i])) md << " ± " << fmt("%.2g", e.reported_stddev[i]);
+      md << (i + 1 < e.reported.size() ? ";" : "");
+    }
+    md << "\n";
+  }
+  md << "\n" << (report.converged ? "The last pass found nothing further: no significant effect remains.\n"
+                                  : "The loop stopped at its iteration limit before it settled.\n");
+  md << "\n## Held-out odometry prediction error\n\nFitted on " << r.num_fit_windows
+     << " windows of the first part of the log; scored on windows of fixed path length in the rest, against the "
+        "final SLAM reference.\n\n";
+  md << "| model | windows | translation RMSE (m) | translation / path (%) | heading RMSE (deg) | gyro heading RMSE "
+        "(deg) |\n|---|---|---|---|---|---|\n";
+  md << figuresRow("declared (before)", r.before) << figuresRow("calibrated (after)", r.after);
+  if (!report.iterations.empty() && report.iterations.front().slam_truth.available) {
+    md << "\n## SLAM against ground truth\n\n| SLAM run | ATE RMSE (m) | ATE heading (deg) | relation RMSE (m) | "
+          "relation heading (deg) |\n|---|---|---|---|---|\n";
+    md << truthRow("declared model", report.iterations.front().slam_truth)
+       << truthRow("calibrated model", report.iterations.back().slam_truth);
+  }
+  md << "\n## Passes of the loop\n\n";
+  for (const auto& it : report.iterations) {
+    md << "Pass " << it.index << " (" << it.reference_poses << " reference poses, yaw-rate lag "
+       << (it.lag.valid ? fmt("%.4f s", it.lag.lag_s) : std::string("n/a")) << "):";
+    for (const auto& round : it.rounds) {
+      md << "\n- with {";
+      for (size_t i = 0; i < round.model.size(); ++i) md << (i ? ", " : "") << round.model[i];
+      md << "}:";
+      for (const auto& s : round.scores) {
+        md << " " << s.name << " ΔBIC " << fmt("%.1f", s.delta_bic) << " held-out "
+           << fmt("%+.1f%%", 100.0 * s.heldout_improvement) << (s.accepted ? " ✓" : "") << ";";
+      }
+      md << " → " << (round.chosen.empty() ? std::string("nothing significant") : "add " + round.chosen);
+    }
+    md << "\n\n";
+  }
+  md << "## Strongest residual–cause relations (R², before → after)\n\n| residual | cause | R² before | R² after |\n"
+        "|---|---|---|---|\n";
+  std::vector<size_t> order(r.relations_before.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return r.relations_before[a].r2 > r.relations_before[b].r2; });
+  for (size_t k = 0; k < std::min<size_t>(8, order.size()); ++k) {
+    const auto& b = r.relations_before[order[k]];
+    const double after = order[k] < r.relations_after.size() ? r.relations_after[order[k]].r2 : 0.0;
+    md << "| " << b.residual << " | " << b.cause << " | " << fmt("%.3f", b.r2) << " | " << fmt("%.3f", after) << " |\n";
+  }
+  md << "\nPlots: `residuals_forward_m.svg`, `residuals_lateral_m.svg`, `residuals_heading_rad.svg`, "
+        "`residuals_gyro_rad.svg` (red before, blue after).\n\n## Config patch\n\n```yaml\n"
+     << configPatchYaml(r.effects) << "```\n";
+  return md.str();
+}
+
+void writeReport(const LoopReport& report, const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path out(dir);
+  writeFile(out / "report.json", toJson(report).dump(2) + "\n");
+  writeFile(out / "report.md", toMarkdown(report));
+  writeFile(out / "config_patch.yaml", configPatchYaml(report.final.effects));
+  const CalibrationResult& r = report.final;
+  for (int c = 0; c < kNumComponents; ++c) {
+    std::vector<ScatterPanel> panels;
+    for (const std::string& cause : causeNames()) {
+      ScatterPanel p;
+      p.title = cause;
+      p.y_label = componentName(c);
+      for (size_t i = 0; i < r.windows.size(); ++i) {
+        if (c == kGyro && !r.residuals_before[i].has_gyro) continue;
+        p.x.push_back(causeValue(r.windows[i], cause));
+        p.y_before.push_back(residualValue(r.residuals_before[i], c));
+        p.y_after.push_back(residualValue(r.residuals_after[i], c));
+      }
+      panels.push_back(std::move(p));
+    }
+    writeFile(out / (std::string("residuals_") + componentName(c) + ".svg"),
+              renderScatterSvg(std::string("window residual ") + componentName(c) + " against its candidate causes",
+                               panels));
+  }
+}
+
+}  // namespace cairn::calib

@@ -1,0 +1,40 @@
+#pragma once
+
+// The calibration report: report.json (effects with parameters and standard deviations,
+// before/after held-out errors, the config patch, the diagnosis and every selection
+// round), report.md, config_patch.yaml, and residual-vs-cause plots (SVG).
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "calib/calibrator.h"
+#include "calib/truth_metrics.h"
+
+namespace cairn::calib {
+
+struct LoopIteration {
+  int index = 0;
+  int reference_poses = 0;
+  std::vector<std::string> effects;  // chosen in this pass
+  LagEstimate lag;
+  std::vector<SelectionRound> rounds;
+  TruthMetrics slam_truth;  // the SLAM reference of this pass against ground truth
+};
+
+struct LoopReport {
+  std::string log_path, config_dir;
+  DeclaredModel declared;
+  std::vector<LoopIteration> iterations;
+  CalibrationResult final;  // the last pass
+  bool converged = false;   // the last pass found the effects of the one before
+};
+
+nlohmann::json toJson(const LoopReport& report);
+std::string toMarkdown(const LoopReport& report);
+std::string configPatchYaml(const std::vector<EffectEstimate>& effects);
+// Writes every file of the report into `dir` (created if needed); throws std::runtime_error.
+void writeReport(const LoopReport& report, const std::string& dir);
+
+}  // namespace cairn::calib

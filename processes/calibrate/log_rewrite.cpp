@@ -1,0 +1,70 @@
+#include "log_rewrite.h"
+
+#include <algorithm>
+
+#include "bus/log_file.h"
+#include "cairn/laser_scan_t.hpp"
+#include "cairn/wheel_odometry_t.hpp"
+
+namespace cairn::calibrate {
+namespace {
+
+template <class Msg> std::vector<uint8_t> encode(const Msg& msg) {
+  std::vector<uint8_t> data(static_cast<size_t>(msg.getEncodedSize()));
+  msg.encode(data.data(), 0, static_cast<int>(data.size()));
+  return data;
+}
+
+cairn::wheel_odometry_t odometryMsg(const io::StampedPose& p, const io::StampedPose* previous) {
+  cairn::wheel_odometry_t msg{};
+  msg.utime = p.utime;
+  msg.frame_id = "odom";
+  msg.child_frame_id = "base_link";
+  msg.x_m = p.pose.x();
+  msg.y_m = p.pose.y();
+  msg.yaw_rad = p.pose.yaw();
+  if (previous && p.utime > previous->utime) {
+    const Eigen::Vector3d xi = previous->pose.between(p.pose).log();
+    const double dt = utimeToSeconds(p.utime - previous->utime);
+    msg.vx_mps = xi.x() / dt;
+    msg.yaw_rate_radps = xi.z() / dt;
+  }
+  return msg;
+}
+
+}  // namespace
+
+int64_t rewriteLog(const RewriteRequest& request) {
+  std::vector<bus::LogEvent> events;
+  bus::LogReader reader(request.input);
+  const Utime shift = secondsToUtime(request.scan_shift_s);
+  while (auto event = reader.next()) {
+    if (event->channel == request.odometry_channel) continue;
+    if (event->channel == request.scan_channel && shift != 0) {
+      cairn::laser_scan_t msg{};
+      if (msg.decode(event->data.data(), 0, static_cast<int>(event->data.size())) !=
+          static_cast<int>(event->data.size())) {
+        continue;  // the mapper would drop it too
+      }
+      msg.utime += shift;
+      event->utime += shift;
+      event->data = encode(msg);
+    }
+    events.push_back(std::move(*event));
+  }
+  for (size_t i = 0; i < request.odometry.size(); ++i) {
+    bus::LogEvent e;
+    e.utime = request.odometry[i].utime;
+    e.channel = request.odometry_channel;
+    e.data = encode(odometryMsg(request.odometry[i], i > 0 ? &request.odometry[i - 1] : nullptr));
+    events.push_back(std::move(e));
+  }
+  std::stable_sort(events.begin(), events.end(),
+                   [](const bus::LogEvent& a, const bus::LogEvent& b) { return a.utime < b.utime; });
+  bus::LogWriter writer(request.output);
+  for (const auto& e : events) writer.write(e.utime, e.channel, e.data.data(), e.data.size());
+  writer.flush();
+  return writer.eventsWritten();
+}
+
+}  // namespace cairn::calibrate
