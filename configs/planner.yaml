@@ -29,6 +29,7 @@ navigator:
     endpoint_relief_m: 0.5
     timeout_s: 0.1
     cost_weight: 3.0
+    astar_heuristic_weight: 1.0  # > 1: weighted A* (bounded suboptimal, faster)
     rrt_range_m: 2.0
     seed: 1
   local_planner:

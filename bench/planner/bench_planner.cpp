@@ -47,6 +47,8 @@ int main(int argc, char** argv) {
   double replan_period_s = 0.0;
   app.add_option("--replan-period", replan_period_s, "periodic replanning in the deviation study (s, 0 off)");
   app.add_option("--json", json_path);
+  bool skip_deviation = false;
+  app.add_flag("--skip-deviation", skip_deviation, "planning times only");
   CLI11_PARSE(app, argc, argv);
 
   const auto planner = cairn::options::loadFile<cairn::planner::PlannerProcessOptions>(planner_config);
@@ -61,20 +63,24 @@ int main(int argc, char** argv) {
   const auto& p = json["planning"];
   std::cout << "## Global planning, " << pairs << " random pairs in the free space of " << sim_options.world.segments_file << " ("
             << grid.width << " x " << grid.height << " cells of " << grid.resolution_m << " m)\n\n"
-            << "| planner | median ms | p95 ms | max ms | success |\n|---|---|---|---|---|\n";
-  for (const char* name : {"rrt_connect", "astar"}) {
-    const auto& r = p[name];
-    std::cout << "| " << name << " | " << fixed(r["median_ms"], 2) << " | " << fixed(r["p95_ms"], 2) << " | "
-              << fixed(r["max_ms"], 2) << " | " << fixed(100.0 * r["success_rate"].get<double>(), 0) << " % |\n";
+            << "| planner | median ms | p95 ms | max ms | success | length / A* (median, p95) | cells expanded (median) |\n"
+            << "|---|---|---|---|---|---|---|\n";
+  for (const auto& name : p["rows"]) {
+    const auto& r = p[name.get<std::string>()];
+    std::cout << "| " << name.get<std::string>() << " | " << fixed(r["median_ms"], 2) << " | " << fixed(r["p95_ms"], 2)
+              << " | " << fixed(r["max_ms"], 2) << " | " << fixed(100.0 * r["success_rate"].get<double>(), 0) << " % | "
+              << fixed(r["length_ratio_to_astar_median"], 3) << ", " << fixed(r["length_ratio_to_astar_p95"], 3) << " | "
+              << (r.contains("expansions_median") ? fixed(r["expansions_median"], 0) : std::string()) << " |\n";
   }
-  std::cout << "\nRRT-Connect path length / A*: median " << fixed(p["length_ratio_rrt_to_astar_median"], 3) << ", p95 "
-            << fixed(p["length_ratio_rrt_to_astar_p95"], 3) << " (A* paths: median "
-            << fixed(p["astar_path_length_m_median"], 1) << " m, longest " << fixed(p["astar_path_length_m_max"], 1)
-            << " m)\n";
+  std::cout << "\nA* over its same-run baseline (the A* before optimisation): " << fixed(p["astar_speedup_median"], 2)
+            << "x faster at the median, " << fixed(p["astar_speedup_p95"], 2) << "x at p95. A* paths: median "
+            << fixed(p["astar"]["path_length_m_median"], 1) << " m, longest " << fixed(p["astar"]["path_length_m_max"], 1)
+            << " m\n";
 
   std::cout << "\n## Route deviation (ground truth to planned path), " << sim_config << " route, one lap, periodic replanning " << (replan_period_s > 0 ? fixed(replan_period_s, 1) + " s" : std::string("off")) << "\n\n"
             << "| controller | speed m/s | max dev m | mean dev m | reference max m | goals | collisions | sim s |\n"
             << "|---|---|---|---|---|---|---|---|\n";
+  if (skip_deviation) controllers.clear();
   for (const std::string& controller : controllers) {
     auto options = planner.navigator;
     options.local_planner.controller = controller;

@@ -1,8 +1,11 @@
 #include "planning_times.h"
 
 #include <algorithm>
+#include <functional>
+#include <memory>
 #include <random>
 
+#include "baseline_astar.h"
 #include "planning/astar_planner.h"
 #include "planning/path_smoothing.h"
 #include "planning/rrt_connect_planner.h"
@@ -35,6 +38,14 @@ std::vector<Eigen::Vector2d> reachableCells(const planning::Costmap& costmap, co
   return cells;
 }
 
+struct Contender {
+  std::string name;
+  std::unique_ptr<planning::GlobalPlanner> planner;
+  std::function<double()> expansions = nullptr;  // A* variants: cells expanded by the last plan
+  std::vector<double> ms = {}, ratios = {}, lengths = {}, expanded = {};
+  int ok = 0;
+};
+
 }  // namespace
 
 nlohmann::json planningTimes(const planning::Costmap& costmap, const planning::GlobalPlannerOptions& options,
@@ -42,35 +53,55 @@ nlohmann::json planningTimes(const planning::Costmap& costmap, const planning::G
   std::mt19937 rng(seed);
   const std::vector<Eigen::Vector2d> free = reachableCells(costmap, inside, options.max_cost);
   std::uniform_int_distribution<size_t> pick(0, free.size() - 1);
-  planning::RrtConnectPlanner rrt(options);
-  planning::AStarPlanner astar(options);
-  std::vector<double> rrt_ms, astar_ms, ratios, astar_lengths;
-  int rrt_ok = 0, astar_ok = 0, rrt_outside = 0;
+  std::vector<Contender> contenders;
+  const auto addAStar = [&](const std::string& name, double heuristic_weight) {
+    planning::GlobalPlannerOptions o = options;
+    o.astar_heuristic_weight = heuristic_weight;
+    auto astar = std::make_unique<planning::AStarPlanner>(o);
+    const planning::AStarPlanner* raw = astar.get();
+    contenders.push_back({name, std::move(astar), [raw] { return static_cast<double>(raw->lastExpansions()); }});
+  };
+  contenders.push_back({"astar_baseline", std::make_unique<BaselineAStarPlanner>(options), nullptr});
+  addAStar("astar", 1.0);
+  addAStar("astar_w1.5", 1.5);
+  contenders.push_back({"rrt_connect", std::make_unique<planning::RrtConnectPlanner>(options), nullptr});
+  const size_t reference = 1;  // path lengths relative to optimal A*
   for (int i = 0; i < pairs; ++i) {
     const Eigen::Vector2d start = free[pick(rng)], goal = free[pick(rng)];
-    const planning::PlanResult a = astar.plan(costmap, start, goal);
-    const planning::PlanResult r = rrt.plan(costmap, start, goal);
-    astar_ms.push_back(1e3 * a.planning_time_s);
-    rrt_ms.push_back(1e3 * r.planning_time_s);
-    astar_ok += a.solved();
-    rrt_ok += r.solved();
-    if (a.solved()) astar_lengths.push_back(planning::pathLength(a.path));
-    if (a.solved() && r.solved()) ratios.push_back(planning::pathLength(r.path) / planning::pathLength(a.path));
-    rrt_outside += !r.solved() && a.solved();
+    std::vector<planning::PlanResult> results;
+    for (Contender& c : contenders) {
+      results.push_back(c.planner->plan(costmap, start, goal));
+      const planning::PlanResult& r = results.back();
+      c.ms.push_back(1e3 * r.planning_time_s);
+      c.ok += r.solved();
+      if (r.solved()) c.lengths.push_back(planning::pathLength(r.path));
+      if (c.expansions) c.expanded.push_back(c.expansions());
+    }
+    const planning::PlanResult& a = results[reference];
+    for (size_t k = 0; k < contenders.size(); ++k) {
+      if (a.solved() && results[k].solved()) {
+        contenders[k].ratios.push_back(planning::pathLength(results[k].path) / planning::pathLength(a.path));
+      }
+    }
   }
-  const auto row = [&](const std::vector<double>& ms, int ok) {
-    return nlohmann::json{{"median_ms", quantile(ms, 0.5)}, {"p95_ms", quantile(ms, 0.95)}, {"max_ms", quantile(ms, 1.0)},
-                          {"success_rate", static_cast<double>(ok) / pairs}};
-  };
-  nlohmann::json out = {{"pairs", pairs},
-                        {"reachable_cells", free.size()},
-                        {"rrt_connect", row(rrt_ms, rrt_ok)},
-                        {"astar", row(astar_ms, astar_ok)},
-                        {"length_ratio_rrt_to_astar_median", quantile(ratios, 0.5)},
-                        {"length_ratio_rrt_to_astar_p95", quantile(ratios, 0.95)},
-                        {"astar_path_length_m_median", quantile(astar_lengths, 0.5)},
-                        {"astar_path_length_m_max", quantile(astar_lengths, 1.0)},
-                        {"rrt_failed_where_astar_solved", rrt_outside}};
+  nlohmann::json out = {{"pairs", pairs}, {"reachable_cells", free.size()}, {"rows", nlohmann::json::array()}};
+  for (const Contender& c : contenders) {
+    nlohmann::json row = {{"median_ms", quantile(c.ms, 0.5)},
+                          {"p95_ms", quantile(c.ms, 0.95)},
+                          {"max_ms", quantile(c.ms, 1.0)},
+                          {"success_rate", static_cast<double>(c.ok) / pairs},
+                          {"length_ratio_to_astar_median", quantile(c.ratios, 0.5)},
+                          {"length_ratio_to_astar_p95", quantile(c.ratios, 0.95)},
+                          {"path_length_m_median", quantile(c.lengths, 0.5)},
+                          {"path_length_m_max", quantile(c.lengths, 1.0)}};
+    if (!c.expanded.empty()) row["expansions_median"] = quantile(c.expanded, 0.5);
+    out[c.name] = row;
+    out["rows"].push_back(c.name);
+  }
+  const auto& base = out["astar_baseline"];
+  const auto& fast = out["astar"];
+  out["astar_speedup_median"] = base["median_ms"].get<double>() / std::max(1e-9, fast["median_ms"].get<double>());
+  out["astar_speedup_p95"] = base["p95_ms"].get<double>() / std::max(1e-9, fast["p95_ms"].get<double>());
   return out;
 }
 

@@ -61,6 +61,8 @@ class Costmap {
   bool toCell(const Eigen::Vector2d& p_map, int* ix, int* iy) const;
   Eigen::Vector2d cellCenter(int ix, int iy) const;
   uint8_t cost(int ix, int iy) const { return costs_[index(ix, iy)]; }
+  // Row-major costs, width() per row (for searches that walk cell indices).
+  const uint8_t* costs() const { return costs_.data(); }
   // Lethal outside the map.
   uint8_t costAt(const Eigen::Vector2d& p_map) const;
   // The highest cost on the straight segment a-b (sampled at half a cell).

@@ -34,6 +34,7 @@ struct GlobalPlannerOptions {
   double endpoint_relief_m = 0.5;       // ...near a start or goal that itself lies in the band
   double timeout_s = 0.1;
   double cost_weight = 3.0;             // extra step cost at cost 252 (A* and shortcuts)
+  double astar_heuristic_weight = 1.0;  // > 1: weighted A*, cost within that factor of the best
   double rrt_range_m = 2.0;             // RRT-Connect extension length
   int seed = 1;
   template <class V> void visit(V& v) {
@@ -43,6 +44,7 @@ struct GlobalPlannerOptions {
     v("endpoint_relief_m", endpoint_relief_m, options::Range(0.0, 5.0));
     v("timeout_s", timeout_s, options::Range(0.001, 60.0));
     v("cost_weight", cost_weight, options::Range(0.0, 100.0));
+    v("astar_heuristic_weight", astar_heuristic_weight, options::Range(1.0, 10.0));
     v("rrt_range_m", rrt_range_m, options::Range(0.01, 100.0));
     v("seed", seed, options::AtLeast(0));
   }
