@@ -20,7 +20,8 @@ struct Target {
 const Target kTargets[] = {{"robot_localization EKF", -40.0454, -76.9988}, {"robot_localization UKF", -39.7333, -76.9820}};
 const std::vector<FilterRun> kFilters = {{"EKF", "configs/fusion/husky.yaml"},
                                         {"UKF", "configs/fusion/husky_ukf.yaml"},
-                                        {"AUKF", "configs/fusion/husky_aukf.yaml"}};
+                                        {"AUKF", "configs/fusion/husky_aukf.yaml"},
+                                        {"EKF-gyro", "configs/fusion/husky_gyro.yaml"}};
 
 }  // namespace
 
@@ -44,7 +45,9 @@ std::optional<BenchPart> huskyBench(const std::string& out_dir, const std::strin
   const NamedTracks estimates = estimatesFor(kFilters, log, out_dir + "/fusion_husky_");
   BenchPart part;
   std::ostringstream md;
-  md << "Husky `test1.bag` (IMU + wheel odometry fused; GPS only as reference, " << gps.size() << " fixes)\n\n"
+  md << "Husky `test1.bag` (IMU + wheel odometry fused as in robot_localization's test, IMU mount applied; "
+        "EKF-gyro: the gyro's yaw rate instead of the IMU's absolute yaw; GPS only as reference, "
+     << gps.size() << " fixes)\n\n"
      << "| estimate | final x m | final y m | to r_l EKF m | to r_l UKF m | path RMSE vs GPS m (aligned) |\n"
      << "|---|---|---|---|---|---|\n";
   for (const auto& [name, track] : estimates) {
