@@ -20,7 +20,7 @@ struct ScanToMapOptions {
   mapping::FastCorrelativeScanMatcherOptions relocalization;
   int global_branch_and_bound_depth = 7;
   mapping::AdaptiveVoxelFilterOptions voxel_filter;
-  double min_score = 0.5;            // a match below this is poor
+  double min_score = 0.4;            // a match below this is poor
   int lost_after_poor_matches = 5;   // consecutive poor matches: lost, relocalize
   double relocalization_min_score = 0.6;
   double min_sigma_xy_m = 0.01;      // covariance floor

@@ -1,0 +1,11 @@
+# Message conversion and the odometry buffer are their own library so their tests need no bus.
+cairn_library(localizer_messages SOURCES localizer_messages.cpp odometry_buffer.cpp
+  DEPS cairn::localization cairn::bus cairn::lcmtypes)
+target_include_directories(cairn_localizer_messages PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+cairn_process(localizer SOURCES main.cpp localizer_node.cpp DEPS cairn::localizer_messages cairn::bus)
+cairn_tests(localizer SOURCES localizer_messages_test.cpp odometry_buffer_test.cpp DEPS cairn::localizer_messages)
+
+# Maps for the localizer from the simulator's world or a mapper log (tests, bench, real data).
+cairn_library(localizer_maps SOURCES world_map.cpp DEPS cairn::localization cairn::sim cairn::bus cairn::lcmtypes)
+target_include_directories(cairn_localizer_maps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+cairn_process(map-export SOURCES map_export_main.cpp DEPS cairn::localizer_maps)

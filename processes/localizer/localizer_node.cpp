@@ -1,0 +1,161 @@
+#include "localizer_node.h"
+
+#include <memory>
+
+#include <spdlog/spdlog.h>
+
+#include "bus/msg_conversion.h"
+#include "cairn/wheel_odometry_t.hpp"
+#include "localizer_messages.h"
+#include "odometry_buffer.h"
+
+namespace cairn::localizer {
+namespace {
+
+struct State {
+  explicit State(const LocalizerProcessOptions& o)
+      : options(o), odometry(o.process.max_odometry_gap_s) {}
+  LocalizerProcessOptions options;
+  std::unique_ptr<localization::Localizer> localizer;
+  std::string map_problem;
+  OdometryBuffer odometry;
+  Utime last_scan_utime = 0;
+  std::string last_state;
+  localization::BeamCounts beams_total;
+};
+
+std::string stateName(const State& state) {
+  if (!state.localizer) return "no_map";
+  return localization::toString(state.localizer->status().state);
+}
+
+void publishStatus(bus::Runtime& rt, State& state) {
+  const std::string& channel = state.options.process.status_channel;
+  const std::string name = stateName(state);
+  if (!state.localizer) {
+    localization::LocalizerStatus none;
+    none.lost = true;
+    none.last_problem = state.map_problem;
+    rt.bus().publish(channel, toStatusMsg(rt.now(), state.options.localizer.algorithm, name, none, {}));
+    rt.setState("no map: " + state.map_problem);
+    return;
+  }
+  const auto status = state.localizer->status();
+  rt.bus().publish(channel, toStatusMsg(rt.now(), state.localizer->algorithm(), name, status,
+                                        state.localizer->estimate()));
+  rt.setState(name + ", " + std::to_string(status.num_particles) + " particles, score " + std::to_string(status.score));
+  state.last_state = name;
+}
+
+void onScan(bus::Runtime& rt, State& state, const cairn::laser_scan_t& msg) {
+  const auto& p = state.options.process;
+  if (msg.utime <= state.last_scan_utime) {
+    rt.bus().countDropped(p.scan_channel, "scan stamp not after the previous one");
+    return;
+  }
+  LaserScan scan;
+  if (!bus::fromMsg(msg, &scan)) {
+    rt.bus().countDropped(p.scan_channel, "beam arrays disagree with num_beams");
+    return;
+  }
+  const auto T_odom_base = state.odometry.at(msg.utime);
+  if (!T_odom_base) {
+    rt.bus().countDropped(p.scan_channel, "no odometry at the scan stamp");
+    return;
+  }
+  state.last_scan_utime = msg.utime;
+  const auto& m = p.lidar_mount_xyyaw;
+  localization::BeamCounts counts;
+  const auto beams = localization::selectBeams(scan, Pose2(m[0], m[1], m[2]), state.options.localizer.beams, &counts);
+  state.beams_total.valid += counts.valid;
+  state.beams_total.no_return += counts.no_return;
+  state.beams_total.invalid += counts.invalid;
+  state.localizer->addScan(msg.utime, *T_odom_base, beams);
+  const auto estimate = state.localizer->estimate();
+  if (estimate.valid) {
+    rt.bus().publish(p.pose_channel, toPoseMsg(estimate));
+    rt.bus().publish(p.correction_channel, toCorrectionMsg(estimate));
+  }
+  if (stateName(state) != state.last_state) publishStatus(rt, state);
+}
+
+void onOdometry(bus::Runtime& rt, State& state, Utime utime, const Pose2& T_odom_base) {
+  if (!state.odometry.add(utime, T_odom_base)) {
+    rt.bus().countDropped(state.options.process.odometry_channel, "odometry not finite or out of order");
+  }
+}
+
+void onInitialPose(bus::Runtime& rt, State& state, const cairn::pose2_stamped_t& msg) {
+  const auto& s = state.options.process.initial_sigma_xyyaw;
+  const Pose2 pose(msg.x_m, msg.y_m, msg.yaw_rad);  // NaN stays NaN: the localizer rejects it
+  if (!state.localizer->setInitialPose(pose, initialCovariance(msg, Eigen::Vector3d(s[0], s[1], s[2])))) {
+    rt.bus().countDropped(state.options.process.initial_pose_channel, state.localizer->status().last_problem);
+    spdlog::warn("localizer: {}", state.localizer->status().last_problem);
+  } else {
+    spdlog::info("localizer: initial pose ({:.2f}, {:.2f}, {:.2f})", msg.x_m, msg.y_m, msg.yaw_rad);
+  }
+  publishStatus(rt, state);
+}
+
+void start(State& state) {
+  const auto& p = state.options.process;
+  if (p.start == "global") {
+    state.localizer->startGlobalLocalization();
+  } else if (p.start == "pose") {
+    const auto& x = p.initial_pose_xyyaw;
+    const auto& s = p.initial_sigma_xyyaw;
+    if (!state.localizer->setInitialPose(Pose2(x[0], x[1], x[2]), Eigen::Vector3d(s[0] * s[0], s[1] * s[1], s[2] * s[2]).asDiagonal())) {
+      spdlog::warn("localizer: configured {}; waiting for {}", state.localizer->status().last_problem,
+                   p.initial_pose_channel);
+    }
+  }
+}
+
+void finish(const State& state) {
+  if (!state.localizer) {
+    spdlog::info("localizer: no map ({})", state.map_problem);
+    return;
+  }
+  const auto s = state.localizer->status();
+  spdlog::info("localizer: {} {}, {} scans, {} updates, {} bad scans, {} rejected initial poses, {} recoveries, "
+               "{} particles, score {:.3f}; beams: {} valid, {} no return, {} invalid",
+               state.localizer->algorithm(), stateName(state), s.num_scans, s.num_updates, s.num_bad_scans,
+               s.num_rejected_initial_poses, s.num_recoveries, s.num_particles, s.score, state.beams_total.valid,
+               state.beams_total.no_return, state.beams_total.invalid);
+}
+
+}  // namespace
+
+void attachLocalizer(bus::Runtime& rt, const LocalizerProcessOptions& options) {
+  auto state = std::make_shared<State>(options);
+  localization::MapLoadResult loaded = localization::loadMap(options.process.map_file);
+  rt.every(1.0, [&rt, state] { publishStatus(rt, *state); });
+  rt.onShutdown([&rt, state] {
+    publishStatus(rt, *state);
+    finish(*state);
+  });
+  if (!loaded.map) {
+    state->map_problem = loaded.error;
+    spdlog::error("localizer: the map did not load: {}", loaded.error);
+    return;
+  }
+  state->localizer = localization::makeLocalizer(options.localizer, std::move(*loaded.map));
+  start(*state);
+  const auto& p = options.process;
+  if (p.odometry_type == "wheel_odometry_t") {
+    rt.bus().subscribe<cairn::wheel_odometry_t>(p.odometry_channel, [&rt, state](const cairn::wheel_odometry_t& msg) {
+      onOdometry(rt, *state, msg.utime, Pose2(msg.x_m, msg.y_m, msg.yaw_rad));
+    });
+  } else {
+    rt.bus().subscribe<cairn::pose2_stamped_t>(p.odometry_channel, [&rt, state](const cairn::pose2_stamped_t& msg) {
+      onOdometry(rt, *state, msg.utime, bus::fromMsg(msg));
+    });
+  }
+  rt.bus().subscribe<cairn::laser_scan_t>(p.scan_channel,
+                                          [&rt, state](const cairn::laser_scan_t& msg) { onScan(rt, *state, msg); });
+  rt.bus().subscribe<cairn::pose2_stamped_t>(p.initial_pose_channel, [&rt, state](const cairn::pose2_stamped_t& msg) {
+    onInitialPose(rt, *state, msg);
+  });
+}
+
+}  // namespace cairn::localizer

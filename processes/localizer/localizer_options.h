@@ -1,0 +1,53 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/options.h"
+#include "localization/localizer_factory.h"
+
+namespace cairn::localizer {
+
+struct ProcessOptions {
+  std::string map_file;  // map_server PGM+YAML (see localization::loadMap)
+  std::string scan_channel = "LIDAR_SCAN";
+  std::string odometry_channel = "ODOM_WHEEL";
+  std::string odometry_type = "wheel_odometry_t";  // or pose2_stamped_t (cairn-fusion's POSE_ODOM)
+  std::string initial_pose_channel = "INITIAL_POSE";
+  std::string pose_channel = "POSE_LOCALIZED";
+  std::string correction_channel = "TF_MAP_ODOM";
+  std::string status_channel = "LOCALIZATION_STATUS";
+  std::vector<double> lidar_mount_xyyaw{0.0, 0.0, 0.0};  // T_base_laser
+  std::string start = "global";  // "global": search the whole map; "pose": initial_pose_xyyaw; "wait": INITIAL_POSE
+  std::vector<double> initial_pose_xyyaw{0.0, 0.0, 0.0};
+  // Initial-pose uncertainty, also for an INITIAL_POSE whose covariance is all zero (the dashboard's).
+  std::vector<double> initial_sigma_xyyaw{0.5, 0.5, 0.26};
+  double max_odometry_gap_s = 0.5;  // a scan further than this from any odometry is dropped
+  template <class V> void visit(V& v) {
+    v("map_file", map_file);
+    v("scan_channel", scan_channel);
+    v("odometry_channel", odometry_channel);
+    v("odometry_type", odometry_type, options::OneOf{"wheel_odometry_t", "pose2_stamped_t"});
+    v("initial_pose_channel", initial_pose_channel);
+    v("pose_channel", pose_channel);
+    v("correction_channel", correction_channel);
+    v("status_channel", status_channel);
+    v("lidar_mount_xyyaw", lidar_mount_xyyaw, options::Size(3));
+    v("start", start, options::OneOf{"global", "pose", "wait"});
+    v("initial_pose_xyyaw", initial_pose_xyyaw, options::Size(3));
+    v("initial_sigma_xyyaw", initial_sigma_xyyaw, options::Size(3));
+    v("max_odometry_gap_s", max_odometry_gap_s, options::Range(0.0, 60.0));
+  }
+};
+
+// A localizer config: the localization keys plus this process's.
+struct LocalizerProcessOptions {
+  localization::LocalizerOptions localizer;
+  ProcessOptions process;
+  template <class V> void visit(V& v) {
+    localizer.visit(v);
+    v("process", process);
+  }
+};
+
+}  // namespace cairn::localizer
