@@ -1,0 +1,3 @@
+extends: base.yaml
+driver:
+  serial: {device: /tmp/cairn-devices/base}

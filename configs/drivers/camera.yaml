@@ -1,0 +1,8 @@
+# cairn-camera-driver on the robot: the first V4L2 camera at 10 Hz, JPEG on IMAGE.
+camera: {source: "0", rate_hz: 10.0, loop: false, width_px: 640, height_px: 480}
+channel: IMAGE
+frame_id: camera
+encoding: jpeg
+latency_correction_s: 0.0
+reconnect_initial_s: 0.2
+reconnect_max_s: 5.0

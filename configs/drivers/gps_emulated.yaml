@@ -1,0 +1,3 @@
+extends: gps.yaml
+driver:
+  serial: {device: /tmp/cairn-devices/gps, baud_rate: 115200}

@@ -1,0 +1,3 @@
+extends: imu.yaml
+driver:
+  serial: {device: /tmp/cairn-devices/imu}

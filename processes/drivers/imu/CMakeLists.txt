@@ -1,0 +1,1 @@
+cairn_process(imu-driver SOURCES main.cpp DEPS cairn_serial_driver)

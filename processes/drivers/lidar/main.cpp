@@ -1,0 +1,34 @@
+// cairn-lidar-driver: an RPLIDAR A1/A2/A3 on a serial port -> LIDAR_SCAN, one message
+// per revolution, stamped from the host clock. Survives unplugging, garbage on the
+// line and devices that stop answering; bad frames show in STATUS_LIDAR_DRIVER.
+
+#include <memory>
+
+#include "bus/msg_conversion.h"
+#include "bus/runtime.h"
+#include "lidar_options.h"
+#include "rplidar_session.h"
+
+int main(int argc, char** argv) {
+  using namespace cairn;
+  return bus::runProcess(argc, argv, "lidar-driver", [](bus::Runtime& rt) {
+    const auto options = rt.loadOptions<drivers::LidarDriverOptions>();
+    auto driver = std::make_shared<drivers::SerialDriver>(rt, options.driver, options.channel);
+    auto session = std::make_shared<drivers::RplidarSession>(*driver, options.session, options.revolution,
+                                                             options.driver.latency_correction_s);
+    session->on_scan = [&rt, options](const LaserScan& scan) {
+      rt.bus().publish(options.channel, bus::toMsg(scan, options.frame_id));
+    };
+    driver->on_connected = [session](Utime now) { session->connected(now); };
+    driver->on_bytes = [driver, session](const std::vector<uint8_t>& bytes, Utime received) {
+      session->bytes(bytes, received);
+      driver->reportBadFrames(session->badFrames());
+    };
+    driver->on_tick = [session](Utime now) { session->tick(now); };
+    driver->describe = [session] { return session->describe(); };
+    rt.onShutdown([driver, session] {
+      if (driver->link().connected()) session->stop();
+    });
+    driver->start();
+  });
+}

@@ -1,0 +1,2 @@
+cairn_integration_test(drivers_process_test SOURCES drivers_process_test.cpp driver_rig.cpp DEPS cairn::bus
+  NEEDS cairn-device-emulator cairn-lidar-driver cairn-base-driver cairn-imu-driver cairn-gps-driver cairn-camera-driver)

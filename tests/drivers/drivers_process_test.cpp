@@ -1,0 +1,297 @@
+// Every driver against its device emulator on a pseudo-terminal, over real LCM: the
+// driver publishes what the emulator sent (EMU_<CHANNEL>), stamped from the host clock;
+// garbage and flipped bits are rejected and counted in STATUS_<DRIVER>; unplugging the
+// device (SIGUSR1 to the emulator closes its ptys for a second) is survived.
+
+#include <signal.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "cairn/gps_fix_t.hpp"
+#include "cairn/image_t.hpp"
+#include "cairn/imu_t.hpp"
+#include "cairn/laser_scan_t.hpp"
+#include "cairn/twist_command_t.hpp"
+#include "cairn/wheel_odometry_t.hpp"
+#include "cairn/wheel_ticks_t.hpp"
+#include "core/time.h"
+#include "driver_rig.h"
+#include "testing/catch.h"
+
+namespace cairn {
+namespace {
+
+using testing::DriverRig;
+
+template <class Msg> struct Received {
+  Msg msg;
+  Utime at;  // when the test got it
+};
+
+// Every message on `channel`, kept by the returned store (shared with the subscription).
+template <class Msg> std::vector<Received<Msg>>& collect(DriverRig& rig, const std::string& channel) {
+  auto store = std::make_shared<std::vector<Received<Msg>>>();
+  rig.bus().subscribe<Msg>(channel, [store](const Msg& m) { store->push_back({m, wallUtime()}); });
+  return *store;
+}
+
+// The sent message closest in time to `utime`, if one is within `tolerance_us`.
+template <class Msg>
+const Msg* closest(const std::vector<Received<Msg>>& sent, Utime utime, Utime tolerance_us) {
+  const Msg* best = nullptr;
+  Utime best_d = tolerance_us + 1;
+  for (const auto& s : sent) {
+    const Utime d = std::llabs(s.msg.utime - utime);
+    if (d < best_d) {
+      best_d = d;
+      best = &s.msg;
+    }
+  }
+  return best;
+}
+
+bool sameScan(const laser_scan_t& a, const laser_scan_t& b) {
+  if (a.num_beams != b.num_beams) return false;
+  for (int i = 0; i < a.num_beams; ++i) {
+    const bool a_inf = std::isinf(a.ranges_m[i]), b_inf = std::isinf(b.ranges_m[i]);
+    if (a_inf != b_inf || (!a_inf && std::abs(a.ranges_m[i] - b.ranges_m[i]) > 1e-4f)) return false;
+    if (std::abs(std::remainder(a.angles_rad[i] - b.angles_rad[i], 2 * M_PI)) > 1e-3) return false;
+  }
+  return true;
+}
+
+void unplugAndReplug(DriverRig& rig, const std::string& status_channel, const std::function<size_t()>& count) {
+  rig.emulator().signal(SIGUSR1);
+  REQUIRE(rig.waitFor([&] {
+    const auto* s = rig.status(status_channel);
+    return s && s->state.find("waiting for") == 0;
+  }, 5.0));
+  const size_t before = count();
+  REQUIRE(rig.waitFor([&] {
+    const auto* s = rig.status(status_channel);
+    return s && s->state.find("connected") == 0 && count() > before + 3;
+  }, 10.0));
+  CHECK(rig.status(status_channel)->state.find("1 reconnects") != std::string::npos);
+}
+
+}  // namespace
+
+TEST_CASE("lidar: standard scan revolutions match the emulator, at 10 Hz and on time, across an unplug") {
+  DriverRig rig("lidar");
+  auto& sent = collect<laser_scan_t>(rig, "EMU_LIDAR_SCAN");
+  auto& got = collect<laser_scan_t>(rig, "LIDAR_SCAN");
+  rig.startEmulator("lidar");
+  rig.startDriver("lidar", "session: {scan_mode: standard}\n");
+  REQUIRE(rig.waitFor([&] { return got.size() >= 12; }, 10.0));
+  int matched = 0;
+  std::vector<double> delays_ms, periods_ms;
+  for (size_t i = 1; i < got.size(); ++i) {
+    const auto& scan = got[i].msg;
+    delays_ms.push_back(utimeToSeconds(got[i].at - scan.utime - secondsToUtime(scan.scan_period_s)) * 1e3);
+    periods_ms.push_back(utimeToSeconds(scan.utime - got[i - 1].msg.utime) * 1e3);
+    const laser_scan_t* emu = closest(sent, scan.utime, 15'000);
+    REQUIRE(emu != nullptr);
+    matched += sameScan(scan, *emu) ? 1 : 0;
+    CHECK(scan.num_beams == 400);
+    CHECK(scan.scan_period_s == Approx(0.1).margin(0.01));
+    CHECK(scan.time_offset_s[399] == Approx(0.09975).margin(0.01));
+    CHECK(scan.intensities[0] >= 0.0f);
+    // One revolution per 100 ms, published within 50 ms after its last beam.
+    CHECK(utimeToSeconds(scan.utime - got[i - 1].msg.utime) == Approx(0.1).margin(0.015));
+    CHECK(utimeToSeconds(got[i].at - scan.utime) < 0.1 + 0.05);
+  }
+  CHECK(matched == static_cast<int>(got.size()) - 1);
+  std::sort(delays_ms.begin(), delays_ms.end());
+  std::sort(periods_ms.begin(), periods_ms.end());
+  std::printf("lidar: %d of %zu revolutions equal to the emulator's; period %.1f..%.1f ms; published %.1f ms "
+              "(median, max %.1f) after the revolution's end\n",
+              matched, got.size() - 1, periods_ms.front(), periods_ms.back(), delays_ms[delays_ms.size() / 2],
+              delays_ms.back());
+  CHECK(rig.dropped("STATUS_LIDAR_DRIVER", "LIDAR_SCAN") == 0);
+  unplugAndReplug(rig, "STATUS_LIDAR_DRIVER", [&] { return got.size(); });
+  const laser_scan_t* emu = closest(sent, got.back().msg.utime, 15'000);
+  REQUIRE(emu != nullptr);
+  CHECK(sameScan(got.back().msg, *emu));
+}
+
+TEST_CASE("lidar: express scan rejects corrupted capsules and garbage, counts them, and keeps publishing") {
+  DriverRig rig("lidar_express");
+  auto& sent = collect<laser_scan_t>(rig, "EMU_LIDAR_SCAN");
+  auto& got = collect<laser_scan_t>(rig, "LIDAR_SCAN");
+  rig.startEmulator("lidar", 0.01, 0.01);
+  rig.startDriver("lidar", "session: {scan_mode: express}\n");
+  REQUIRE(rig.waitFor([&] { return got.size() >= 25 && rig.dropped("STATUS_LIDAR_DRIVER", "LIDAR_SCAN") > 0; }, 15.0));
+  // Every beam the driver published is one the emulator sent, at its angle.
+  int64_t beams = 0, wrong = 0, whole = 0;
+  for (const auto& g : got) {
+    const laser_scan_t* emu = closest(sent, g.msg.utime, 60'000);
+    if (!emu) continue;
+    whole += sameScan(g.msg, *emu) ? 1 : 0;
+    for (int i = 0; i < g.msg.num_beams; ++i, ++beams) {
+      int best = -1;
+      for (int j = 0; j < emu->num_beams; ++j) {
+        if (std::abs(std::remainder(emu->angles_rad[j] - g.msg.angles_rad[i], 2 * M_PI)) < 1e-3) best = j;
+      }
+      const bool ok = best >= 0 && (std::isinf(emu->ranges_m[best]) ? std::isinf(g.msg.ranges_m[i])
+                                                                     : emu->ranges_m[best] == g.msg.ranges_m[i]);
+      wrong += ok ? 0 : 1;
+    }
+  }
+  INFO("beams " << beams << ", wrong " << wrong << ", whole revolutions " << whole << " of " << got.size());
+  CHECK(beams > 20 * 300);
+  CHECK(wrong <= beams / 200);  // a random-garbage capsule can pass an 8-bit XOR, rarely
+  CHECK(whole >= static_cast<int64_t>(got.size()) / 2);
+}
+
+TEST_CASE("base: CMD_VEL drives the emulated base, ticks match, and the driver stops it when CMD_VEL goes quiet") {
+  DriverRig rig("base");
+  auto& sent = collect<wheel_ticks_t>(rig, "EMU_WHEEL_TICKS");
+  auto& ticks = collect<wheel_ticks_t>(rig, "WHEEL_TICKS");
+  auto& odom = collect<wheel_odometry_t>(rig, "ODOM_WHEEL");
+  rig.startEmulator("base", 0.02, 0.02, "base: {idle: stop}\n");
+  rig.startDriver("base");
+  REQUIRE(rig.waitFor([&] { return ticks.size() >= 10; }, 10.0));
+  const double x0 = odom.back().msg.x_m;
+  twist_command_t cmd{};
+  cmd.vx_mps = 0.4;
+  const Utime drive_until = wallUtime() + 1'500'000;
+  while (wallUtime() < drive_until) {
+    cmd.utime = wallUtime();
+    rig.bus().publish("CMD_VEL", cmd);
+    rig.waitFor([] { return false; }, 0.05);
+  }
+  CHECK(ticks.back().msg.left_pwm > 0.3f);  // the duty the base applied
+  const double moved = odom.back().msg.x_m - x0;
+  CHECK(moved > 0.3);
+  CHECK(moved < 0.8);
+  // No more CMD_VEL: within cmd_timeout_s (0.5 s) the driver sends STOP.
+  const size_t n = ticks.size();
+  REQUIRE(rig.waitFor([&] { return ticks.size() > n + 10 && ticks.back().msg.left_pwm == 0.0f; }, 2.0));
+  CHECK(utimeToSeconds(ticks.back().msg.utime - cmd.utime) < 0.5 + 0.3);
+  CHECK(rig.waitFor([&] { return rig.status("STATUS_BASE_DRIVER")->state.find("stopped") != std::string::npos; }, 2.0));
+  // Each published count is one the base sent, stamped when it arrived.
+  size_t matched = 0;
+  for (const auto& t : ticks) {
+    for (const auto& e : sent) {
+      if (std::llabs(e.msg.utime - t.msg.utime) < 15'000 && e.msg.left_ticks == t.msg.left_ticks &&
+          e.msg.right_ticks == t.msg.right_ticks) {
+        ++matched;
+        break;
+      }
+    }
+  }
+  CHECK(matched == ticks.size());
+  CHECK(rig.dropped("STATUS_BASE_DRIVER", "WHEEL_TICKS") > 0);
+  unplugAndReplug(rig, "STATUS_BASE_DRIVER", [&] { return ticks.size(); });
+  const wheel_ticks_t* emu = closest(sent, ticks.back().msg.utime, 10'000);
+  REQUIRE(emu);
+  CHECK(emu->left_ticks == ticks.back().msg.left_ticks);
+}
+
+TEST_CASE("imu: WitMotion frames become IMU messages equal to what the emulator sent, despite line faults") {
+  DriverRig rig("imu");
+  auto& sent = collect<imu_t>(rig, "EMU_IMU");
+  auto& got = collect<imu_t>(rig, "IMU");
+  rig.startEmulator("imu", 0.01, 0.01);
+  rig.startDriver("imu");
+  REQUIRE(rig.waitFor([&] { return got.size() >= 400 && rig.dropped("STATUS_IMU_DRIVER", "IMU") > 0; }, 10.0));
+  // Matched by content among the messages sent within 20 ms: at 200 Hz a late poll of the
+  // driver can make a neighbour the closest in time.
+  const auto same = [](const imu_t& a, const imu_t& b) {
+    bool equal = a.has_orientation == b.has_orientation;
+    for (int i = 0; i < 3; ++i) {
+      equal = equal && std::abs(a.angular_velocity_radps[i] - b.angular_velocity_radps[i]) < 1e-9 &&
+              std::abs(a.linear_acceleration_mps2[i] - b.linear_acceleration_mps2[i]) < 1e-9;
+    }
+    for (int i = 0; i < 4; ++i) equal = equal && std::abs(a.orientation_wxyz[i] - b.orientation_wxyz[i]) < 1e-9;
+    return equal;
+  };
+  size_t matched = 0;
+  std::vector<double> stamp_errors_ms;
+  for (const auto& g : got) {
+    for (const auto& e : sent) {
+      if (std::llabs(e.msg.utime - g.msg.utime) < 20'000 && same(e.msg, g.msg)) {
+        ++matched;
+        stamp_errors_ms.push_back(std::abs(utimeToSeconds(g.msg.utime - e.msg.utime)) * 1e3);
+        break;
+      }
+    }
+  }
+  std::sort(stamp_errors_ms.begin(), stamp_errors_ms.end());
+  if (!stamp_errors_ms.empty()) {
+    std::printf("imu: %zu of %zu messages match; host stamp minus send time: median %.2f ms, max %.2f ms\n", matched,
+                got.size(), stamp_errors_ms[stamp_errors_ms.size() / 2], stamp_errors_ms.back());
+  }
+  INFO("matched " << matched << " of " << got.size());
+  CHECK(matched >= got.size() * 99 / 100);
+  // 200 Hz, as the sensor sends them.
+  const double span = utimeToSeconds(got.back().msg.utime - got.front().msg.utime);
+  CHECK(static_cast<double>(got.size()) / span == Approx(200.0 * 0.97).margin(15.0));
+  unplugAndReplug(rig, "STATUS_IMU_DRIVER", [&] { return got.size(); });
+}
+
+TEST_CASE("gps: NMEA fixes match the emulator's GGA with fix quality, across an unplug") {
+  DriverRig rig("gps");
+  auto& sent = collect<gps_fix_t>(rig, "EMU_GPS");
+  auto& got = collect<gps_fix_t>(rig, "GPS");
+  rig.startEmulator("gps", 0.05, 0.05);
+  rig.startDriver("gps");
+  REQUIRE(rig.waitFor([&] { return got.size() >= 6; }, 10.0));
+  for (const auto& g : got) {
+    const gps_fix_t* emu = closest(sent, g.msg.utime, 10'000);
+    REQUIRE(emu);
+    CHECK(g.msg.latitude_deg == Approx(emu->latitude_deg).margin(1e-9));
+    CHECK(g.msg.longitude_deg == Approx(emu->longitude_deg).margin(1e-9));
+    CHECK(g.msg.altitude_m == Approx(emu->altitude_m).margin(1e-6));
+    CHECK(g.msg.status == 0);
+    CHECK(g.msg.position_covariance_m2[0] > 0.0);
+  }
+  unplugAndReplug(rig, "STATUS_GPS_DRIVER", [&] { return got.size(); });
+}
+
+TEST_CASE("camera: a folder of images is published on IMAGE pixel for pixel; a missing source is waited for") {
+  DriverRig rig("camera");
+  auto& got = collect<image_t>(rig, "IMAGE");
+  const std::string folder = rig.dir() + "/frames";
+  std::filesystem::create_directories(folder);
+  std::vector<std::vector<uint8_t>> images;
+  for (int k = 0; k < 3; ++k) {
+    std::vector<uint8_t> pixels(32 * 24);
+    for (size_t p = 0; p < pixels.size(); ++p) pixels[p] = static_cast<uint8_t>(p * (k + 1));
+    std::ofstream(folder + "/frame_" + std::to_string(k) + ".pgm", std::ios::binary)
+        << "P5\n32 24\n255\n" << std::string(pixels.begin(), pixels.end());
+    images.push_back(pixels);
+  }
+  const std::string config = rig.writeConfig("camera.yaml", "extends: @SRC@/configs/drivers/camera.yaml\n"
+                                                            "camera: {source: " + folder + ", rate_hz: 20.0, loop: true}\n"
+                                                            "encoding: raw\n");
+  testing::ChildProcess camera({testing::binDir() + "/cairn-camera-driver", "--config", config, "--lcm-url",
+                                rig.bus().url()},
+                               rig.dir() + "/camera.log");
+  REQUIRE(rig.waitFor([&] { return got.size() >= 6; }, 10.0));
+  for (size_t k = 0; k < got.size(); ++k) {
+    CHECK(got[k].msg.encoding == "mono8");
+    CHECK(got[k].msg.width_px == 32);
+    CHECK(got[k].msg.height_px == 24);
+    CHECK(got[k].msg.data == images[k % 3]);
+  }
+  camera.signal(SIGINT);
+  CHECK(camera.waitFor(std::chrono::seconds(5)).value_or(-1) == 0);
+
+  const std::string missing = rig.writeConfig("missing.yaml", "extends: @SRC@/configs/drivers/camera.yaml\n"
+                                                              "camera: {source: " + rig.dir() + "/no_such.avi}\n");
+  testing::ChildProcess waiting({testing::binDir() + "/cairn-camera-driver", "--config", missing, "--lcm-url",
+                                 rig.bus().url(), "--name", "camera-missing"},
+                                rig.dir() + "/camera_missing.log");
+  REQUIRE(rig.waitFor([&] {
+    const auto* s = rig.status("STATUS_CAMERA_MISSING");
+    return s && s->state.find("waiting for") == 0;
+  }, 5.0));
+  CHECK_FALSE(waiting.poll().has_value());
+}
+
+}  // namespace cairn
