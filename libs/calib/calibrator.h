@@ -22,8 +22,8 @@ struct SelectionOptions {
   template <class V> void visit(V& v) {
     v("candidates", candidates);
     v("train_fraction", train_fraction, options::Range(0.1, 0.9));
-    v("bic_margin", bic_margin, options::Range(0.0, 1e6));
-    v("min_heldout_improvement", min_heldout_improvement, options::Range(0.0, 1.0));
+    v("bic_margin", bic_margin, options::Range(-1e6, 1e6));
+    v("min_heldout_improvement", min_heldout_improvement, options::Range(-10.0, 1.0));
   }
 };
 

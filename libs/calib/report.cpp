@@ -74,12 +74,9 @@ void writeFile(const std::filesystem::path& path, const std::string& text) {
   if (!out) throw std::runtime_error(path.string() + ": cannot write");
 }
 
-}  // namespace
-
-nlohmann::json toJson(const LoopReport& report) {
-  const CalibrationResult& r = report.final;
+nlohmann::json effectsJson(const std::vector<EffectEstimate>& estimates) {
   nlohmann::json effects = nlohmann::json::array();
-  for (const auto& e : r.effects) {
+  for (const auto& e : estimates) {
     nlohmann::json parameters = nlohmann::json::object(), stddev = nlohmann::json::object(),
                    raw = nlohmann::json::object(), raw_stddev = nlohmann::json::object();
     for (size_t i = 0; i < e.reported.size(); ++i) {
@@ -97,6 +94,14 @@ nlohmann::json toJson(const LoopReport& report) {
                        {"model_parameters", raw},
                        {"model_stddev", raw_stddev}});
   }
+  return effects;
+}
+
+}  // namespace
+
+nlohmann::json toJson(const LoopReport& report) {
+  const CalibrationResult& r = report.final;
+  const nlohmann::json effects = effectsJson(r.effects);
   nlohmann::json before = nlohmann::json(r.before.asMap()), after = nlohmann::json(r.after.asMap());
   nlohmann::json iterations = nlohmann::json::array();
   for (const auto& it : report.iterations) {
@@ -104,7 +109,7 @@ nlohmann::json toJson(const LoopReport& report) {
     for (const auto& round : it.rounds) rounds.push_back(toJson(round));
     iterations.push_back({{"index", it.index},
                           {"reference_poses", it.reference_poses},
-                          {"effects", it.effects},
+                          {"effects", effectsJson(it.effects)},
                           {"yaw_rate_lag_s", it.lag.valid ? nlohmann::json(it.lag.lag_s) : nlohmann::json(nullptr)},
                           {"selection", rounds},
                           {"slam_vs_ground_truth", toJson(it.slam_truth)}});
@@ -115,7 +120,7 @@ nlohmann::json toJson(const LoopReport& report) {
   }
   nlohmann::json slam = nlohmann::json::object();
   if (!report.iterations.empty()) {
-    slam["before"] = toJson(report.iterations.front().slam_truth);
+    slam["before"] = toJson(report.declared_slam_truth);
     slam["after"] = toJson(report.iterations.back().slam_truth);
   }
   return {{"log", report.log_path},
@@ -189,10 +194,10 @@ std::string toMarkdown(const LoopReport& report) {
   md << "| model | windows | translation RMSE (m) | translation / path (%) | heading RMSE (deg) | gyro heading RMSE "
         "(deg) |\n|---|---|---|---|---|---|\n";
   md << figuresRow("declared (before)", r.before) << figuresRow("calibrated (after)", r.after);
-  if (!report.iterations.empty() && report.iterations.front().slam_truth.available) {
+  if (!report.iterations.empty() && report.declared_slam_truth.available) {
     md << "\n## SLAM against ground truth\n\n| SLAM run | ATE RMSE (m) | ATE heading (deg) | relation RMSE (m) | "
           "relation heading (deg) |\n|---|---|---|---|---|\n";
-    md << truthRow("declared model", report.iterations.front().slam_truth)
+    md << truthRow("declared model, scans as stamped", report.declared_slam_truth)
        << truthRow("calibrated model", report.iterations.back().slam_truth);
   }
   md << "\n## Passes of the loop\n\n";

@@ -17,7 +17,7 @@ namespace cairn::calib {
 struct LoopIteration {
   int index = 0;
   int reference_poses = 0;
-  std::vector<std::string> effects;  // chosen in this pass
+  std::vector<EffectEstimate> effects;  // chosen and fitted in this pass
   LagEstimate lag;
   std::vector<SelectionRound> rounds;
   TruthMetrics slam_truth;  // the SLAM reference of this pass against ground truth
@@ -26,6 +26,7 @@ struct LoopIteration {
 struct LoopReport {
   std::string log_path, config_dir;
   DeclaredModel declared;
+  TruthMetrics declared_slam_truth;  // SLAM as the stack ran it, against ground truth
   std::vector<LoopIteration> iterations;
   CalibrationResult final;  // the last pass
   bool converged = false;   // the last pass found the effects of the one before

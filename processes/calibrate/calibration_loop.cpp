@@ -1,6 +1,7 @@
 #include "calibration_loop.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include <spdlog/spdlog.h>
@@ -28,6 +29,22 @@ std::vector<std::string> sortedNames(const calib::ModelState& model) {
   auto names = model.names();
   std::sort(names.begin(), names.end());
   return names;
+}
+
+// A pass settles the loop when it finds the effects of the pass before, each parameter
+// within its standard deviation (or 1e-4) of the value that pass used.
+bool settled(const calib::ModelState& previous, const calib::CalibrationResult& result) {
+  if (sortedNames(previous) != sortedNames(result.final_model)) return false;
+  for (const auto& e : result.effects) {
+    for (size_t k = 0; k < previous.effects.size(); ++k) {
+      if (previous.effects[k]->name() != e.name) continue;
+      for (size_t i = 0; i < e.parameters.size(); ++i) {
+        const double tolerance = std::isfinite(e.stddev[i]) ? std::max(e.stddev[i], 1e-4) : 1e-4;
+        if (std::abs(e.parameters[i] - previous.parameters[k][i]) > tolerance) return false;
+      }
+    }
+  }
+  return true;
 }
 
 }  // namespace
@@ -58,6 +75,17 @@ calib::LoopReport runLoop(const LoopRequest& request) {
   report.log_path = request.log_path;
   report.config_dir = request.config_dir;
   report.declared = declared;
+  if (!input.data.ground_truth.empty()) {
+    // The stack as it ran: the declared model and the scans as stamped, for the baseline.
+    const std::string prefix = (fs::path(request.work_dir) / "declared").string();
+    RewriteRequest rewrite{request.log_path, prefix + ".lcmlog", mapper.process.scan_channel,
+                           mapper.process.odometry_channel,
+                           calib::deadReckoning({}, input.data.wheels, {}, odometry.track_width_m), 0.0};
+    rewriteLog(rewrite);
+    const io::Trajectory slam = runMapper({request.mapper_executable, mapper_config, rewrite.output, prefix});
+    if (!request.keep_work) fs::remove(rewrite.output);
+    report.declared_slam_truth = calib::truthMetrics(slam, input.data.ground_truth);
+  }
   calib::ModelState model;
   for (int pass = 0; pass < config.max_passes; ++pass) {
     size_t k = 0;
@@ -68,9 +96,13 @@ calib::LoopReport runLoop(const LoopRequest& request) {
     const double time_offset_s = findEffect<calib::TimeOffsetEffect>(model, &k) ? model.parameters[k][0] : 0.0;
 
     const std::string prefix = (fs::path(request.work_dir) / ("pass" + std::to_string(pass))).string();
+    // Scans restamped at the odometry time of their mid-sweep: the mapper takes its
+    // odometry prior at the scan stamp, and a prior from another time pulls the
+    // reference towards the odometry it is meant to check.
+    const double scan_shift_s = input.scan_time_shift_s - time_offset_s;
     RewriteRequest rewrite{request.log_path, prefix + ".lcmlog", mapper.process.scan_channel,
                            mapper.process.odometry_channel,
-                           calib::deadReckoning(model, input.data.wheels, {}, odometry.track_width_m), -time_offset_s};
+                           calib::deadReckoning(model, input.data.wheels, {}, odometry.track_width_m), scan_shift_s};
     rewriteLog(rewrite);
     writeMapperConfig(prefix + "_mapper.yaml", mapper_config,
                       {T_base_laser_used.x(), T_base_laser_used.y(), T_base_laser_used.yaw()});
@@ -83,7 +115,7 @@ calib::LoopReport runLoop(const LoopRequest& request) {
     const Pose2 T_used_declared = T_base_laser_used * declared.T_base_laser.inverse();
     input.data.reference.clear();
     for (const auto& p : slam) {
-      input.data.reference.push_back({p.utime + secondsToUtime(time_offset_s), p.pose * T_used_declared});
+      input.data.reference.push_back({p.utime - secondsToUtime(scan_shift_s), p.pose * T_used_declared});
     }
     const calib::PreparedData prepared = calib::prepare(input.data, input.scan_time_shift_s);
     calib::CalibrationResult result = calib::calibrate(prepared, declared, config.calibration);
@@ -91,16 +123,20 @@ calib::LoopReport runLoop(const LoopRequest& request) {
     calib::LoopIteration iteration;
     iteration.index = pass;
     iteration.reference_poses = static_cast<int>(slam.size());
-    iteration.effects = result.final_model.names();
+    iteration.effects = result.effects;
     iteration.lag = result.lag;
     iteration.rounds = result.rounds;
+    // Restamped scans: SLAM poses are stamped at their mid-sweep time on the odometry clock.
     iteration.slam_truth = calib::truthMetrics(slam, input.data.ground_truth);
     report.iterations.push_back(iteration);
     std::string names;
-    for (const auto& n : iteration.effects) names += (names.empty() ? "" : ", ") + n;
+    for (const auto& e : iteration.effects) {
+      names += (names.empty() ? "" : "; ") + e.name;
+      for (const auto& v : e.reported) names += " " + v.name + "=" + std::to_string(v.value);
+    }
     spdlog::info("calibrate: pass {}: {} SLAM poses; effects: {}", pass, slam.size(), names.empty() ? "none" : names);
 
-    report.converged = sortedNames(result.final_model) == sortedNames(model);
+    report.converged = settled(model, result);
     model = result.final_model;
     report.final = std::move(result);
     if (report.converged) break;
