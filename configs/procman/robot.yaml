@@ -1,13 +1,53 @@
-# The robot on its own: sensors (the simulator stands in for the drivers until
-# processes/drivers lands), fusion and mapping, recorded on the robot.
+# The robot on its own: the device drivers (processes/drivers), fusion and mapping,
+# recorded on the robot. Device paths are in configs/drivers/*.yaml.
 #   build/bin/cairn-procman up configs/procman/robot.yaml
 name: robot
 hosts: [robot]
 commands:
-  - name: sensors
+  - name: lidar
     host: robot
     group: drivers
-    exec: build/bin/cairn-sim --config configs/sim.yaml
+    exec: build/bin/cairn-lidar-driver --config configs/drivers/lidar.yaml
+    env: []
+    working_directory: ""
+    auto_start: true
+    restart: on_failure
+    depends_on: []
+    stop_timeout_s: 3.0
+  - name: base
+    host: robot
+    group: drivers
+    exec: build/bin/cairn-base-driver --config configs/drivers/base.yaml
+    env: []
+    working_directory: ""
+    auto_start: true
+    restart: on_failure
+    depends_on: []
+    stop_timeout_s: 3.0
+  - name: imu
+    host: robot
+    group: drivers
+    exec: build/bin/cairn-imu-driver --config configs/drivers/imu.yaml
+    env: []
+    working_directory: ""
+    auto_start: true
+    restart: on_failure
+    depends_on: []
+    stop_timeout_s: 3.0
+  - name: gps
+    host: robot
+    group: drivers
+    exec: build/bin/cairn-gps-driver --config configs/drivers/gps.yaml
+    env: []
+    working_directory: ""
+    auto_start: true
+    restart: on_failure
+    depends_on: []
+    stop_timeout_s: 3.0
+  - name: camera
+    host: robot
+    group: drivers
+    exec: build/bin/cairn-camera-driver --config configs/drivers/camera.yaml
     env: []
     working_directory: ""
     auto_start: true
@@ -22,7 +62,7 @@ commands:
     working_directory: ""
     auto_start: true
     restart: on_failure
-    depends_on: [sensors]
+    depends_on: [base, imu]
     stop_timeout_s: 3.0
   - name: mapper
     host: robot
@@ -32,7 +72,7 @@ commands:
     working_directory: ""
     auto_start: true
     restart: on_failure
-    depends_on: [sensors]
+    depends_on: [lidar, base]
     stop_timeout_s: 10.0
   - name: logger
     host: robot
