@@ -43,7 +43,7 @@ scan_to_map:
   voxel_filter: {max_length_m: 0.5, min_num_points: 200, max_range_m: 50.0}
   min_score: 0.4
   lost_after_poor_matches: 5
-  relocalization_min_score: 0.6
+  relocalization_min_score: 0.5
   min_sigma_xy_m: 0.01
   min_sigma_yaw_rad: 0.005
 process:

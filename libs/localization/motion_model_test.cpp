@@ -25,7 +25,7 @@ TEST_CASE("without noise a particle moves exactly as the odometry did, in its ow
   }
 }
 
-TEST_CASE("noisy samples centre on the odometry motion and spread with it; tracked adds sideways slip") {
+TEST_CASE("noisy samples centre on the odometry motion, and tracked adds sideways slip") {
   MotionModelOptions o;
   const Pose2 before(0.0, 0.0, 0.0), after(0.2, 0.0, 0.0);
   std::mt19937_64 rng(2);

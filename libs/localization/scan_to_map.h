@@ -22,7 +22,7 @@ struct ScanToMapOptions {
   mapping::AdaptiveVoxelFilterOptions voxel_filter;
   double min_score = 0.4;            // a match below this is poor
   int lost_after_poor_matches = 5;   // consecutive poor matches: lost, relocalize
-  double relocalization_min_score = 0.6;
+  double relocalization_min_score = 0.5;
   double min_sigma_xy_m = 0.01;      // covariance floor
   double min_sigma_yaw_rad = 0.005;
   template <class V> void visit(V& v) {
