@@ -16,7 +16,7 @@ analytical:
   corner_sigma_px: 0.5
   planar_iterations: 15
 mlp_model: ""
-mlp: {hidden_layers: 2, neurons: 64, max_epochs: 500, budget_madds: 2.0e+10, separate_outputs: false}
+mlp: {hidden_layers: 2, neurons: 64, max_epochs: 300, budget_madds: 1.0e+9, separate_outputs: false}
 gate:
   max_speed_mps: 1.0
   max_turn_rate_radps: 4.0

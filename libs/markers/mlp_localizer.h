@@ -32,7 +32,7 @@ struct MlpOptions {
   bool separate_outputs = false;  // one network each for x, y and yaw (sin, cos)
   template <class V> void visit(V& v) {
     v("hidden_layers", hidden_layers, options::Range(1, 11));
-    v("neurons", neurons, options::Range(1, 1001));
+    v("neurons", neurons, options::Range(2, 1001));  // ANN_MLP needs two or more
     v("max_epochs", max_epochs, options::Range(1, 100000));
     v("budget_madds", budget_madds, options::Range(1e3, 1e16));
     v("separate_outputs", separate_outputs);

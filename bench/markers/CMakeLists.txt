@@ -1,0 +1,2 @@
+find_package(nlohmann_json REQUIRED)
+cairn_process(bench-markers SOURCES bench_markers.cpp DEPS cairn::markers nlohmann_json::nlohmann_json CLI11::CLI11)
