@@ -53,6 +53,7 @@ navigator:
         min_progress_m: 0.15
         escape: virtual_obstacle   # or random_walk, replan
         escape_duration_s: 2.0
+        escalate_after: 2          # then hand back to the global planner (0: never)
         seed: 1
     pure_pursuit:
       lookahead_time_s: 1.5

@@ -64,7 +64,7 @@ TEST_CASE("the potential field detects a local minimum and escapes as configured
     Twist cmd;
     for (double t = 0.0; t <= options.stuck.window_s + 0.2; t += 0.1) cmd = apf.compute(inputAt(Pose2(), straight, wall, t));
     if (escape == "random_walk") {
-      CHECK(cmd.vx_mps > 0.0);
+      CHECK(cmd.vx_mps < 0.0);  // backs away from the wall ahead
       CHECK(std::abs(cmd.yaw_rate_radps) > 0.0);
     } else if (escape == "virtual_obstacle") {
       CHECK(apf.virtualObstacles() == 1);
@@ -74,6 +74,51 @@ TEST_CASE("the potential field detects a local minimum and escapes as configured
       CHECK_FALSE(apf.takeReplanRequest());  // once
     }
   }
+}
+
+TEST_CASE("local escapes that do not help hand back to the global planner") {
+  PathTracker straight({{0.0, 0.0}, {5.0, 0.0}});
+  straight.update({0.0, 0.0});
+  const std::vector<Eigen::Vector2d> wall{{0.25, 0.0}};
+  for (const std::string escape : {"random_walk", "virtual_obstacle"}) {
+    INFO(escape);
+    PotentialFieldOptions options;
+    options.stuck.escape = escape;
+    options.stuck.escalate_after = 2;
+    PotentialFieldController apf(options, VelocityLimits{});
+    // The robot is held in place: every window ends stuck.
+    int requests = 0;
+    double first_request_s = -1.0;
+    const double end = 3 * options.stuck.window_s + 2 * options.stuck.escape_duration_s + 0.5;
+    for (double t = 0.0; t <= end; t += 0.1) {
+      apf.compute(inputAt(Pose2(), straight, wall, t));
+      if (apf.takeReplanRequest()) {
+        ++requests;
+        if (first_request_s < 0.0) first_request_s = t;
+      }
+    }
+    CHECK(requests == 1);
+    CHECK(first_request_s > 3 * options.stuck.window_s - 0.5);  // after two local escapes
+    apf.reset();  // a new path: local escapes again
+    for (double t = 100.0; t <= 100.0 + options.stuck.window_s + 0.2; t += 0.1) apf.compute(inputAt(Pose2(), straight, wall, t));
+    CHECK_FALSE(apf.takeReplanRequest());
+  }
+}
+
+TEST_CASE("a random walk never drives into an obstacle in its direction of travel") {
+  PathTracker straight({{0.0, 0.0}, {5.0, 0.0}});
+  straight.update({0.0, 0.0});
+  PotentialFieldOptions options;
+  options.stuck.escape = "random_walk";
+  PotentialFieldController apf(options, VelocityLimits{});
+  // A wall ahead makes it stuck, then backing off meets a post 0.2 m behind.
+  const std::vector<Eigen::Vector2d> wall{{0.25, 0.0}};
+  Twist cmd;
+  for (double t = 0.0; t <= options.stuck.window_s + 0.2; t += 0.1) cmd = apf.compute(inputAt(Pose2(), straight, wall, t));
+  REQUIRE(cmd.vx_mps < 0.0);
+  cmd = apf.compute(inputAt(Pose2(), straight, {{0.25, 0.0}, {-0.2, 0.05}}, options.stuck.window_s + 0.3));
+  CHECK(cmd.vx_mps == 0.0);
+  CHECK(cmd.yaw_rate_radps != 0.0);  // it still turns
 }
 
 TEST_CASE("regulated pure pursuit slows on tight turns, near obstacles and near the goal") {

@@ -147,3 +147,81 @@ TEST_CASE("an obstacle in the live scan across the path triggers a replan around
 }
 
 }  // namespace cairn::planning
+
+namespace cairn::planning {
+namespace {
+
+// Points every 2 cm along a polyline.
+std::vector<Eigen::Vector2d> sampled(const std::vector<Eigen::Vector2d>& corners) {
+  std::vector<Eigen::Vector2d> points;
+  for (size_t i = 1; i < corners.size(); ++i) {
+    const Eigen::Vector2d d = corners[i] - corners[i - 1];
+    const int n = static_cast<int>(std::ceil(d.norm() / 0.02));
+    for (int k = 0; k <= n; ++k) points.push_back(corners[i - 1] + d * (static_cast<double>(k) / n));
+  }
+  return points;
+}
+
+struct TrapRun {
+  std::string state;
+  int replans = 0;
+  double min_clearance_m = 1e9;  // robot centre to the nearest obstacle point
+  double t_s = 0.0;
+  Pose2 end;
+};
+
+// A 12 x 8 m room whose map knows only its walls; the lidar also sees `obstacle`, right
+// across the straight line from the start (1, 4) to the goal (10, 4). Only being stuck
+// may make the navigator replan (no periodic, deviation or blocked-path replanning), so
+// whatever gets the robot out is the local controller's escape.
+TrapRun driveIntoTrap(const std::string& escape, const std::vector<Eigen::Vector2d>& obstacle, double seconds) {
+  NavigatorOptions options = testOptions();
+  options.local_planner.potential_field.stuck.escape = escape;
+  options.replan.period_s = 0.0;
+  options.replan.deviation_m = 100.0;
+  options.replan.blocked_horizon_m = 0.0;
+  Navigator nav(options);
+  REQUIRE(nav.setMap(test::boxGrid(120, 80)));
+  REQUIRE(nav.setGoal({10.0, 4.0}, 0.15));
+  TrapRun run;
+  Pose2 pose(1.0, 4.0, 0.0);
+  const double dt = 0.05;
+  for (; run.t_s < seconds && nav.status().active; run.t_s += dt) {
+    std::vector<Eigen::Vector2d> scan;
+    const Pose2 T_base_map = pose.inverse();
+    for (const Eigen::Vector2d& p : obstacle) {
+      run.min_clearance_m = std::min(run.min_clearance_m, (p - pose.translation()).norm());
+      if ((p - pose.translation()).norm() < 4.0) scan.push_back(T_base_map * p);
+    }
+    nav.setPose(pose, run.t_s);
+    nav.setScan(scan, run.t_s);
+    const Twist cmd = nav.step(run.t_s);
+    pose = pose * Pose2::exp({cmd.vx_mps * dt, 0.0, cmd.yaw_rate_radps * dt});
+  }
+  run.state = nav.status().state;
+  run.replans = nav.status().replans;
+  run.end = pose;
+  return run;
+}
+
+}  // namespace
+
+TEST_CASE("every escape gets the potential field out of a cup it cannot see on the map, to the goal") {
+  // Random walks and virtual obstacles alone do not get out of this cup (they leave the
+  // robot behind it or inside it); after escalate_after of them the global planner,
+  // which sees the cup in the live scan, takes over.
+  // A cup 1.6 m wide and 0.8 m deep, open towards the robot: attraction and repulsion
+  // cancel at its bottom.
+  const auto cup = sampled({{4.2, 3.2}, {5.0, 3.2}, {5.0, 4.8}, {4.2, 4.8}});
+  for (const std::string escape : {"replan", "virtual_obstacle", "random_walk"}) {
+    INFO(escape);
+    const TrapRun run = driveIntoTrap(escape, cup, 240.0);
+    INFO("state " << run.state << " after " << run.t_s << " s at " << run.end.x() << ", " << run.end.y() << "; "
+                  << run.replans << " plans, clearance " << run.min_clearance_m << " m");
+    CHECK(run.state == "reached");
+    CHECK(run.replans >= 2);  // the straight first path led into the cup
+    CHECK(run.min_clearance_m > 0.2);  // the robot's radius: never touched it
+  }
+}
+
+}  // namespace cairn::planning

@@ -31,10 +31,22 @@ Eigen::Vector2d PotentialFieldController::force(const ControlInput& input) const
   return f;
 }
 
+Twist PotentialFieldController::randomWalk(const ControlInput& input) const {
+  Twist cmd = random_walk_;
+  const double keep_m = 0.5 * options_.influence_distance_m;
+  for (const Eigen::Vector2d& o : input.obstacles_base) {
+    if (o.x() * cmd.vx_mps > 0.0 && o.norm() < keep_m) {  // in the half-plane it drives into
+      cmd.vx_mps = 0.0;
+      break;
+    }
+  }
+  return cmd;
+}
+
 Twist PotentialFieldController::compute(const ControlInput& input) {
-  if (input.t_s < random_walk_until_s_) return random_walk_;
+  if (input.t_s < random_walk_until_s_) return randomWalk(input);
   if (stuck_.update(input.t_s, input.path->remaining())) escape(input);
-  if (input.t_s < random_walk_until_s_) return random_walk_;
+  if (input.t_s < random_walk_until_s_) return randomWalk(input);
 
   const Eigen::Vector2d f = force(input);
   const double heading = std::atan2(f.y(), f.x());
@@ -48,9 +60,21 @@ Twist PotentialFieldController::compute(const ControlInput& input) {
 }
 
 void PotentialFieldController::escape(const ControlInput& input) {
+  const int limit = options_.stuck.escalate_after;
+  if (options_.stuck.escape != "replan" && limit > 0 && escapes_ >= limit) {
+    replan_requested_ = true;  // the local escapes did not help: hand back to the global planner
+    return;
+  }
+  ++escapes_;
   if (options_.stuck.escape == "random_walk") {
     std::uniform_real_distribution<double> turn(-limits_.max_yaw_rate_radps, limits_.max_yaw_rate_radps);
-    random_walk_ = {0.3 * limits_.max_speed_mps, turn(rng_)};
+    // At a local minimum the obstacle is usually ahead: back away from it.
+    const Eigen::Vector2d* nearest = nullptr;
+    for (const Eigen::Vector2d& o : input.obstacles_base) {
+      if (!nearest || o.squaredNorm() < nearest->squaredNorm()) nearest = &o;
+    }
+    const double direction = nearest && nearest->x() > 0.0 ? -1.0 : 1.0;
+    random_walk_ = {direction * 0.3 * limits_.max_speed_mps, turn(rng_)};
     random_walk_until_s_ = input.t_s + options_.stuck.escape_duration_s;
   } else if (options_.stuck.escape == "virtual_obstacle") {
     // Raise the field where attraction and repulsion cancel: a disc whose rim is just
@@ -69,6 +93,7 @@ void PotentialFieldController::reset() {
   virtual_obstacles_map_.clear();
   random_walk_until_s_ = -1.0;
   replan_requested_ = false;
+  escapes_ = 0;
 }
 
 }  // namespace cairn::planning

@@ -12,8 +12,10 @@ namespace cairn::planning {
 // global path plus Khatib repulsion k (1/d - 1/d0) / d² from scan points within d0.
 // The robot turns towards the resulting force and drives at a speed that falls with
 // the heading error and the approach to the goal. When stuck it escapes by a seeded
-// random walk, by a virtual obstacle left at the local minimum, or by asking for a
-// new global path.
+// random walk (backing away from the nearest obstacle when that is ahead, and never
+// closer than half the influence distance to one in the direction of travel), by a
+// virtual obstacle left at the local minimum, or by asking for a new global path; after
+// stuck.escalate_after walks or obstacles on one path it asks for a new path.
 class PotentialFieldController : public LocalController {
  public:
   PotentialFieldController(const PotentialFieldOptions& options, const VelocityLimits& limits);
@@ -27,6 +29,7 @@ class PotentialFieldController : public LocalController {
 
  private:
   void escape(const ControlInput& input);
+  Twist randomWalk(const ControlInput& input) const;
 
   PotentialFieldOptions options_;
   VelocityLimits limits_;
@@ -36,6 +39,7 @@ class PotentialFieldController : public LocalController {
   double random_walk_until_s_ = -1.0;
   Twist random_walk_;
   bool replan_requested_ = false;
+  int escapes_ = 0;  // on this path
 };
 
 }  // namespace cairn::planning

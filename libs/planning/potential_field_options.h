@@ -11,12 +11,16 @@ struct StuckOptions {
   double min_progress_m = 0.15;   // less progress towards the goal than this is stuck
   std::string escape = "virtual_obstacle";  // "random_walk", "virtual_obstacle" or "replan"
   double escape_duration_s = 2.0;           // of a random walk
+  // After this many random walks or virtual obstacles on one path without getting
+  // unstuck, hand back to the global planner (0: never).
+  int escalate_after = 2;
   int seed = 1;
   template <class V> void visit(V& v) {
     v("window_s", window_s, options::Range(0.1, 600.0));
     v("min_progress_m", min_progress_m, options::Range(0.0, 10.0));
     v("escape", escape, options::OneOf{"random_walk", "virtual_obstacle", "replan"});
     v("escape_duration_s", escape_duration_s, options::Range(0.1, 60.0));
+    v("escalate_after", escalate_after, options::Range(0, 1000));
     v("seed", seed, options::AtLeast(0));
   }
 };
