@@ -174,17 +174,20 @@ struct TrapRun {
 // across the straight line from the start (1, 4) to the goal (10, 4). Only being stuck
 // may make the navigator replan (no periodic, deviation or blocked-path replanning), so
 // whatever gets the robot out is the local controller's escape.
-TrapRun driveIntoTrap(const std::string& escape, const std::vector<Eigen::Vector2d>& obstacle, double seconds) {
-  NavigatorOptions options = testOptions();
-  options.local_planner.potential_field.stuck.escape = escape;
-  options.replan.period_s = 0.0;
-  options.replan.deviation_m = 100.0;
-  options.replan.blocked_horizon_m = 0.0;
+struct World {
+  OccupancyGrid map = test::boxGrid(120, 80);
+  std::vector<Eigen::Vector2d> seen;  // what the lidar sees (map walls included or not)
+  Pose2 start{1.0, 4.0, 0.0};
+  Eigen::Vector2d goal{10.0, 4.0};
+};
+
+TrapRun drive(const NavigatorOptions& options, const World& world, double seconds) {
   Navigator nav(options);
-  REQUIRE(nav.setMap(test::boxGrid(120, 80)));
-  REQUIRE(nav.setGoal({10.0, 4.0}, 0.15));
+  REQUIRE(nav.setMap(world.map));
+  REQUIRE(nav.setGoal(world.goal, 0.15));
+  const std::vector<Eigen::Vector2d>& obstacle = world.seen;
   TrapRun run;
-  Pose2 pose(1.0, 4.0, 0.0);
+  Pose2 pose = world.start;
   const double dt = 0.05;
   for (; run.t_s < seconds && nav.status().active; run.t_s += dt) {
     std::vector<Eigen::Vector2d> scan;
@@ -204,6 +207,22 @@ TrapRun driveIntoTrap(const std::string& escape, const std::vector<Eigen::Vector
   return run;
 }
 
+TrapRun driveIntoTrap(const std::string& escape, const std::vector<Eigen::Vector2d>& obstacle, double seconds) {
+  NavigatorOptions options = testOptions();
+  options.local_planner.potential_field.stuck.escape = escape;
+  options.replan.period_s = 0.0;
+  options.replan.deviation_m = 100.0;
+  options.replan.blocked_horizon_m = 0.0;
+  World world;
+  world.seen = obstacle;
+  return drive(options, world, seconds);
+}
+
+// The inner faces of boxGrid(120, 80)'s border walls, as the lidar sees them.
+std::vector<Eigen::Vector2d> boxWalls() {
+  return sampled({{0.1, 0.1}, {11.9, 0.1}, {11.9, 7.9}, {0.1, 7.9}, {0.1, 0.1}});
+}
+
 }  // namespace
 
 TEST_CASE("every escape gets the potential field out of a cup it cannot see on the map, to the goal") {
@@ -221,6 +240,40 @@ TEST_CASE("every escape gets the potential field out of a cup it cannot see on t
     CHECK(run.state == "reached");
     CHECK(run.replans >= 2);  // the straight first path led into the cup
     CHECK(run.min_clearance_m > 0.2);  // the robot's radius: never touched it
+  }
+}
+
+TEST_CASE("the potential field reaches a goal close to a wall and passes a narrow door without oscillating") {
+  for (const std::string controller : {"potential_field", "pure_pursuit"}) {
+    INFO(controller);
+    NavigatorOptions options = testOptions();
+    options.local_planner.controller = controller;
+    {
+      // A goal 0.3 m from the wall: repulsion pushes back against the attraction.
+      World world;
+      world.seen = boxWalls();
+      world.goal = {10.0, 0.4};
+      const TrapRun run = drive(options, world, 120.0);
+      INFO("state " << run.state << " after " << run.t_s << " s at " << run.end.x() << ", " << run.end.y());
+      CHECK(run.state == "reached");
+      CHECK(run.min_clearance_m > 0.2);
+    }
+    {
+      // A wall across the room at x = 6 m with a door 0.9 m wide: both door posts repel.
+      World world;
+      world.map = test::withWall(test::withWall(test::boxGrid(120, 80), 60, 0, 35), 60, 45, 79);
+      world.seen = boxWalls();
+      for (const auto& p : sampled({{5.95, 0.1}, {5.95, 3.55}, {6.05, 3.55}, {6.05, 0.1}})) world.seen.push_back(p);
+      for (const auto& p : sampled({{5.95, 7.9}, {5.95, 4.45}, {6.05, 4.45}, {6.05, 7.9}})) world.seen.push_back(p);
+      world.start = Pose2(1.0, 1.5, 0.0);
+      world.goal = {10.0, 6.5};
+      const TrapRun run = drive(options, world, 120.0);
+      INFO("state " << run.state << " after " << run.t_s << " s at " << run.end.x() << ", " << run.end.y() << ", "
+                    << run.replans << " plans");
+      CHECK(run.state == "reached");
+      CHECK(run.min_clearance_m > 0.2);
+      CHECK(run.t_s < 60.0);  // about 13 m at up to 0.5 m/s: no dithering in the door
+    }
   }
 }
 

@@ -16,10 +16,14 @@ Eigen::Vector2d PotentialFieldController::force(const ControlInput& input) const
   Eigen::Vector2d f = Eigen::Vector2d::Zero();
   if (target_distance > 1e-9) f = options_.attraction_gain * target_base / target_distance;
   const double d0 = options_.influence_distance_m;
+  // Goals near obstacles (Ge and Cui's GNRON): the repulsion fades with the distance
+  // still to go within the approach distance, so the goal is the field's minimum even
+  // next to a wall (the planner has checked that the goal itself is clear).
+  const double near_goal = std::min(1.0, input.path->remaining() / options_.approach_distance_m);
   const auto repel = [&](const Eigen::Vector2d& obstacle_base, double gain) {
     const double d = obstacle_base.norm();
     if (d < 1e-3 || d > d0) return;
-    f += gain * (1.0 / d - 1.0 / d0) / (d * d) * (-obstacle_base / d);
+    f += near_goal * gain * (1.0 / d - 1.0 / d0) / (d * d) * (-obstacle_base / d);
   };
   for (const Eigen::Vector2d& o : input.obstacles_base) repel(o, options_.repulsion_gain);
   for (const Eigen::Vector2d& v : virtual_obstacles_map_) {

@@ -9,7 +9,8 @@
 namespace cairn::planning {
 
 // Artificial potential field: a unit attraction towards the look-ahead point on the
-// global path plus Khatib repulsion k (1/d - 1/d0) / d² from scan points within d0.
+// global path plus Khatib repulsion k (1/d - 1/d0) / d² from scan points within d0,
+// faded within approach_distance_m of the goal so that goals next to walls are reached.
 // The robot turns towards the resulting force and drives at a speed that falls with
 // the heading error and the approach to the goal. When stuck it escapes by a seeded
 // random walk (backing away from the nearest obstacle when that is ahead, and never
