@@ -8,3 +8,6 @@ cairn_library(calib
     calib_data.cpp wheel_effects.cpp sensor_effects.cpp model.cpp windows.cpp estimator.cpp diagnosis.cpp
     calibrator.cpp truth_metrics.cpp svg_plot.cpp report.cpp
   DEPS cairn::core cairn::sensors cairn::io cairn::eval Ceres::ceres Eigen3::Eigen nlohmann_json::nlohmann_json)
+cairn_tests(calib
+  SOURCES calib_data_test.cpp effects_test.cpp calibrator_test.cpp report_test.cpp
+  DEPS cairn::calib)
