@@ -100,7 +100,7 @@ TEST_CASE("32-bit tick counters unwrap into 64 bits in both directions") {
   CHECK(unwrap.update(2147483600) == 2147483600);
 }
 
-TEST_CASE("the PWM map has a dead band, saturates, and inverts") {
+TEST_CASE("the PWM map has a dead band and saturates and inverts") {
   PwmMap map({40, 1.2});
   CHECK(map.speedOf(30) == 0.0);
   CHECK(map.speedOf(1000) == Approx(1.2));

@@ -71,7 +71,7 @@ TEST_CASE("encoded sentences round-trip and carry correct checksums") {
   CHECK(fixStatusOf(0) == -1);
 }
 
-TEST_CASE("NMEA checksums reject flipped bits; garbage and cut sentences are counted") {
+TEST_CASE("NMEA checksums reject flipped bits and garbage and cut sentences are counted") {
   const std::string good = "$GPGGA,092750.000,5321.6802,N,00630.3372,W,1,8,1.03,61.7,M,55.2,M,,*76\r\n";
   for (size_t i = 1; i + 2 < good.size(); ++i) {
     for (int bit = 0; bit < 7; ++bit) {

@@ -21,7 +21,7 @@ rplidar::Sample sample(int i, int per_revolution, Utime t0, Utime period_us) {
 
 }  // namespace
 
-TEST_CASE("one revolution becomes one scan, stamped and timed per beam") {
+TEST_CASE("one revolution becomes one scan stamped and timed per beam") {
   RevolutionOptions options;
   options.min_beams = 10;
   RevolutionAssembler assembler(options, 0.002);
@@ -54,7 +54,7 @@ TEST_CASE("an upside-down mount with an offset maps device angles counter-clockw
   CHECK(assembler.toRadians(270.0) == Approx(kPi / 2));
 }
 
-TEST_CASE("revolutions with too few samples are counted, not published") {
+TEST_CASE("revolutions with too few samples are counted and not published") {
   RevolutionOptions options;
   options.min_beams = 100;
   RevolutionAssembler assembler(options, 0.0);

@@ -39,7 +39,7 @@ TEST_CASE("back-off doubles up to its maximum and resets") {
   CHECK(backoff.next() == 0.1);
 }
 
-TEST_CASE("a device link talks to a pty, notices the unplug and reconnects") {
+TEST_CASE("a device link talks to a pty and notices the unplug and reconnects") {
   const std::string path = linkPath();
   PseudoTerminal pty;
   pty.open(path);
@@ -88,7 +88,7 @@ TEST_CASE("silence counts as a disconnect") {
   CHECK(link.lastError().find("no data") == 0);
 }
 
-TEST_CASE("an absent device is retried, not fatal") {
+TEST_CASE("an absent device is retried and is not fatal") {
   SerialLinkOptions options;
   options.device = "/nonexistent/ttyUSB9";
   DeviceLink link(options);

@@ -1,2 +1,4 @@
 cairn_integration_test(drivers_process_test SOURCES drivers_process_test.cpp driver_rig.cpp DEPS cairn::bus
   NEEDS cairn-device-emulator cairn-lidar-driver cairn-base-driver cairn-imu-driver cairn-gps-driver cairn-camera-driver)
+cairn_integration_test(drivers_stack_test SOURCES drivers_stack_test.cpp driver_rig.cpp DEPS cairn::bus cairn::core
+  NEEDS cairn-device-emulator cairn-lidar-driver cairn-base-driver cairn-mapper)
