@@ -24,11 +24,12 @@ int main(int argc, char** argv) {
       const cv::Mat image = renderer->render(truth, options.effects, static_cast<uint64_t>(options.seed) * 1'000'003ULL +
                                                                         static_cast<uint64_t>(*frame));
       ++*frame;
-      rt.bus().publish(options.image_out, toImageMsg(rt.now(), image, options.encoding, options.frame_id));
+      const cairn::Utime now = rt.now();  // one stamp for the image and its truth
+      rt.bus().publish(options.image_out, toImageMsg(now, image, options.encoding, options.frame_id));
       LocalizationResult exact;
       exact.T_field_base = truth;
       exact.covariance.setZero();
-      rt.bus().publish(options.truth_out, toPoseMsg(rt.now(), exact, "map", "base_link"));
+      rt.bus().publish(options.truth_out, toPoseMsg(now, exact, "map", "base_link"));
       rt.setState("frame " + std::to_string(*frame));
     });
   });

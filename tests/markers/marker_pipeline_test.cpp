@@ -9,6 +9,9 @@
 #include <filesystem>
 #include <map>
 
+#include <csignal>
+
+#include "bus/lcm_bus.h"
 #include "bus/log_file.h"
 #include "cairn/camera_markers_t.hpp"
 #include "cairn/image_t.hpp"
@@ -88,7 +91,7 @@ TEST_CASE("markers: simulated camera -> detector -> localizer follows the truth,
   CHECK(status.back().method == "planar");
   CHECK(status.back().frames == 60);
   CHECK(status.back().poses_published == static_cast<int64_t>(errs.size()));
-  for (const std::string& path : {sim, det, a, b}) std::filesystem::remove(path);
+  for (const std::string& path : {sim, det, a, b, tempPath("children.txt")}) std::filesystem::remove(path);
 }
 
 TEST_CASE("markers: corrupt and wrong-size images are counted and the pose does not jump") {
@@ -124,7 +127,34 @@ TEST_CASE("markers: corrupt and wrong-size images are counted and the pose does 
     CHECK(position < 0.02);
     CHECK(yaw < 0.05);
   }
-  for (const std::string& path : {sim, bad, det, out}) std::filesystem::remove(path);
+  for (const std::string& path : {sim, bad, det, out, tempPath("children.txt")}) std::filesystem::remove(path);
+}
+
+TEST_CASE("markers: the three processes live over LCM give poses near the truth") {
+  const std::string url = "udpm://239.255.76.67:" + std::to_string(20000 + (getpid() + 31) % 20000) + "?ttl=0";
+  bus::LcmBus bus(url);
+  std::map<int64_t, cairn::pose2_stamped_t> truth;
+  std::vector<cairn::pose2_stamped_t> poses;
+  bus.subscribe<cairn::pose2_stamped_t>("GROUND_TRUTH", [&](const auto& msg) { truth[msg.utime] = msg; });
+  bus.subscribe<cairn::pose2_stamped_t>("POSE_LOCALIZED", [&](const auto& msg) { poses.push_back(msg); });
+  const std::string log = tempPath("live.txt");
+  testing::ChildProcess localizer({bin("cairn-marker-localizer"), "--config", "configs/markers/localizer.yaml", "--lcm-url", url}, log);
+  testing::ChildProcess detector({bin("cairn-marker-detector"), "--config", "configs/markers/detector.yaml", "--lcm-url", url}, log);
+  testing::ChildProcess camera({bin("cairn-camera-sim"), "--config", "configs/markers/camera_sim.yaml", "--lcm-url", url}, log);
+  REQUIRE(testing::waitUntil([&] { return poses.size() >= 10; }, [&] { bus.handle(20); }, 20s));
+  int compared = 0;
+  for (const auto& p : poses) {
+    const auto it = truth.find(p.utime);
+    if (it == truth.end()) continue;
+    ++compared;
+    CHECK(std::hypot(p.x_m - it->second.x_m, p.y_m - it->second.y_m) < 0.02);
+  }
+  CHECK(compared >= 5);
+  for (auto* child : {&camera, &detector, &localizer}) {
+    child->signal(SIGINT);
+    CHECK(child->waitFor(5s).value_or(-1) == 0);
+  }
+  std::filesystem::remove(log);
 }
 
 }  // namespace cairn
