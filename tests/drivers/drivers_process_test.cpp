@@ -142,6 +142,9 @@ TEST_CASE("lidar: express scan counts corrupted capsules and garbage and keeps p
     }
   }
   INFO("beams " << beams << ", wrong " << wrong << ", whole revolutions " << whole << " of " << got.size());
+  std::printf("lidar express with faults: %zu revolutions, %ld whole, %ld beams, %ld not as sent, %ld bad frames counted\n",
+              got.size(), static_cast<long>(whole), static_cast<long>(beams), static_cast<long>(wrong),
+              static_cast<long>(rig.dropped("STATUS_LIDAR_DRIVER", "LIDAR_SCAN")));
   CHECK(beams > 20 * 300);
   CHECK(wrong <= beams / 200);  // a random-garbage capsule can pass an 8-bit XOR, rarely
   CHECK(whole >= static_cast<int64_t>(got.size()) / 2);
@@ -293,6 +296,25 @@ TEST_CASE("camera: a folder of images is published on IMAGE pixel for pixel and 
   }
   camera.signal(SIGINT);
   CHECK(camera.waitFor(std::chrono::seconds(5)).value_or(-1) == 0);
+
+  // The same frames as an image sequence through VideoCapture, which delivers BGR.
+  got.clear();
+  const std::string sequence = rig.writeConfig("sequence.yaml", "extends: @SRC@/configs/drivers/camera.yaml\n"
+                                                                "camera: {source: " + folder + "/frame_%d.pgm, rate_hz: 20.0, loop: true}\n"
+                                                                "encoding: raw\n");
+  testing::ChildProcess video({testing::binDir() + "/cairn-camera-driver", "--config", sequence, "--lcm-url",
+                               rig.bus().url()},
+                              rig.dir() + "/camera_sequence.log");
+  REQUIRE(rig.waitFor([&] { return got.size() >= 4; }, 10.0));
+  for (const auto& g : got) {
+    REQUIRE(g.msg.encoding == "bgr8");
+    REQUIRE(g.msg.size_bytes == 32 * 24 * 3);
+    std::vector<uint8_t> blue;
+    for (int p = 0; p < 32 * 24; ++p) blue.push_back(g.msg.data[3 * p]);
+    CHECK((blue == images[0] || blue == images[1] || blue == images[2]));
+  }
+  video.signal(SIGINT);
+  CHECK(video.waitFor(std::chrono::seconds(5)).value_or(-1) == 0);
 
   const std::string missing = rig.writeConfig("missing.yaml", "extends: @SRC@/configs/drivers/camera.yaml\n"
                                                               "camera: {source: " + rig.dir() + "/no_such.avi}\n");
