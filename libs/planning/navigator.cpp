@@ -132,6 +132,7 @@ bool Navigator::replan(const Costmap& local, double t_s, const std::string& reas
   status_.plan_status = toString(result.status);
   status_.planner = result.planner;
   status_.plan_time_s = result.planning_time_s;
+  backing_off_ = result.status == PlanStatus::kStartInCollision;
   if (!result.solved()) {
     const std::string why = reason + ": " + toString(result.status);
     path_.clear();
@@ -154,6 +155,22 @@ bool Navigator::replan(const Costmap& local, double t_s, const std::string& reas
   status_.state = "following";
   status_.reason = reason;
   return true;
+}
+
+Twist Navigator::backOff() const {
+  constexpr double kSpeedMps = 0.1;
+  const Eigen::Vector2d* nearest = nullptr;
+  for (const Eigen::Vector2d& q : scan_base_) {
+    if (!nearest || q.squaredNorm() < nearest->squaredNorm()) nearest = &q;
+  }
+  if (!nearest || nearest->norm() > options_.costmap.inflation_radius_m) return Twist{};
+  Twist cmd{nearest->x() > 0.0 ? -kSpeedMps : kSpeedMps, 0.0};
+  // Nothing within the robot's radius in the half-plane it moves into, except the
+  // obstacle it leaves (which lies in the other half-plane).
+  for (const Eigen::Vector2d& q : scan_base_) {
+    if (q.x() * cmd.vx_mps > 0.0 && q.norm() < options_.costmap.robot_radius_m + 0.05) return Twist{};
+  }
+  return cmd;
 }
 
 Twist Navigator::step(double t_s) {
@@ -180,6 +197,11 @@ Twist Navigator::step(double t_s) {
   tracker_.update(p);
   if (const auto reason = replanReason(t_s, local)) {
     if (!replan(local, t_s, *reason)) return Twist{};
+  }
+  if (tracker_.empty() && backing_off_ && waiting_retry_) {
+    const Twist cmd = limiter_.limit(backOff(), dt);
+    status_.stopped = cmd.vx_mps == 0.0;
+    return cmd;
   }
   if (tracker_.empty()) return stop(status_.state, status_.reason);
   status_.deviation_m = tracker_.deviation();

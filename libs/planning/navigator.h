@@ -3,7 +3,9 @@
 // The planner's core without any bus: map, goal, pose and scan in; path, velocity
 // command and status out. Replans on a new goal or map, periodically, on deviation,
 // on a blocked path and when the local controller is stuck; stops when the pose or
-// scan goes stale, when no path exists, and on every rejected input.
+// scan goes stale, when no path exists, and on every rejected input. When no plan can
+// start because an obstacle is within the robot's radius, it backs slowly away from
+// the nearest scan point until a retry plans again.
 
 #include <memory>
 #include <optional>
@@ -64,6 +66,9 @@ class Navigator {
   std::optional<std::string> replanReason(double t_s, const Costmap& local);
   // False when no path came out; the robot then stops.
   bool replan(const Costmap& local, double t_s, const std::string& reason);
+  // While no plan can start because the robot is inside an obstacle's inscribed
+  // radius: creep away from the nearest scan point, never towards another one.
+  Twist backOff() const;
 
   NavigatorOptions options_;
   std::unique_ptr<GlobalPlanner> global_;
@@ -80,6 +85,7 @@ class Navigator {
   PathTracker tracker_;
   std::optional<std::string> pending_replan_;  // a new goal or map
   bool waiting_retry_ = false;
+  bool backing_off_ = false;  // the last plan failed: start in collision
   double last_plan_t_s_ = -1e18;
   double last_step_t_s_ = -1.0;
   bool path_changed_ = false;

@@ -277,4 +277,32 @@ TEST_CASE("the potential field reaches a goal close to a wall and passes a narro
   }
 }
 
+TEST_CASE("an obstacle that comes within the robot's radius makes it back off, replan and go on") {
+  // Someone steps right in front of the robot, 0.12 m from its centre, and stays.
+  World world;
+  world.seen = sampled({{1.12, 3.6}, {1.12, 4.4}});
+  NavigatorOptions options = testOptions();
+  const TrapRun run = drive(options, world, 120.0);
+  INFO("state " << run.state << " after " << run.t_s << " s at " << run.end.x() << ", " << run.end.y() << ", "
+                << run.replans << " plans");
+  CHECK(run.state == "reached");
+  CHECK(run.replans >= 2);  // the first plans fail: start in collision
+  // Without backing off the robot would stay where no plan can start.
+  World stay = world;
+  NavigatorOptions no_scan = options;
+  Navigator nav(no_scan);
+  REQUIRE(nav.setMap(stay.map));
+  REQUIRE(nav.setGoal(stay.goal, 0.15));
+  std::vector<Eigen::Vector2d> scan;
+  for (const auto& p : stay.seen) scan.push_back(stay.start.inverse() * p);
+  nav.setPose(stay.start, 0.0);
+  nav.setScan(scan, 0.0);
+  nav.step(0.0);
+  CHECK(nav.status().plan_status == "start_in_collision");
+  CHECK(nav.status().state == "no_path");
+  nav.setPose(stay.start, 0.1);
+  nav.setScan(scan, 0.1);
+  CHECK(nav.step(0.1).vx_mps < 0.0);  // backs away from the obstacle ahead
+}
+
 }  // namespace cairn::planning
