@@ -64,6 +64,9 @@ struct AmclOptions {
 class Amcl : public Localizer {
  public:
   Amcl(const AmclOptions& options, LocalizationMap map, UpdateGate gate);
+  // The sensor model refers to map_: no copies or moves.
+  Amcl(const Amcl&) = delete;
+  Amcl& operator=(const Amcl&) = delete;
 
   bool setInitialPose(const Pose2& T_map_base, const Eigen::Matrix3d& covariance) override;
   void startGlobalLocalization() override;

@@ -21,6 +21,7 @@ struct Drive {
   Pose2 T_odom_base;
   Pose2 previous_truth;
   bool started = false;
+  BeamSelectionOptions beams;
 
   double step(const Pose2& truth) {
     if (started) {
@@ -32,7 +33,7 @@ struct Drive {
     started = true;
     previous_truth = truth;
     const LaserScan scan = testing::simulateScan(map, truth, kLaserMount, 0.02, rng);
-    localizer.addScan(0, T_odom_base, selectBeams(scan, kLaserMount, BeamSelectionOptions{}));
+    localizer.addScan(0, T_odom_base, selectBeams(scan, kLaserMount, beams));
     const LocalizationEstimate e = localizer.estimate();
     return (e.T_map_base.translation() - truth.translation()).norm();
   }
@@ -77,13 +78,14 @@ TEST_CASE("AMCL with the beam model tracks from an initial pose") {
   const LocalizationMap room = testing::makeRoom();
   AmclOptions o = smallFilter();
   o.sensor.model = "beam";
-  o.max_particles = 300;
+  o.max_particles = 150;
   o.min_particles = 100;
   Amcl amcl(o, room, UpdateGate{0.2, 0.2});
   const auto route = testing::loopRoute(0.1, 1);
   const Pose2 guess(route[0].x() + 0.3, route[0].y() - 0.2, route[0].yaw() + 0.1);
   REQUIRE(amcl.setInitialPose(guess, Eigen::Vector3d(0.1, 0.1, 0.03).asDiagonal()));
   Drive drive(room, amcl);
+  drive.beams.max_beams = 30;  // a ray cast per beam and particle
   double worst_late = 0.0;
   for (size_t i = 0; i < route.size(); ++i) {
     const double error = drive.step(route[i]);

@@ -12,13 +12,13 @@ const Pose2 kLaserMount(0.1, 0.0, 0.0);
 
 ScanBeams beamsAt(const LocalizationMap& map, const Pose2& truth, std::mt19937_64& rng) {
   BeamSelectionOptions options;
-  options.max_beams = 360;
+  options.max_beams = 180;
   return selectBeams(testing::simulateScan(map, truth, kLaserMount, 0.01, rng), kLaserMount, options);
 }
 
 TEST_CASE("scan-to-map tracks the route from an initial pose with drifting odometry") {
   const LocalizationMap room = testing::makeRoom();
-  ScanToMap localizer(ScanToMapOptions{}, room, UpdateGate{0.1, 0.1});
+  ScanToMap localizer(ScanToMapOptions{}, room, UpdateGate{0.2, 0.2});
   const auto route = testing::loopRoute(0.1, 1);
   REQUIRE(localizer.setInitialPose(Pose2(route[0].x() + 0.1, route[0].y(), route[0].yaw()),
                                    Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal()));
