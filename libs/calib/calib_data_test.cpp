@@ -6,7 +6,7 @@
 namespace cairn::calib {
 namespace {
 
-TEST_CASE("ticks become wheel travel under the declared radii; a wild jump is counted and skipped") {
+TEST_CASE("ticks become wheel travel under the declared radii, and a wild jump is counted and skipped") {
   sensors::DiffDriveParameters declared;
   declared.wheel_radius_left_m = 0.1;
   declared.wheel_radius_right_m = 0.2;

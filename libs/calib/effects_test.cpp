@@ -48,7 +48,7 @@ TEST_CASE("the lidar mount effect predicts what SLAM with the declared mount see
   CHECK(effect.slamIncrement(p.data(), B0.between(B1)).isApprox(S0.between(S1), 1e-12));
 }
 
-TEST_CASE("region slip acts only inside its box; the report and patch carry corrected values") {
+TEST_CASE("region slip acts only inside its box, and the report and patch carry corrected values") {
   const RegionSlipEffect slip(declared(), Eigen::Vector4d(0, 0, 10, 2));
   const double p = 0.25;
   double left = 1.0, right = 1.0;
