@@ -141,6 +141,12 @@ void FrameDecoder::feed(const uint8_t* data, size_t size, Utime utime, std::vect
 }
 
 int64_t TickUnwrapper::update(int32_t raw) {
+  if (rebase_ && last_) {
+    last_ = raw;
+    rebase_ = false;
+    return total_;
+  }
+  rebase_ = false;
   if (last_) total_ += static_cast<int64_t>(static_cast<int32_t>(static_cast<uint32_t>(raw) - static_cast<uint32_t>(*last_)));
   else total_ = raw;
   last_ = raw;

@@ -78,11 +78,14 @@ class FrameDecoder {
 class TickUnwrapper {
  public:
   int64_t update(int32_t raw);
-  void reset() { last_.reset(); }
+  // The device restarted its counter (a reboot): continue the total from the next raw
+  // value instead of jumping back.
+  void rebase() { rebase_ = true; }
 
  private:
   std::optional<int32_t> last_;
   int64_t total_ = 0;
+  bool rebase_ = false;
 };
 
 }  // namespace cairn::drivers::base

@@ -98,6 +98,9 @@ TEST_CASE("32-bit tick counters unwrap into 64 bits in both directions") {
   CHECK(unwrap.update(2147483600) == 2147483600);
   CHECK(unwrap.update(-2147483600) == 2147483600LL + 96);
   CHECK(unwrap.update(2147483600) == 2147483600);
+  unwrap.rebase();  // the base rebooted: its counter starts again at 0
+  CHECK(unwrap.update(5) == 2147483600);
+  CHECK(unwrap.update(15) == 2147483610);
 }
 
 TEST_CASE("the PWM map has a dead band and saturates and inverts") {

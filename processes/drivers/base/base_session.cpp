@@ -62,6 +62,16 @@ void BaseSession::bytes(const std::vector<uint8_t>& data, Utime received) {
     }
     const auto* telemetry = std::get_if<base::Telemetry>(&frame.message);
     if (!telemetry) continue;  // host-bound commands echoed back: ignore
+    // A device clock that went backwards means the base rebooted and restarted its
+    // counters: continue our totals instead of jumping back (or by a whole counter).
+    if (have_device_time_ && telemetry->device_time_ms < last_device_time_ms_) {
+      spdlog::warn("base: the device restarted (clock {} ms after {} ms); continuing the tick counts",
+                   telemetry->device_time_ms, last_device_time_ms_);
+      left_.rebase();
+      right_.rebase();
+    }
+    have_device_time_ = true;
+    last_device_time_ms_ = telemetry->device_time_ms;
     BaseReading reading;
     reading.utime = driver_.stamp(frame.utime);
     reading.left_ticks = left_.update(telemetry->left_ticks);

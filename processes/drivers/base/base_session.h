@@ -53,6 +53,8 @@ class BaseSession {
   bool stopped_ = true;
   std::optional<base::Info> info_;
   base::Telemetry last_telemetry_;
+  uint32_t last_device_time_ms_ = 0;
+  bool have_device_time_ = false;
 };
 
 }  // namespace cairn::drivers

@@ -22,6 +22,7 @@ void BaseEmulator::onPowerUp() {
   left_duty_ = right_duty_ = 0;
   commanded_ = watchdog_tripped_ = false;
   boot_ = 0;
+  restart_counters_ = true;
 }
 
 void BaseEmulator::onHostBytes(const std::vector<uint8_t>& bytes, Utime now) {
@@ -60,13 +61,24 @@ void BaseEmulator::onPoll(Utime now) {
   simulator_.command(now, 0.5 * (left + right), (right - left) / track_width_m_);
 }
 
+void BaseEmulator::onUnpluggedPoll(Utime now) {
+  // No power, no torque: the robot rolls to a stop (unless the route stands in for a driver).
+  if (options_.idle == "stop") simulator_.command(now, 0.0, 0.0);
+}
+
 void BaseEmulator::onTicks(const sim::WheelTicks& ticks, Utime now) {
   if (!plugged()) return;
+  if (restart_counters_) {  // a microcontroller counts from 0 after power-up
+    left_offset_ = ticks.left_ticks;
+    right_offset_ = ticks.right_ticks;
+    restart_counters_ = false;
+  }
+  const int64_t left = ticks.left_ticks - left_offset_, right = ticks.right_ticks - right_offset_;
   base::Telemetry t;
   t.device_time_ms = static_cast<uint32_t>((now - boot_) / 1000);
   // The microcontroller counts in 32 bits and wraps; the host unwraps.
-  t.left_ticks = static_cast<int32_t>(static_cast<uint32_t>(ticks.left_ticks));
-  t.right_ticks = static_cast<int32_t>(static_cast<uint32_t>(ticks.right_ticks));
+  t.left_ticks = static_cast<int32_t>(static_cast<uint32_t>(left));
+  t.right_ticks = static_cast<int32_t>(static_cast<uint32_t>(right));
   t.left_current_ma = static_cast<int16_t>(60 + std::abs(left_duty_) * 2);
   t.right_current_ma = static_cast<int16_t>(60 + std::abs(right_duty_) * 2);
   t.left_pwm = left_duty_;
@@ -75,8 +87,8 @@ void BaseEmulator::onTicks(const sim::WheelTicks& ticks, Utime now) {
   send(base::encode(t));
   cairn::wheel_ticks_t msg;
   msg.utime = now;
-  msg.left_ticks = ticks.left_ticks;
-  msg.right_ticks = ticks.right_ticks;
+  msg.left_ticks = left;  // the device's counters, as sent (before 32-bit wrapping)
+  msg.right_ticks = right;
   msg.ticks_per_revolution = ticks_per_revolution_;
   msg.left_pwm = static_cast<float>(left_duty_) / base::kFullDuty;
   msg.right_pwm = static_cast<float>(right_duty_) / base::kFullDuty;

@@ -25,6 +25,7 @@ class BaseEmulator : public EmulatedDevice {
   void onHostBytes(const std::vector<uint8_t>& bytes, Utime now) override;
   void onPoll(Utime now) override;
   void onPowerUp() override;
+  void onUnpluggedPoll(Utime now) override;
 
  private:
   BaseEmulatorOptions options_;
@@ -36,7 +37,8 @@ class BaseEmulator : public EmulatedDevice {
   int16_t left_duty_ = 0, right_duty_ = 0;
   uint16_t watchdog_ms_ = 0;
   Utime last_command_ = 0, boot_ = 0;
-  bool commanded_ = false, watchdog_tripped_ = false;
+  bool commanded_ = false, watchdog_tripped_ = false, restart_counters_ = true;
+  int64_t left_offset_ = 0, right_offset_ = 0;
 };
 
 }  // namespace cairn::drivers

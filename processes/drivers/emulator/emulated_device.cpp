@@ -26,7 +26,10 @@ void EmulatedDevice::unplug(Utime now, double seconds) {
 
 void EmulatedDevice::poll(Utime now) {
   if (!pty_.isOpen()) {
-    if (replug_at_ == 0 || now < replug_at_) return;
+    if (replug_at_ == 0 || now < replug_at_) {
+      onUnpluggedPoll(now);
+      return;
+    }
     replug_at_ = 0;
     plug();
   }

@@ -41,6 +41,8 @@ class EmulatedDevice {
   virtual void onPoll(Utime) {}
   // A power cycle: the device forgets everything the host told it.
   virtual void onPowerUp() {}
+  // Every poll while unplugged (and so without power).
+  virtual void onUnpluggedPoll(Utime) {}
   // Sends one frame through the fault injector; false while unplugged.
   bool send(const std::vector<uint8_t>& frame);
   bool plugged() const { return pty_.isOpen(); }
