@@ -26,19 +26,21 @@ void ParticleFilter::initialize(const Pose2& pose, const mapping::RangeData& sca
   CowGrid map(options_.resolution_m);
   map.insertScan(mapping::transformRangeData(scan_base, pose), options_.max_usable_range_m);
   auto root = std::make_shared<TrajectoryNode>(0, pose, nullptr);
-  particles_.assign(static_cast<size_t>(options_.num_particles), Particle{pose, 0.0, 0.0, map, root});
+  particles_.assign(static_cast<size_t>(options_.num_particles), Particle{pose, pose, 0.0, 0.0, map, root});
   num_steps_ = 1;
 }
 
 bool ParticleFilter::drawParticle(Particle* particle, const Pose2& odometry_increment, double dt_s,
                                   const MatchScan& scan, double* score_out) {
   const Pose2 from = particle->pose;
-  const Pose2 predicted = from * motion_.meanIncrement(odometry_increment, dt_s);
+  // As GMapping, the match starts from the particle's motion-model prediction: particles
+  // that share a parent and a map still start apart, which keeps the filter diverse.
+  const Pose2 drawn = predicted_since_step_ ? particle->predicted : motion_.sample(from, odometry_increment, dt_s, rng_);
   Pose2 match;
-  const double score = matcher_.optimize(particle->map, predicted, scan, &match);
+  const double score = matcher_.optimize(particle->map, drawn, scan, &match);
   *score_out = score;
   if (!(score > options_.minimum_score)) {
-    particle->pose = motion_.sample(from, odometry_increment, dt_s, rng_);
+    particle->pose = drawn;
     const double l = matcher_.scoreAndLikelihood(particle->map, particle->pose, scan).log_likelihood;
     particle->log_weight += l;
     particle->total_log_weight += l;
@@ -113,6 +115,11 @@ int ParticleFilter::bestIndex() const {
   return best;
 }
 
+void ParticleFilter::predict(const Pose2& odometry_increment, double dt_s) {
+  for (Particle& particle : particles_) particle.predicted = motion_.sample(particle.predicted, odometry_increment, dt_s, rng_);
+  predicted_since_step_ = true;
+}
+
 StepStats ParticleFilter::update(const Pose2& odometry_increment, double dt_s, const mapping::RangeData& scan_base) {
   StepStats stats;
   const MatchScan scan = makeMatchScan(scan_base, options_.max_usable_range_m, options_.scan_matcher.beam_skip,
@@ -134,7 +141,9 @@ StepStats ParticleFilter::update(const Pose2& odometry_increment, double dt_s, c
   for (Particle& particle : particles_) {
     particle.map.insertScan(mapping::transformRangeData(scan_base, particle.pose), options_.max_usable_range_m);
     particle.node = std::make_shared<TrajectoryNode>(num_steps_, particle.pose, std::move(particle.node));
+    particle.predicted = particle.pose;
   }
+  predicted_since_step_ = false;
   if (stats.effective_sample_size < options_.resample_threshold * static_cast<double>(particles_.size())) {
     const std::vector<int> parents = lowVarianceResample(weights, rng_);
     std::vector<Particle> resampled;

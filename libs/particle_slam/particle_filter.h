@@ -71,7 +71,8 @@ struct TrajectoryNode {
 };
 
 struct Particle {
-  Pose2 pose;
+  Pose2 pose;       // at the last step
+  Pose2 predicted;  // moved by motion-model draws at every scan since the last step
   double log_weight = 0.0;        // since the last resampling
   double total_log_weight = 0.0;  // over the whole run: picks the best particle, as GMapping
   CowGrid map;
@@ -100,7 +101,11 @@ class ParticleFilter {
   bool initialized() const { return !particles_.empty(); }
   // Puts every particle at `pose` with a map of this scan (one map, shared by all).
   void initialize(const Pose2& pose, const mapping::RangeData& scan_base);
-  // One step with the odometry increment (in the previous pose's frame) since the last one.
+  // Moves every particle's prediction by a motion-model draw for the odometry increment of
+  // one scan, as GMapping does at every scan (steps run only on some).
+  void predict(const Pose2& odometry_increment, double dt_s);
+  // One step with the odometry increment (in the previous step's frame) since the last one;
+  // scan matching starts from each particle's prediction.
   StepStats update(const Pose2& odometry_increment, double dt_s, const mapping::RangeData& scan_base);
 
   const std::vector<Particle>& particles() const { return particles_; }
@@ -116,6 +121,7 @@ class ParticleFilter {
   // Samples a particle's new pose; returns whether the match was used.
   bool drawParticle(Particle* particle, const Pose2& odometry_increment, double dt_s, const MatchScan& scan,
                     double* score);
+  bool predicted_since_step_ = false;
 
   ParticleFilterOptions options_;
   MotionModel motion_;

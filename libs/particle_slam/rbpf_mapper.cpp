@@ -6,7 +6,8 @@
 
 namespace cairn::particle_slam {
 
-RbpfMapper::RbpfMapper(const RbpfOptions& options) : options_(options), filter_(options.filter) {}
+RbpfMapper::RbpfMapper(const RbpfOptions& options)
+    : options_(options), filter_(options.filter), matcher_(options.filter.scan_matcher) {}
 
 void RbpfMapper::addOdometry(Utime utime, const Pose2& T_odom_base) {
   if (!odometry_.empty() && utime <= odometry_.back().first) return;  // out of order: keep the older
@@ -37,6 +38,7 @@ mapping::ScanResult RbpfMapper::addScan(Utime utime, const mapping::RangeData& s
     const Pose2 moved = last_scan_odometry_.between(odometry);
     linear_since_step_ += std::hypot(moved.x(), moved.y());
     angular_since_step_ += std::abs(moved.yaw());
+    if (filter_.initialized()) filter_.predict(moved, utimeToSeconds(utime - scans_.back().utime));
   }
   last_scan_odometry_ = odometry;
   const bool has_points = !scan_base.returns.empty();
@@ -63,7 +65,23 @@ mapping::ScanResult RbpfMapper::addScan(Utime utime, const mapping::RangeData& s
     linear_since_step_ = 0.0;
     angular_since_step_ = 0.0;
   }
-  scans_.push_back({utime, static_cast<int>(steps_.size()) - 1, odometry});
+  Pose2 T_step_base;
+  if (!step && !steps_.empty()) {
+    const StepRecord& last = steps_.back();
+    T_step_base = last.T_odom_base.between(odometry);
+    if (has_points && gate.match_between_steps) {
+      const Particle& best = filter_.particles()[static_cast<size_t>(filter_.bestIndex())];
+      const Pose2& T_map_step = bestPath()[steps_.size() - 1];
+      const ParticleFilterOptions& f = options_.filter;
+      const MatchScan scan = makeMatchScan(scan_base, f.max_usable_range_m, f.scan_matcher.beam_skip, f.resolution_m);
+      Pose2 match;
+      if (!scan.empty() && matcher_.optimize(best.map, T_map_step * T_step_base, scan, &match) > f.minimum_score) {
+        T_step_base = T_map_step.between(match);
+        ++num_matched_between_;
+      }
+    }
+  }
+  scans_.push_back({utime, static_cast<int>(steps_.size()) - 1, T_step_base});
   result.status = step ? mapping::ScanStatus::kInserted
                        : (has_points ? mapping::ScanStatus::kMotionFiltered : mapping::ScanStatus::kNoValidPoints);
   if (auto pose = poseAt(utime)) result.T_map_base = result.T_local_base = *pose;
@@ -98,8 +116,7 @@ std::optional<Pose2> RbpfMapper::poseAt(Utime utime) const {
   if (it == scans_.begin()) return std::nullopt;
   const ScanRecord& scan = *(it - 1);
   if (scan.step < 0) return std::nullopt;
-  const StepRecord& step = steps_[static_cast<size_t>(scan.step)];
-  return bestPath()[static_cast<size_t>(scan.step)] * step.T_odom_base.between(scan.T_odom_base);
+  return bestPath()[static_cast<size_t>(scan.step)] * scan.T_step_base;
 }
 
 mapping::OccupancyGrid RbpfMapper::occupancyGrid() const {
@@ -122,6 +139,7 @@ RbpfStatus RbpfMapper::rbpfStatus() const {
   s.num_resamples = filter_.numResamples();
   s.num_fallbacks = num_fallbacks_;
   s.num_matched = num_matched_;
+  s.num_matched_between_steps = num_matched_between_;
   s.effective_sample_size = last_neff_;
   std::unordered_set<const CowGrid::Tile*> tiles;
   for (const Particle& particle : filter_.particles()) particle.map.collectTiles(&tiles);

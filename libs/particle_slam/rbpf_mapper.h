@@ -12,14 +12,19 @@ namespace cairn::particle_slam {
 // When a scan runs a filter step (GMapping's linearUpdate, angularUpdate, temporalUpdate):
 // after the odometry has travelled linear_update_m or turned angular_update_rad in total
 // since the last step, or temporal_update_s has passed (a negative value turns that off).
+// match_between_steps: every other scan is matched once against the best particle's map
+// from its odometry guess, so that its pose does not carry the odometry's error since the
+// last step (GMapping places them by odometry alone: false).
 struct UpdateGateOptions {
   double linear_update_m = 1.0;
   double angular_update_rad = 0.5;
   double temporal_update_s = -1.0;
+  bool match_between_steps = true;
   template <class V> void visit(V& v) {
     v("linear_update_m", linear_update_m, options::Range(0.0, 1000.0));
     v("angular_update_rad", angular_update_rad, options::Range(0.0, 100.0));
     v("temporal_update_s", temporal_update_s, options::Range(-1.0, 1e6));
+    v("match_between_steps", match_between_steps);
   }
 };
 
@@ -38,6 +43,7 @@ struct RbpfStatus {
   int num_resamples = 0;
   int num_fallbacks = 0;  // particle draws that fell back to the motion model
   int num_matched = 0;    // particle draws from the improved proposal
+  int num_matched_between_steps = 0;  // scans between steps placed by a match
   double effective_sample_size = 0.0;  // after the last step, before its resampling
   int num_tiles = 0;            // distinct map tiles over all particles
   double map_memory_mb = 0.0;   // their cells
@@ -68,8 +74,8 @@ class RbpfMapper : public mapping::Mapper {
   };
   struct ScanRecord {
     Utime utime;
-    int step;  // the last filter step at or before this scan
-    Pose2 T_odom_base;
+    int step;           // the last filter step at or before this scan
+    Pose2 T_step_base;  // this scan's pose in that step's frame
   };
 
   std::optional<Pose2> odometryAt(Utime utime) const;
@@ -78,10 +84,12 @@ class RbpfMapper : public mapping::Mapper {
 
   RbpfOptions options_;
   ParticleFilter filter_;
+  ScanMatcher matcher_;
   std::vector<std::pair<Utime, Pose2>> odometry_;
   std::vector<StepRecord> steps_;
   std::vector<ScanRecord> scans_;
   int num_dropped_scans_ = 0;
+  int num_matched_between_ = 0;
   int num_fallbacks_ = 0;
   int num_matched_ = 0;
   double last_neff_ = 0.0;

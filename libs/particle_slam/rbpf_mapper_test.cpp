@@ -12,17 +12,17 @@ namespace mt = mapping::testing;
 TEST_CASE("rbpf mapper around a loop: gated steps, best trajectory closer to the truth than drifting odometry") {
   const mt::World world = mt::makeLoopWorld();
   const mt::LidarModel lidar{180, 20.0};
-  const std::vector<Pose2> truth = mt::loopTrajectory(0.1, 2.0);
+  const std::vector<Pose2> truth = mt::loopTrajectory(0.2, 2.0);
   RbpfOptions options;
   options.filter.num_particles = 5;
-  options.update.linear_update_m = 0.5;
+  options.update.linear_update_m = 1.0;
   options.update.angular_update_rad = 0.3;
   RbpfMapper mapper(options);
   // Odometry that over-reads distance by 3% and turns 0.5 degree per metre to the left.
   Pose2 odometry = truth.front();
   double odometry_error_m = 0.0;
   for (size_t i = 0; i < truth.size(); ++i) {
-    const Utime utime = 1'000'000 + static_cast<Utime>(i) * 100'000;
+    const Utime utime = 1'000'000 + static_cast<Utime>(i) * 200'000;
     if (i > 0) {
       const Pose2 step = truth[i - 1].between(truth[i]);
       const double d = std::hypot(step.x(), step.y());
@@ -39,7 +39,7 @@ TEST_CASE("rbpf mapper around a loop: gated steps, best trajectory closer to the
   CHECK(status.num_nodes < static_cast<int>(truth.size()) / 3);
   double max_error_m = 0.0;
   for (size_t i = 0; i < truth.size(); ++i) {
-    const auto pose = mapper.poseAt(1'000'000 + static_cast<Utime>(i) * 100'000);
+    const auto pose = mapper.poseAt(1'000'000 + static_cast<Utime>(i) * 200'000);
     REQUIRE(pose);
     // The first pose is the map origin; truth starts at truth.front().
     const Pose2 expected = truth.front().between(truth[i]);

@@ -41,19 +41,37 @@ ScoreAndLikelihood ScanMatcher::evaluate(const CowGrid& grid, const Pose2& T, co
     const Eigen::Array2i dfree = grid.cellIndex(free) - ihit;
     double best = std::numeric_limits<double>::max();
     bool found = false;
-    for (int xx = -k; xx <= k; ++xx) {
-      for (int yy = -k; yy <= k; ++yy) {
-        const int x = ihit.x() + xx, y = ihit.y() + yy;
-        const Cell& cell = grid.cell(x, y);
-        if (static_cast<float>(cell.hits) <= threshold * static_cast<float>(cell.visits) || cell.hits == 0) continue;
-        const Cell& front = grid.cell(x + dfree.x(), y + dfree.y());
-        if (front.hits > 0 && static_cast<float>(front.hits) > threshold * static_cast<float>(front.visits)) continue;
-        const double mx = (x * grid.resolution() + half) + cell.sum_dx / cell.hits;
-        const double my = (y * grid.resolution() + half) + cell.sum_dy / cell.hits;
-        const double d2 = (hit.x() - mx) * (hit.x() - mx) + (hit.y() - my) * (hit.y() - my);
-        if (d2 < best) {
-          best = d2;
-          found = true;
+    auto consider = [&](int x, int y, const Cell& cell) {
+      if (static_cast<float>(cell.hits) <= threshold * static_cast<float>(cell.visits)) return;
+      const Cell& front = grid.cell(x + dfree.x(), y + dfree.y());
+      if (front.hits > 0 && static_cast<float>(front.hits) > threshold * static_cast<float>(front.visits)) return;
+      const double mx = (x * grid.resolution() + half) + cell.sum_dx / cell.hits;
+      const double my = (y * grid.resolution() + half) + cell.sum_dy / cell.hits;
+      const double d2 = (hit.x() - mx) * (hit.x() - mx) + (hit.y() - my) * (hit.y() - my);
+      if (d2 < best) {
+        best = d2;
+        found = true;
+      }
+    };
+    const int x0 = ihit.x() - k, x1 = ihit.x() + k, y0 = ihit.y() - k, y1 = ihit.y() + k;
+    constexpr int kBits = CowGrid::kTileBits;
+    if ((x0 >> kBits) == (x1 >> kBits) && (y0 >> kBits) == (y1 >> kBits)) {
+      // The whole kernel in one tile: one lookup, and none at all for an empty tile.
+      const CowGrid::Tile* tile = grid.tileAt(x0, y0);
+      if (tile != nullptr) {
+        for (int y = y0; y <= y1; ++y) {
+          const Cell* row = &tile->cells[static_cast<size_t>((y & CowGrid::kTileMask) * CowGrid::kTileSize)];
+          for (int x = x0; x <= x1; ++x) {
+            const Cell& cell = row[x & CowGrid::kTileMask];
+            if (cell.hits > 0) consider(x, y, cell);
+          }
+        }
+      }
+    } else {
+      for (int y = y0; y <= y1; ++y) {
+        for (int x = x0; x <= x1; ++x) {
+          const Cell& cell = grid.cell(x, y);
+          if (cell.hits > 0) consider(x, y, cell);
         }
       }
     }

@@ -19,14 +19,15 @@ namespace cairn::particle_slam {
 //                at most the number of beams used, so minimum_score reads the same)
 //   likelihood = sum over beams of -d^2 / likelihood_sigma, or null_likelihood / likelihood_sigma
 //                for a beam that found none.
-// Defaults are GMapping's except sigma 0.01 (GMapping 0.05) and kernel_size 2 (GMapping 1):
-// with GMapping's values the score is nearly flat within a cell and hill climbing stops
-// 2-3 cm from the true pose on a simulated scan; with these it converges within 3 mm.
-// A beam within 5 cm of its cell's mean hit point scores >= 0.78 here (0.95 in GMapping),
-// so minimum_score keeps GMapping's meaning: about that many well-matched beams.
+// Defaults are GMapping's. sigma 0.05 leaves the score nearly flat within a cell, so hill
+// climbing stops a few cm from the optimum, differently for each start: on Intel that
+// spread is what keeps 30 particles diverse enough to close loops (0.067 m relation error
+// against 0.46 m with sigma 0.01, which matches single scans to within a few mm).
+// The score is GMapping's (a beam within 5 cm of its cell's mean hit point scores >= 0.95),
+// so minimum_score reads as in GMapping: about that many well-matched beams.
 struct ScanMatcherOptions {
-  double sigma = 0.01;             // m^2 (GMapping sigma, 0.05)
-  int kernel_size = 2;             // cells (GMapping kernelSize, 1)
+  double sigma = 0.05;             // m^2 (GMapping sigma)
+  int kernel_size = 1;             // cells (GMapping kernelSize)
   double likelihood_sigma = 0.075;  // m^2 (GMapping lsigma)
   double null_likelihood = -0.5;   // GMapping's nullLikelihood
   double fullness_threshold = 0.1;

@@ -1,0 +1,143 @@
+// cairn-bench-rbpf: one cell of the particle-filter study. Runs the RBPF offline over an
+// LCM log (odometry and scans as cairn-mapper receives them, through the same scan
+// collator and scan conversion), writes the best particle's pose at every scan stamp
+// (TUM) and the filter's statistics (JSON):
+//
+//   cairn-bench-rbpf --config configs/mapper/rbpf_intel.yaml --offline intel.lcmlog -o /tmp/out.lcmlog
+//     --trajectory-out traj.tum --stats-out stats.json [--particles 30] [--minimum-score 0]
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <fstream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include "bus/msg_conversion.h"
+#include "bus/runtime.h"
+#include "cairn/laser_scan_t.hpp"
+#include "cairn/wheel_odometry_t.hpp"
+#include "io/tum.h"
+#include "mapping/scan_collator.h"
+#include "rbpf_config.h"
+#include "scan_conversion.h"
+
+namespace {
+
+using namespace cairn;
+
+struct State {
+  explicit State(const bench::RbpfMapperConfig& c)
+      : config(c), mapper(c.rbpf), collator(c.process.odometry_wait_s) {}
+  bench::RbpfMapperConfig config;
+  particle_slam::RbpfMapper mapper;
+  mapping::ScanCollator collator;
+  mapper::ConversionCounts beams;
+  std::vector<Utime> scan_utimes;
+  Utime last_scan_utime = 0;
+  double step_seconds = 0.0;  // wall time in scans that ran a filter step
+  int steps = 0;
+  double neff_sum = 0.0;
+  double neff_min = 1e300;
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+};
+
+void process(bus::Runtime& rt, State& state, const std::vector<mapping::TimedScan>& scans) {
+  for (const mapping::TimedScan& scan : scans) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const mapping::ScanResult result = state.mapper.addScan(scan.utime, scan.scan_base);
+    if (result.status == mapping::ScanStatus::kInserted) {
+      state.step_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      ++state.steps;
+      const double neff = state.mapper.rbpfStatus().effective_sample_size;
+      if (state.steps > 1) {
+        state.neff_sum += neff;
+        state.neff_min = std::min(state.neff_min, neff);
+      }
+    }
+    state.scan_utimes.push_back(scan.utime);
+    rt.bus().publish("POSE_MAP", bus::toStampedMsg(scan.utime, "map", "base_link", result.T_map_base));
+  }
+}
+
+void finish(State& state, const std::string& trajectory_out, const std::string& stats_out) {
+  for (const auto& scan : state.collator.flush()) {
+    state.mapper.addScan(scan.utime, scan.scan_base);
+    state.scan_utimes.push_back(scan.utime);
+  }
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - state.start).count();
+  io::Trajectory trajectory;
+  for (Utime utime : state.scan_utimes) {
+    if (auto pose = state.mapper.poseAt(utime)) trajectory.push_back({utime, *pose});
+  }
+  if (!trajectory_out.empty()) io::writeTum(trajectory_out, trajectory);
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const particle_slam::RbpfStatus s = state.mapper.rbpfStatus();
+  const double log_s = trajectory.empty() ? 0.0 : utimeToSeconds(trajectory.back().utime - trajectory.front().utime);
+  nlohmann::json json = {
+      {"particles", s.num_particles},
+      {"minimum_score", state.config.rbpf.filter.minimum_score},
+      {"scans", static_cast<int>(state.scan_utimes.size())},
+      {"steps", s.num_steps},
+      {"resamples", s.num_resamples},
+      {"proposal_draws", s.num_matched},
+      {"fallback_draws", s.num_fallbacks},
+      {"neff_last", s.effective_sample_size},
+      {"neff_mean", state.steps > 1 ? state.neff_sum / (state.steps - 1) : 0.0},
+      {"neff_min", state.steps > 1 ? state.neff_min : 0.0},
+      {"map_tiles", s.num_tiles},
+      {"map_tiles_mb", s.map_memory_mb},
+      {"filter_seconds", state.step_seconds},
+      {"ms_per_step", state.steps > 0 ? 1e3 * state.step_seconds / state.steps : 0.0},
+      {"process_wall_s", wall_s},
+      {"log_seconds", log_s},
+      {"peak_rss_mb", static_cast<double>(usage.ru_maxrss) / 1024.0},
+      {"beams", {{"returns", state.beams.returns}, {"misses", state.beams.misses}, {"invalid", state.beams.invalid}}}};
+  if (!stats_out.empty()) std::ofstream(stats_out) << json.dump(2) << "\n";
+  spdlog::info("rbpf: {} particles, {} scans, {} steps, {} resamples, N_eff last {:.1f}, {:.1f} ms per step, "
+               "{} map tiles ({:.0f} MB), peak RSS {:.0f} MB",
+               s.num_particles, state.scan_utimes.size(), s.num_steps, s.num_resamples, s.effective_sample_size,
+               state.steps > 0 ? 1e3 * state.step_seconds / state.steps : 0.0, s.num_tiles, s.map_memory_mb,
+               static_cast<double>(usage.ru_maxrss) / 1024.0);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string trajectory_out, stats_out;
+  int particles = 0;
+  double minimum_score = -1.0;
+  return bus::runProcess(
+      argc, argv, "bench-rbpf",
+      [&](bus::Runtime& rt) {
+        auto config = rt.loadOptions<bench::RbpfMapperConfig>();
+        if (particles > 0) config.rbpf.filter.num_particles = particles;
+        if (minimum_score >= 0.0) config.rbpf.filter.minimum_score = minimum_score;
+        auto state = std::make_shared<State>(config);
+        rt.bus().subscribe<cairn::wheel_odometry_t>(
+            config.process.odometry_channel, [&rt, state](const cairn::wheel_odometry_t& msg) {
+              state->mapper.addOdometry(msg.utime, Pose2(msg.x_m, msg.y_m, msg.yaw_rad));
+              process(rt, *state, state->collator.addOdometry(msg.utime));
+            });
+        rt.bus().subscribe<cairn::laser_scan_t>(config.process.scan_channel, [&rt, state](const cairn::laser_scan_t& msg) {
+          if (msg.utime <= state->last_scan_utime) {
+            rt.bus().countDropped(state->config.process.scan_channel, "scan stamp not after the previous one");
+            return;
+          }
+          state->last_scan_utime = msg.utime;
+          const auto& m = state->config.process.lidar_mount_xyyaw;
+          process(rt, *state,
+                  state->collator.addScan(msg.utime, mapper::toRangeData(msg, Pose2(m[0], m[1], m[2]), &state->beams)));
+        });
+        rt.onShutdown([state, &trajectory_out, &stats_out] { finish(*state, trajectory_out, stats_out); });
+      },
+      [&](CLI::App& app) {
+        app.add_option("--trajectory-out", trajectory_out, "at the end, the best particle's pose at every scan (TUM)");
+        app.add_option("--stats-out", stats_out, "at the end, the filter's statistics (JSON)");
+        app.add_option("--particles", particles, "overrides rbpf.filter.num_particles");
+        app.add_option("--minimum-score", minimum_score, "overrides rbpf.filter.minimum_score");
+      });
+}

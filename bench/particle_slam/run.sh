@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# The particle-filter parameter study on the Kuemmerle et al. 2009 benchmark: particles x
+# minimum_score on intel, fr079 and mit-csail. Each cell runs cairn-bench-rbpf offline under
+# /usr/bin/time -v (wall time, peak RSS), scores the best particle's trajectory with
+# `cairn-eval relations`, and the table, JSON and an SVG plot are rebuilt from every cell
+# run so far (cells already done are kept, so the grid can be filled over several runs).
+#
+#   bench/particle_slam/run.sh [--particles "30 50 70 90 120"] [--scores "0 25 50"]
+#                              [--datasets "intel fr079 mit-csail"] [--force] [BUILD_DIR]
+#   bench/particle_slam/run.sh --report [BUILD_DIR]     (only rebuild table, JSON and plot)
+#
+# The defaults run the full grid. Output: BUILD/bench/particle_slam/{study.md,study.json,study.svg}
+# and one folder per cell. Exits 77 (skip) when ../shared/data is absent.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+
+particles="30 50 70 90 120"
+scores="0 25 50"
+datasets="intel fr079 mit-csail"
+force=0
+report_only=0
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --particles) particles=$2; shift 2 ;;
+    --scores) scores=$2; shift 2 ;;
+    --datasets) datasets=$2; shift 2 ;;
+    --force) force=1; shift ;;
+    --report) report_only=1; shift ;;
+    *) break ;;
+  esac
+done
+build=${1:-${BUILD_DIR:-build}}
+data=../shared/data
+if [[ ! -d "$data/slameval-rosbags" || ! -d "$data/slameval-relations" ]]; then
+  echo "skip: $data/slameval-rosbags or slameval-relations not found"
+  exit 77
+fi
+bin=$build/bin
+out=$build/bench/particle_slam
+mkdir -p "$out/logs"
+
+if [[ $report_only == 0 ]]; then
+  for name in $datasets; do
+    log=$out/logs/$name.lcmlog
+    [[ -s $log ]] || "$bin/cairn-import" "$data/slameval-rosbags/$name.sort.bag" -o "$log" > "$out/logs/$name.import.txt"
+  done
+  # Cheapest cells first: every dataset at the first particle count before the next count.
+  for n in $particles; do
+    for s in $scores; do
+      for name in $datasets; do
+        cell=$out/cells/$name-p$n-s$s
+        if [[ $force == 0 && -s $cell/eval.json ]]; then continue; fi
+        mkdir -p "$cell"
+        echo "$(date -u +%H:%M:%S) $name particles=$n minimum_score=$s"
+        /usr/bin/time -v "$bin/cairn-bench-rbpf" --config "configs/mapper/rbpf_$name.yaml" \
+          --offline "$out/logs/$name.lcmlog" -o "$cell/out.lcmlog" --particles "$n" --minimum-score "$s" \
+          --trajectory-out "$cell/trajectory.tum" --stats-out "$cell/stats.json" > "$cell/run.txt" 2> "$cell/time.txt"
+        "$bin/cairn-eval" relations --trajectory "$cell/trajectory.tum" \
+          --relations "$data/slameval-relations/$name.relations" --lookup nearest --tolerance 0.001 --json \
+          > "$cell/eval.json"
+        rm -f "$cell/out.lcmlog"
+      done
+    done
+  done
+fi
+
+python3 bench/particle_slam/report.py "$out"

@@ -1,0 +1,49 @@
+# cairn-mapper with the Rao-Blackwellised particle filter (libs/particle_slam), GMapping's
+# defaults (slam_gmapping's parameters; names in the comments) except where noted.
+algorithm: rbpf
+rbpf:
+  filter:
+    num_particles: 30            # particles
+    resample_threshold: 0.5      # resampleThreshold: resample when N_eff < 0.5 N
+    minimum_score: 0.0           # minimumScore (same units: sum over beams of a per-beam score in [0, 1])
+    likelihood_gain: 3.0         # ogain
+    resolution_m: 0.05           # delta
+    max_usable_range_m: 30.0     # maxUrange
+    seed: 1
+    motion_model:
+      model: differential        # or tracked (skid-steer slip as in configs/sim tracked presets)
+      translation_per_translation: 0.1   # srr
+      translation_per_rotation: 0.1      # str
+      rotation_per_translation: 0.2      # srt
+      rotation_per_rotation: 0.2         # stt
+      slip_base: 0.0
+      slip_per_yaw_rate: 0.0
+    scan_matcher:
+      sigma: 0.05                # sigma
+      kernel_size: 1             # kernelSize
+      likelihood_sigma: 0.075    # lsigma
+      null_likelihood: -0.5
+      fullness_threshold: 0.1
+      linear_step_m: 0.05        # lstep
+      angular_step_rad: 0.05     # astep
+      refinements: 5             # iterations
+      beam_skip: 0               # lskip
+    proposal:                    # llsamplerange, llsamplestep, lasamplerange, lasamplestep
+      linear_range_m: 0.01
+      linear_step_m: 0.01
+      angular_range_rad: 0.005
+      angular_step_rad: 0.005
+  update:
+    linear_update_m: 1.0         # linearUpdate
+    angular_update_rad: 0.5      # angularUpdate
+    temporal_update_s: -1.0      # temporalUpdate (off)
+    match_between_steps: true    # GMapping: false (other scans placed by odometry alone)
+process:
+  scan_channel: LIDAR_SCAN
+  odometry_channel: ODOM_WHEEL
+  lidar_mount_xyyaw: [0.0, 0.0, 0.0]
+  map_period_s: 5.0
+  map_resolution_m: 0.05
+  trajectory_period_s: 2.0
+  background_when_offline: false
+  odometry_wait_s: 0.5
