@@ -5,6 +5,7 @@
 # and score POSE_LOCALIZED on the benchmark relations.
 #
 #   bench/localization/real_data.sh [fr079|mit-csail|intel] [BUILD_DIR]
+#   REUSE_MAP=1 bench/localization/real_data.sh ...   keeps an earlier run's mapper output
 #
 # Exits 77 (skip) when ../shared/data is absent. Outputs land in BUILD_DIR/bench/localization/.
 set -euo pipefail
@@ -20,6 +21,7 @@ map_config=configs/mapper/$name.yaml
 loc_config=configs/localizer/$name.yaml
 [[ -f "$loc_config" ]] || { echo "no $loc_config"; exit 2; }
 
+if [[ "${REUSE_MAP:-0}" != 1 || ! -f "$out/mapper.tum" ]]; then
 "$bin/cairn-import" "$data/slameval-rosbags/$name.sort.bag" -o "$out/full.lcmlog" > "$out/import.txt"
 # The first half by log time (LCM log events: 28-byte big-endian header, channel, data).
 python3 - "$out/full.lcmlog" "$out/half.lcmlog" <<'PY'
@@ -44,10 +46,11 @@ start=$(date +%s)
 "$bin/cairn-mapper" --config "$map_config" --offline "$out/half.lcmlog" -o "$out/mapper.lcmlog" \
   --trajectory-out "$out/mapper.tum" > "$out/mapper.txt" 2>&1
 echo "mapper over the first half: $(( $(date +%s) - start )) s"
+fi
 map_yaml=$(sed -n 's/^  map_file: //p' "$loc_config")
 "$bin/cairn-map-export" --log "$out/mapper.lcmlog" -o "$map_yaml"
 # The localizer starts where the mapper started: its first pose is the map frame's.
-read -r _ x y _ _ qz qw < <(head -1 "$out/mapper.tum")
+read -r _ x y _ _ _ qz qw < <(grep -v '^#' "$out/mapper.tum" | head -1)
 yaw=$(python3 -c "import math; print(2 * math.atan2($qz, $qw))")
 for variant in "$name" "${name}_scan_to_map"; do
   cfg=configs/localizer/$variant.yaml

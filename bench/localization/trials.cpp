@@ -58,7 +58,7 @@ nlohmann::json updateCost(const SimRun& run, const localization::LocalizerOption
   std::printf("\nUpdate cost, one core (thread CPU time), %d beams per scan (likelihood field):\n", options.beams.max_beams);
   std::printf("| particles | weigh µs/particle | full update µs/particle | full update ms |\n|---|---|---|---|\n");
   std::vector<std::pair<int, double>> update_ms;
-  for (int n : {500, 1000, 2000, 5000, 10000, 20000, 50000, 100000}) {
+  for (int n : {500, 1000, 2000, 5000, 10000, 20000, 50000, 100000, 200000}) {
     auto amcl = makeAmcl(run, options, n, "likelihood_field");
     amcl.setInitialPose(run.frames[0].T_world_base, cov);
     const auto beams = beams_of(0);
@@ -107,8 +107,10 @@ nlohmann::json updateCost(const SimRun& run, const localization::LocalizerOption
     }
   }
   std::printf("beam model: %.3f µs/particle (%.1fx the likelihood field)\n", beam_us, beam_us / field_us);
+  const bool all_fit = update_ms.back().second <= 100.0;
   std::printf("largest particle count at 10 Hz on one core (a whole update within 100 ms, interpolated between "
-              "measured counts): %d\n", max_at_10hz);
+              "measured counts): %s%d\n", all_fit ? "at least " : "", max_at_10hz);
+  out["max_particles_at_10hz_is_lower_bound"] = all_fit;
   out["beam_model_weigh_us_per_particle"] = beam_us;
   out["beam_over_likelihood_field"] = beam_us / field_us;
   out["max_particles_at_10hz"] = max_at_10hz;
