@@ -28,6 +28,7 @@ gps:
   datum_longitude_deg: 0.0
   datum_altitude_m: 0.0
   enu_yaw_in_odom_rad: 0.0
+  datum_average_fixes: 10        # first fix: the ENU origin; these first fixes: where it is in odom
 fusion:
   filter:
     type: ekf                    # ekf | ukf | aukf

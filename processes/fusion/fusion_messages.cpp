@@ -88,10 +88,12 @@ Observation fromMsg(const cairn::pose2_stamped_t& msg) {
 GpsProjector::GpsProjector(GpsConversion options) : options_(options) {
   if (!options_.datum_from_first_fix) {
     frame_.emplace(Geodetic{options_.datum_latitude_deg, options_.datum_longitude_deg, options_.datum_altitude_m});
+    aligned_ = true;
   }
 }
 
-std::optional<Observation> GpsProjector::project(const cairn::gps_fix_t& msg, std::string* reason) {
+std::optional<Observation> GpsProjector::project(const cairn::gps_fix_t& msg, std::string* reason,
+                                                 const std::optional<Eigen::Vector2d>& estimate_xy) {
   const Geodetic fix{msg.latitude_deg, msg.longitude_deg, msg.altitude_m};
   if (msg.status < 0) {
     *reason = "no fix";
@@ -104,7 +106,15 @@ std::optional<Observation> GpsProjector::project(const cairn::gps_fix_t& msg, st
   }
   if (!frame_) frame_.emplace(fix);
   const Eigen::Rotation2Dd R_odom_enu(options_.enu_yaw_in_odom_rad);
-  const Eigen::Vector2d p_odom = R_odom_enu * frame_->toEnu(fix).head<2>();
+  const Eigen::Vector2d p_rotated = R_odom_enu * frame_->toEnu(fix).head<2>();
+  if (!aligned_) {
+    offset_sum_ += estimate_xy.value_or(Eigen::Vector2d::Zero()) - p_rotated;
+    origin_odom_ = offset_sum_ / ++samples_;
+    aligned_ = samples_ >= options_.datum_average_fixes;
+    reason->clear();
+    return std::nullopt;
+  }
+  const Eigen::Vector2d p_odom = origin_odom_ + p_rotated;
   Eigen::Matrix2d cov_enu;
   cov_enu << msg.position_covariance_m2[0], msg.position_covariance_m2[1], msg.position_covariance_m2[3],
       msg.position_covariance_m2[4];

@@ -138,12 +138,17 @@ TEST_CASE("a mount with an angle that is not finite is refused by the options") 
 }
 
 TEST_CASE("GPS fixes project into the odom frame from the first fix, and bad fixes are refused") {
-  GpsProjector projector(GpsConversion{});
-  std::string reason;
-  const auto first = projector.project(fix(48.8566, 2.3522), &reason);
-  REQUIRE(first);
-  CHECK(first->z.head<2>().norm() < 1e-6);
-  CHECK(first->covariance(kObsX, kObsX) == 4.0);
+  GpsConversion one_fix;
+  one_fix.datum_average_fixes = 1;
+  GpsProjector projector(one_fix);
+  std::string reason = "x";
+  CHECK_FALSE(projector.project(fix(48.8566, 2.3522), &reason));  // places the datum
+  CHECK(reason.empty());
+  CHECK(projector.aligned());
+  const auto same = projector.project(fix(48.8566, 2.3522), &reason);
+  REQUIRE(same);
+  CHECK(same->z.head<2>().norm() < 1e-6);
+  CHECK(same->covariance(kObsX, kObsX) == 4.0);
   const auto north = projector.project(fix(48.8576, 2.3522), &reason);
   CHECK(north->z(kObsY) == Approx(111.2).epsilon(0.002));
   auto no_fix = fix(48.0, 2.0);
@@ -151,13 +156,36 @@ TEST_CASE("GPS fixes project into the odom frame from the first fix, and bad fix
   CHECK_FALSE(projector.project(no_fix, &reason));
   CHECK(reason == "no fix");
   CHECK_FALSE(projector.project(fix(NAN, 2.0), &reason));
-  GpsConversion rotated;
+  CHECK_FALSE(reason.empty());
+  GpsConversion rotated = one_fix;
   rotated.enu_yaw_in_odom_rad = M_PI / 2;  // east is the odom frame's y axis
   GpsProjector turned(rotated);
   turned.project(fix(48.8566, 2.3522), &reason);
   const auto east = turned.project(fix(48.8566, 2.3532), &reason);
   CHECK(east->z(kObsX) == Approx(0.0).margin(1e-3));  // a parallel curves away from ENU north
   CHECK(east->z(kObsY) == Approx(73.3).epsilon(0.003));
+}
+
+TEST_CASE("the GPS datum is placed in the odom frame by the mean offset of the first fixes to the estimate") {
+  GpsConversion options;
+  options.datum_average_fixes = 4;
+  GpsProjector projector(options);
+  std::string reason;
+  // The robot stands at (3, -2) in odom; its fixes scatter 1 m north and south.
+  const double metre_lat = 1.0 / 111200.0;
+  const double lats[] = {48.8566 + metre_lat, 48.8566 - metre_lat, 48.8566 + metre_lat, 48.8566 - metre_lat};
+  for (double lat : lats) {
+    CHECK_FALSE(projector.project(fix(lat, 2.3522), &reason, Eigen::Vector2d(3.0, -2.0)));
+    CHECK(reason.empty());
+  }
+  CHECK(projector.aligned());
+  // The first fix (1 m north) is the ENU origin; the mean fix is 1 m south of it.
+  CHECK(projector.enuOriginInOdom().x() == Approx(3.0).margin(1e-3));
+  CHECK(projector.enuOriginInOdom().y() == Approx(-1.0).margin(2e-3));
+  const auto at_mean = projector.project(fix(48.8566, 2.3522), &reason);
+  REQUIRE(at_mean);
+  CHECK(at_mean->z(kObsX) == Approx(3.0).margin(1e-3));
+  CHECK(at_mean->z(kObsY) == Approx(-2.0).margin(2e-3));
 }
 
 TEST_CASE("the estimate and status messages carry the state, covariance and statistics") {

@@ -27,11 +27,13 @@ FusionNode::FusionNode(bus::Runtime& rt, FusionProcessOptions options)
   if (options_.fusion.gps.enabled) {
     bus.subscribe<cairn::gps_fix_t>(ch.gps, [this](const cairn::gps_fix_t& msg) {
       std::string reason;
-      if (const auto observation = gps_.project(msg, &reason)) {
+      std::optional<Eigen::Vector2d> estimate_xy;
+      if (const auto estimate = fuser_.estimateAt(msg.utime)) estimate_xy = estimate->x.head<2>();
+      if (const auto observation = gps_.project(msg, &reason, estimate_xy)) {
         fuse(Input::kGps, options_.channels.gps, *observation);
-      } else {
+      } else if (!reason.empty()) {
         reject(Input::kGps, options_.channels.gps, reason);
-      }
+      }  // else: placing the datum
     });
   }
   if (options_.fusion.pose.enabled) {

@@ -67,12 +67,17 @@ struct GpsConversion {
   double datum_longitude_deg = 0.0;
   double datum_altitude_m = 0.0;
   double enu_yaw_in_odom_rad = 0.0;  // rotation of the ENU axes in the odom frame
+  // With datum_from_first_fix: where the ENU origin lies in the odom frame is the mean
+  // of (estimate - fix) over this many first fixes, which are not fused. One fix alone
+  // puts its own noise (metres) into every later correction.
+  int datum_average_fixes = 10;
   template <class V> void visit(V& v) {
     v("datum_from_first_fix", datum_from_first_fix);
     v("datum_latitude_deg", datum_latitude_deg, options::Range(-90.0, 90.0));
     v("datum_longitude_deg", datum_longitude_deg, options::Range(-180.0, 180.0));
     v("datum_altitude_m", datum_altitude_m, options::Range(-1e4, 1e5));
     v("enu_yaw_in_odom_rad", enu_yaw_in_odom_rad, options::Range(-7.0, 7.0));
+    v("datum_average_fixes", datum_average_fixes, options::Range(1, 10000));
   }
 };
 

@@ -123,4 +123,39 @@ TEST_CASE("cairn-fusion drops NaN and stale IMU messages, counts them, and never
   for (const std::string& path : {sim, bad, out}) std::filesystem::remove(path);
 }
 
+TEST_CASE("cairn-fusion with GPS fixes holds a drifting odometry to the simulated truth") {
+  // 1 % larger right wheel: wheel odometry and the gyro-aided estimate drift for metres.
+  const std::string sim = tempPath("gps_sim.lcmlog"), with = tempPath("gps.lcmlog"), without = tempPath("nogps.lcmlog");
+  REQUIRE(runChild({testing::binDir() + "/cairn-sim", "--config", "tests/fusion/sim_gps.yaml", "--duration", "120", "-o", sim}) == 0);
+  REQUIRE(runChild({fusion(), "--config", "tests/fusion/fusion_gps.yaml", "--offline", sim, "-o", with}) == 0);
+  REQUIRE(runChild({fusion(), "--config", "configs/fusion.yaml", "--offline", sim, "-o", without}) == 0);
+  const auto truth = messages<cairn::pose2_stamped_t>(sim, "GROUND_TRUTH");
+  REQUIRE(!truth.empty());
+  // Largest distance to the truth over the run; the odom frame starts at the truth's (5, 5, 0).
+  const auto worst = [&truth](const std::string& log) {
+    const auto poses = messages<cairn::pose2_stamped_t>(log, "POSE_ODOM");
+    REQUIRE(poses.size() > 1000);
+    double worst_m = 0.0;
+    size_t k = 0;
+    for (const auto& p : poses) {
+      while (k + 1 < truth.size() && truth[k + 1].utime <= p.utime) ++k;
+      const double e = std::hypot(p.x_m + 5.0 - truth[k].x_m, p.y_m + 5.0 - truth[k].y_m);
+      worst_m = std::max(worst_m, e);
+    }
+    return worst_m;
+  };
+  const double with_gps = worst(with), without_gps = worst(without);
+  INFO("worst position error with GPS " << with_gps << " m, without " << without_gps << " m");
+  CHECK(without_gps > 2.0);
+  CHECK(with_gps < 0.1 * without_gps);
+  CHECK(with_gps < 2.0);  // 1 m GPS noise
+  const auto status = messages<cairn::fusion_status_t>(with, "FUSION_STATUS");
+  REQUIRE(!status.empty());
+  CHECK(status.back().inputs[2].input == "gps");
+  // 2.5 Hz for 120 s: 300 fixes, the first 10 place the datum, a few are gated.
+  CHECK(status.back().inputs[2].fused > 250);
+  CHECK(status.back().inputs[2].mean_nis_per_dof < 3.0);
+  for (const std::string& path : {sim, with, without}) std::filesystem::remove(path);
+}
+
 }  // namespace cairn
