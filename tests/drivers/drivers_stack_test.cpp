@@ -12,6 +12,7 @@
 #include "cairn/occupancy_grid_t.hpp"
 #include "cairn/pose2_stamped_t.hpp"
 #include "cairn/slam_status_t.hpp"
+#include "cairn/wheel_odometry_t.hpp"
 #include "core/pose2.h"
 #include "driver_rig.h"
 #include "testing/catch.h"
@@ -39,6 +40,15 @@ TEST_CASE("the mapper maps the simulated world through the lidar and base driver
   rig.bus().subscribe<pose2_stamped_t>("GROUND_TRUTH", [&](const pose2_stamped_t& m) { truth.push_back(m); });
   rig.bus().subscribe<pose2_stamped_t>("POSE_MAP", [&](const pose2_stamped_t& m) { map_poses.push_back(m); });
   rig.bus().subscribe<occupancy_grid_t>("MAP", [&](const occupancy_grid_t&) { ++maps; });
+  std::vector<pose2_stamped_t> odom;
+  rig.bus().subscribe<wheel_odometry_t>("ODOM_WHEEL", [&](const wheel_odometry_t& m) {
+    pose2_stamped_t p{};
+    p.utime = m.utime;
+    p.x_m = m.x_m;
+    p.y_m = m.y_m;
+    p.yaw_rad = m.yaw_rad;
+    odom.push_back(p);
+  });
   rig.bus().subscribe<slam_status_t>("SLAM_STATUS", [&](const slam_status_t& m) { slam = m; });
   rig.startEmulator("lidar,base", 0.0, 0.0, "base: {idle: route}\n");
   const std::string base_config = rig.writeConfig(
@@ -67,10 +77,16 @@ TEST_CASE("the mapper maps the simulated world through the lidar and base driver
   const Pose2 true_motion = poseOf(*truth_first).inverse() * poseOf(*truth_last);
   const Pose2 mapped_motion = poseOf(map_poses[5]).inverse() * poseOf(map_poses.back());
   const double error_m = (true_motion.translation() - mapped_motion.translation()).norm();
-  std::printf("stack through drivers: %zu poses, %d scans in the graph, true motion %.2f m, error %.3f m, "
-              "%.4f rad\n",
-              map_poses.size(), slam.num_scans, true_motion.translation().norm(), error_m,
+  std::printf("stack through drivers: %zu poses, %d scans in the graph, true motion (%.2f, %.2f) m, mapped (%.2f, %.2f) m, "
+              "error %.3f m, %.4f rad\n",
+              map_poses.size(), slam.num_scans, true_motion.x(), true_motion.y(), mapped_motion.x(), mapped_motion.y(), error_m,
               std::abs(std::remainder(true_motion.yaw() - mapped_motion.yaw(), 2 * M_PI)));
+  const pose2_stamped_t* odom_first = at(odom, map_poses[5].utime);
+  const pose2_stamped_t* odom_last = at(odom, map_poses.back().utime);
+  REQUIRE(odom_first);
+  REQUIRE(odom_last);
+  const Pose2 odom_motion = poseOf(*odom_first).inverse() * poseOf(*odom_last);
+  std::printf("wheel odometry through the base driver: (%.2f, %.2f) m\n", odom_motion.x(), odom_motion.y());
   CHECK(true_motion.translation().norm() > 3.0);
   CHECK(error_m < 0.3);
   CHECK(std::abs(std::remainder(true_motion.yaw() - mapped_motion.yaw(), 2 * M_PI)) < 0.05);

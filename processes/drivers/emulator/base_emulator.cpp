@@ -68,6 +68,7 @@ void BaseEmulator::onUnpluggedPoll(Utime now) {
 
 void BaseEmulator::onTicks(const sim::WheelTicks& ticks, Utime now) {
   if (!plugged()) return;
+  if (boot_ == 0) boot_ = now;
   if (restart_counters_) {  // a microcontroller counts from 0 after power-up
     left_offset_ = ticks.left_ticks;
     right_offset_ = ticks.right_ticks;
