@@ -44,6 +44,7 @@ scan_to_map:
   min_score: 0.4
   lost_after_poor_matches: 5
   relocalization_min_score: 0.5
+  relocalize_every_n_scans: 10
   min_sigma_xy_m: 0.01
   min_sigma_yaw_rad: 0.005
 process:

@@ -89,6 +89,7 @@ void ScanToMap::startGlobalLocalization() {
   status_.state = LocalizerState::kGlobal;
   status_.lost = true;
   have_update_ = false;
+  scans_since_relocalization_ = 0;
 }
 
 void ScanToMap::accept(Utime utime, const Pose2& T_map_base, const Pose2& T_odom_base,
@@ -142,7 +143,10 @@ bool ScanToMap::addScan(Utime utime, const Pose2& T_odom_base, const ScanBeams& 
   }
   const mapping::PointCloud points = mapping::adaptiveVoxelFilter(scan.endpoints_base, options_.voxel_filter);
   if (status_.state != LocalizerState::kTracking) {
+    // The first scan after losing the pose searches at once, then every n-th.
+    if (scans_since_relocalization_++ % options_.relocalize_every_n_scans != 0) return false;
     if (!relocalize(points, T_odom_base)) return false;
+    scans_since_relocalization_ = 0;
   }
   if (have_update_ && status_.state == LocalizerState::kTracking && !gate_.due(T_odom_last_update_, T_odom_base)) {
     return false;
@@ -166,6 +170,7 @@ bool ScanToMap::addScan(Utime utime, const Pose2& T_odom_base, const ScanBeams& 
     status_.state = LocalizerState::kLost;
     status_.lost = true;
     status_.last_problem = "scan matches poorly: relocalizing";
+    scans_since_relocalization_ = 0;
   }
   return false;
 }

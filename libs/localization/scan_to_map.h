@@ -23,6 +23,7 @@ struct ScanToMapOptions {
   double min_score = 0.4;            // a match below this is poor
   int lost_after_poor_matches = 5;   // consecutive poor matches: lost, relocalize
   double relocalization_min_score = 0.5;
+  int relocalize_every_n_scans = 10;  // while lost: branch and bound over a large map is costly
   double min_sigma_xy_m = 0.01;      // covariance floor
   double min_sigma_yaw_rad = 0.005;
   template <class V> void visit(V& v) {
@@ -35,6 +36,7 @@ struct ScanToMapOptions {
     v("min_score", min_score, options::Range(0.0, 1.0));
     v("lost_after_poor_matches", lost_after_poor_matches, options::Range(1, 100000));
     v("relocalization_min_score", relocalization_min_score, options::Range(0.0, 1.0));
+    v("relocalize_every_n_scans", relocalize_every_n_scans, options::Range(1, 100000));
     v("min_sigma_xy_m", min_sigma_xy_m, options::Range(0.0, 100.0));
     v("min_sigma_yaw_rad", min_sigma_yaw_rad, options::Range(0.0, 10.0));
   }
@@ -76,6 +78,7 @@ class ScanToMap : public Localizer {
   Pose2 T_odom_latest_;
   Utime latest_utime_ = 0;
   int poor_matches_ = 0;
+  int scans_since_relocalization_ = 0;
   LocalizationEstimate estimate_;
   LocalizerStatus status_;
 };
