@@ -75,7 +75,7 @@ void finish(State& state, const std::string& trajectory_out, const std::string& 
   if (!trajectory_out.empty()) io::writeTum(trajectory_out, trajectory);
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  const particle_slam::RbpfStatus s = state.mapper.rbpfStatus();
+  const particle_slam::RbpfStatus s = state.mapper.rbpfStatus(true);
   const double log_s = trajectory.empty() ? 0.0 : utimeToSeconds(trajectory.back().utime - trajectory.front().utime);
   nlohmann::json json = {
       {"particles", s.num_particles},

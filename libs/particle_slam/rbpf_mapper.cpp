@@ -132,7 +132,7 @@ mapping::MapperStatus RbpfMapper::status() const {
   return s;
 }
 
-RbpfStatus RbpfMapper::rbpfStatus() const {
+RbpfStatus RbpfMapper::rbpfStatus(bool with_map_memory) const {
   RbpfStatus s;
   s.num_particles = static_cast<int>(filter_.particles().size());
   s.num_steps = filter_.numSteps();
@@ -141,6 +141,7 @@ RbpfStatus RbpfMapper::rbpfStatus() const {
   s.num_matched = num_matched_;
   s.num_matched_between_steps = num_matched_between_;
   s.effective_sample_size = last_neff_;
+  if (!with_map_memory) return s;
   std::unordered_set<const CowGrid::Tile*> tiles;
   for (const Particle& particle : filter_.particles()) particle.map.collectTiles(&tiles);
   s.num_tiles = static_cast<int>(tiles.size());

@@ -45,7 +45,7 @@ struct RbpfStatus {
   int num_matched = 0;    // particle draws from the improved proposal
   int num_matched_between_steps = 0;  // scans between steps placed by a match
   double effective_sample_size = 0.0;  // after the last step, before its resampling
-  int num_tiles = 0;            // distinct map tiles over all particles
+  int num_tiles = 0;            // distinct map tiles over all particles (with_map_memory)
   double map_memory_mb = 0.0;   // their cells
 };
 
@@ -64,7 +64,8 @@ class RbpfMapper : public mapping::Mapper {
   std::optional<Pose2> poseAt(Utime utime) const override;
   mapping::OccupancyGrid occupancyGrid() const override;
   mapping::MapperStatus status() const override;
-  RbpfStatus rbpfStatus() const;
+  // with_map_memory also counts the distinct tiles of all particles (O(particles x tiles)).
+  RbpfStatus rbpfStatus(bool with_map_memory = false) const;
   const ParticleFilter& filter() const { return filter_; }
 
  private:
