@@ -134,6 +134,7 @@ nlohmann::json toJson(const LoopReport& report) {
                                    report.declared.T_base_laser.yaw()}}}},
           {"effects", effects},
           {"significant_effects_remaining", !report.converged},
+          {"loop_stopped", report.stop_reason},
           {"before", before},
           {"after", after},
           {"heldout",
@@ -186,8 +187,14 @@ std::string toMarkdown(const LoopReport& report) {
     }
     md << "\n";
   }
-  md << "\n" << (report.converged ? "The last pass found nothing further: no significant effect remains.\n"
-                                  : "The loop stopped at its iteration limit before it settled.\n");
+  if (report.converged) {
+    md << "\nThe last pass found what the pass before found: no further significant effect remains.\n";
+  } else if (report.stop_reason == "oscillating") {
+    md << "\nThe loop did not settle: rerunning SLAM with the effect made it vanish, and without it made it return. "
+          "The last pass's effects are reported; treat them as unconfirmed.\n";
+  } else {
+    md << "\nThe loop stopped at its pass limit before it settled.\n";
+  }
   md << "\n## Held-out odometry prediction error\n\nFitted on " << r.num_fit_windows
      << " windows of the first part of the log; scored on windows of fixed path length in the rest, against the "
         "final SLAM reference.\n\n";

@@ -30,6 +30,7 @@ struct LoopReport {
   std::vector<LoopIteration> iterations;
   CalibrationResult final;  // the last pass
   bool converged = false;   // the last pass found the effects of the one before
+  std::string stop_reason;  // settled, oscillating, pass limit
 };
 
 nlohmann::json toJson(const LoopReport& report);

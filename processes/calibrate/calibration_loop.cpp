@@ -87,6 +87,8 @@ calib::LoopReport runLoop(const LoopRequest& request) {
     report.declared_slam_truth = calib::truthMetrics(slam, input.data.ground_truth);
   }
   calib::ModelState model;
+  std::vector<std::vector<std::string>> seen{{}};  // the effect sets each pass started from
+  report.stop_reason = "pass limit";
   for (int pass = 0; pass < config.max_passes; ++pass) {
     size_t k = 0;
     Pose2 T_base_laser_used = declared.T_base_laser;
@@ -139,7 +141,17 @@ calib::LoopReport runLoop(const LoopRequest& request) {
     report.converged = settled(model, result);
     model = result.final_model;
     report.final = std::move(result);
-    if (report.converged) break;
+    if (report.converged) {
+      report.stop_reason = "settled";
+      break;
+    }
+    // SLAM rerun with an effect makes it vanish, and without it makes it come back:
+    // the reference cannot decide, so stop rather than go round.
+    if (std::find(seen.begin(), seen.end(), sortedNames(model)) != seen.end() && pass + 1 < config.max_passes) {
+      report.stop_reason = "oscillating";
+      break;
+    }
+    seen.push_back(sortedNames(model));
   }
   return report;
 }
