@@ -12,6 +12,8 @@ held_out_effects:
   {gain: 0.8, gain_jitter: 0.3, offset: 20.0, gamma: 1.3, blur_sigma_px: 0.8, motion_blur_px: 3.0,
    noise_sigma: 6.0, salt_pepper_fraction: 0.002, occluders: 1, occluder_radius_px: 15.0}
 held_out_frames: 300
+held_out_headings: path
+search: true
 seed: 1
 folds: 5
 bo_grid: 0

@@ -106,7 +106,8 @@ int run(const std::string& config_path, const std::string& out_dir) {
 
   // Held-out trajectory: other image effects, other seed.
   auto t0 = Clock::now();
-  const auto held_out = renderFrames(trajectoryPoses(options.region, options.held_out_frames), renderer, detector,
+  const auto held_out_headings = options.held_out_headings == "grid" ? options.region.headings_rad : std::vector<double>{};
+  const auto held_out = renderFrames(trajectoryPoses(options.region, options.held_out_frames, held_out_headings), renderer, detector,
                                      options.held_out_effects, seed + 7777);
   std::cerr << "held-out trajectory: " << held_out.size() << " frames in " << secondsSince(t0) << " s\n";
 
@@ -140,7 +141,12 @@ int run(const std::string& config_path, const std::string& out_dir) {
   const auto bo_samples = subsample(samplesFrom(grids[bo_grid]), static_cast<size_t>(options.bo_max_samples), seed);
   nlohmann::json trace = nlohmann::json::array();
   t0 = Clock::now();
-  const auto trials = bayesianOptimise(options.bo, [&](int layers, int neurons) {
+  BayesOptOptions bo = options.bo;
+  if (!options.search) {
+    bo.initial_points = 0;
+    bo.iterations = 0;
+  }
+  auto trials = bayesianOptimise(bo, [&](int layers, int neurons) {
     MlpOptions mlp = options.mlp;
     mlp.hidden_layers = layers;
     mlp.neurons = neurons;
@@ -158,6 +164,7 @@ int run(const std::string& config_path, const std::string& out_dir) {
     trace[i]["initial"] = trials[i].initial;
     trace[i]["expected_improvement"] = trials[i].expected_improvement;
   }
+  if (trials.empty()) trials.push_back({options.mlp.hidden_layers, options.mlp.neurons, 0.0, 0.0, false});
   const auto best = *std::min_element(trials.begin(), trials.end(),
                                       [](const auto& a, const auto& b) { return a.objective < b.objective; });
   results["bo"] = {{"grid", grids.empty() ? "" : datasets[bo_grid]["name"]}, {"samples", bo_samples.size()},

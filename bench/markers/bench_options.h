@@ -21,6 +21,10 @@ struct BenchOptions {
   ImageEffects training_effects;
   ImageEffects held_out_effects;
   int held_out_frames = 300;
+  // "path": heading along the loop (headings the grid never had); "grid": the loop at
+  // the grid's headings, so only the image effects are new.
+  std::string held_out_headings = "path";
+  bool search = true;                    // false: no optimisation, mlp's own shape
   int64_t seed = 1;
   int folds = 5;
   int bo_grid = 0;                       // index into grid_steps_m of the grid the search runs on
@@ -34,6 +38,8 @@ struct BenchOptions {
     v("training_effects", training_effects);
     v("held_out_effects", held_out_effects);
     v("held_out_frames", held_out_frames, options::Range(1, 1000000));
+    v("held_out_headings", held_out_headings, options::OneOf{"path", "grid"});
+    v("search", search);
     v("seed", seed);
     v("folds", folds, options::Range(2, 100));
     v("bo_grid", bo_grid, options::Range(0, 100));

@@ -22,7 +22,7 @@ struct BayesOptOptions {
   int max_neurons = 1001;
   uint64_t seed = 1;
   template <class V> void visit(V& v) {
-    v("initial_points", initial_points, options::Range(1, 1000));
+    v("initial_points", initial_points, options::Range(0, 1000));
     v("iterations", iterations, options::Range(0, 1000));
     v("min_layers", min_layers, options::Range(1, 100));
     v("max_layers", max_layers, options::Range(1, 100));

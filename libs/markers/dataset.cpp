@@ -21,7 +21,7 @@ std::vector<Pose2> gridPoses(const GridSpec& g) {
   return poses;
 }
 
-std::vector<Pose2> trajectoryPoses(const GridSpec& r, int frames) {
+std::vector<Pose2> trajectoryPoses(const GridSpec& r, int frames, const std::vector<double>& headings) {
   std::vector<Pose2> poses;
   const double cx = (r.x_min_m + r.x_max_m) / 2, cy = (r.y_min_m + r.y_max_m) / 2;
   const double ax = 0.45 * (r.x_max_m - r.x_min_m), ay = 0.45 * (r.y_max_m - r.y_min_m);
@@ -29,7 +29,8 @@ std::vector<Pose2> trajectoryPoses(const GridSpec& r, int frames) {
     const double t = 2.0 * M_PI * k / frames;
     const double x = cx + ax * std::sin(t), y = cy + ay * std::sin(2.0 * t);
     const double dx = ax * std::cos(t), dy = 2.0 * ay * std::cos(2.0 * t);
-    poses.emplace_back(x, y, std::atan2(dy, dx));
+    const size_t part = headings.empty() ? 0 : static_cast<size_t>(k) * headings.size() / static_cast<size_t>(frames);
+    poses.emplace_back(x, y, headings.empty() ? std::atan2(dy, dx) : headings[part]);
   }
   return poses;
 }

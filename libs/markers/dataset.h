@@ -34,8 +34,10 @@ struct GridSpec {
 };
 
 std::vector<Pose2> gridPoses(const GridSpec& grid);
-// A closed smooth loop inside the grid's region (a Lissajous figure), heading along the path.
-std::vector<Pose2> trajectoryPoses(const GridSpec& region, int frames);
+// A closed smooth loop inside the grid's region (a Lissajous figure), heading along the
+// path; or, with `headings` given, the loop in as many parts, each driven (holonomically)
+// at one of them.
+std::vector<Pose2> trajectoryPoses(const GridSpec& region, int frames, const std::vector<double>& headings = {});
 
 struct Frame {
   Pose2 truth;
