@@ -207,7 +207,9 @@ int run(const std::string& config_path, const std::string& out_dir) {
   printTable("Each grid (analytical: every frame; MLP: per-marker samples, k-fold CV)", grid_scores, fused_seconds);
   printTable("Held-out trajectory with unseen image effects (" + std::to_string(held_out.size()) + " frames)",
              held_out_scores, fused_seconds);
-  std::cout << "\nBO: " << trials.size() << " trials (" << options.bo.initial_points << " initial) on " << bo_samples.size()
+  if (!options.search) {
+    std::cout << "\nNo search: the MLP shape is mlp's own, " << best.layers << " x " << best.neurons << "\n";
+  } else std::cout << "\nBO: " << trials.size() << " trials (" << options.bo.initial_points << " initial) on " << bo_samples.size()
             << " samples in " << std::setprecision(0) << bo_seconds << " s; best " << best.layers << " hidden layers x "
             << best.neurons << " neurons, objective " << std::setprecision(4) << best.objective << "\n";
 
