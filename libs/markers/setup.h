@@ -14,7 +14,7 @@
 namespace cairn::markers {
 
 struct SetupOptions {
-  std::string field_file = "field.yaml";  // relative to the config's folder, or absolute
+  std::string field_file = "field.yaml";  // beside the config or a file it extends, or absolute
   CameraOptions camera;
   RenderOptions render;
   template <class V> void visit(V& v) {
@@ -30,7 +30,8 @@ struct Setup {
   RenderOptions render;
 };
 
-// Loads the field layout that `options` names, relative to `config_path`'s folder.
+// Loads the field layout that `options` names, found beside `config_path` or beside a
+// file it extends.
 Setup makeSetup(const SetupOptions& options, const std::string& config_path);
 // Loads a file with a top-level `setup:` map (e.g. configs/markers/setup.yaml).
 Setup loadSetupFile(const std::string& path);
