@@ -14,6 +14,10 @@ local_slam:
     min_num_points: 100
     max_range_m: 50.0
   use_online_correlative_scan_matching: true   # Cartographer's default is false
+  extra_predictions:                   # searched besides the odometry prediction; one wins by a score gain
+    constant_velocity: {enabled: true, min_score_gain: 0.1}    # odometry that stalls, then jumps (MIT CSAIL)
+    no_motion: {enabled: false, min_score_gain: 0.1}
+    reversed_odometry: {enabled: true, min_score_gain: 0.02}   # odometry that loses its sign backing up (Freiburg 079)
   real_time_correlative_scan_matcher:
     linear_search_window_m: 0.1
     angular_search_window_deg: 20.0
@@ -45,6 +49,7 @@ pose_graph:
   local_slam_pose_translation_weight: 100000.0   # between consecutive nodes
   local_slam_pose_rotation_weight: 100000.0
   max_num_final_iterations: 200
+  loop_closure_threads: 2          # searches of one node run in parallel; results keep a fixed order
   constraint_builder:
     sampling_ratio: 0.3
     max_constraint_distance_m: 15.0

@@ -111,4 +111,28 @@ MapServerGrid readMapServer(const std::string& yaml_path) {
   return grid;
 }
 
+void writeMapServer(const std::string& yaml_path, const MapServerGrid& grid) {
+  if (grid.cells.size() != static_cast<size_t>(grid.width) * static_cast<size_t>(grid.height)) {
+    throw std::runtime_error(yaml_path + ": grid has " + std::to_string(grid.cells.size()) + " cells, not width x height");
+  }
+  const std::filesystem::path yaml(yaml_path);
+  const std::filesystem::path pgm_path = std::filesystem::path(yaml).replace_extension(".pgm");
+  std::ofstream pgm(pgm_path, std::ios::binary);
+  pgm << "P5\n# cairn map\n" << grid.width << " " << grid.height << "\n255\n";
+  std::vector<unsigned char> row(static_cast<size_t>(grid.width));
+  for (int y = grid.height - 1; y >= 0; --y) {  // the image's top row is the grid's last
+    for (int x = 0; x < grid.width; ++x) {
+      const int8_t cell = grid.cells[static_cast<size_t>(y) * grid.width + x];
+      row[static_cast<size_t>(x)] = cell < 0 ? 205 : (cell >= 65 ? 0 : (cell <= 19 ? 254 : 205));
+    }
+    pgm.write(reinterpret_cast<const char*>(row.data()), static_cast<std::streamsize>(row.size()));
+  }
+  if (!pgm) throw std::runtime_error(pgm_path.string() + ": cannot write");
+  std::ofstream out(yaml);
+  out.precision(12);
+  out << "image: " << pgm_path.filename().string() << "\nresolution: " << grid.resolution_m << "\norigin: ["
+      << grid.origin_x_m << ", " << grid.origin_y_m << ", 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  if (!out) throw std::runtime_error(yaml_path + ": cannot write");
+}
+
 }  // namespace cairn::io

@@ -23,4 +23,9 @@ struct MapServerGrid {
 // Throws std::runtime_error naming the file and the reason.
 MapServerGrid readMapServer(const std::string& yaml_path);
 
+// Writes `yaml_path` and a binary PGM beside it (same stem), as map_saver does: cells
+// (-1 unknown, else 0..100 occupancy) become 0 (occupied, >= 65), 254 (free, <= 19)
+// or 205 (unknown or in between). Throws std::runtime_error when a file cannot be written.
+void writeMapServer(const std::string& yaml_path, const MapServerGrid& grid);
+
 }  // namespace cairn::io
