@@ -2,25 +2,37 @@
 
 namespace cairn::mapping {
 
-std::optional<LoopClosure> ConstraintBuilder::search(const Submap& submap, const Pose2& T_global_submap,
-                                                     const PointCloud& points_node, const Pose2& T_global_node) {
+const FastCorrelativeScanMatcher* ConstraintBuilder::prepare(const Submap& submap, const Pose2& T_global_submap,
+                                                             const Pose2& T_global_node) {
   if ((T_global_node.translation() - T_global_submap.translation()).norm() > options_.max_constraint_distance_m) {
-    return std::nullopt;
+    return nullptr;
   }
   auto it = per_submap_.try_emplace(submap.id(), PerSubmap{FixedRatioSampler(options_.sampling_ratio), nullptr}).first;
   PerSubmap& state = it->second;
-  if (!state.sampler.pulse()) return std::nullopt;
+  if (!state.sampler.pulse()) return nullptr;
   if (!state.matcher) {
     state.matcher = std::make_unique<FastCorrelativeScanMatcher>(submap.grid(), options_.fast_correlative_scan_matcher);
   }
   ++num_searches_;
-  const Pose2 initial_T_submap_node = T_global_submap.between(T_global_node);
-  const ScanMatchResult match = state.matcher->match(initial_T_submap_node, points_node, options_.min_score);
-  if (!match.found) return std::nullopt;
+  return state.matcher.get();
+}
+
+std::optional<LoopClosure> ConstraintBuilder::match(const FastCorrelativeScanMatcher& matcher, const Submap& submap,
+                                                    const Pose2& initial_T_submap_node,
+                                                    const PointCloud& points_node) const {
+  const ScanMatchResult coarse = matcher.match(initial_T_submap_node, points_node, options_.min_score);
+  if (!coarse.found) return std::nullopt;
   const CeresScanMatchResult refined = CeresScanMatcher(options_.ceres_scan_matcher)
-                                           .match(match.T_grid_node.translation(), match.T_grid_node, points_node,
+                                           .match(coarse.T_grid_node.translation(), coarse.T_grid_node, points_node,
                                                   submap.grid());
-  return LoopClosure{refined.T_grid_node, match.score};
+  return LoopClosure{refined.T_grid_node, coarse.score};
+}
+
+std::optional<LoopClosure> ConstraintBuilder::search(const Submap& submap, const Pose2& T_global_submap,
+                                                     const PointCloud& points_node, const Pose2& T_global_node) {
+  const FastCorrelativeScanMatcher* matcher = prepare(submap, T_global_submap, T_global_node);
+  if (matcher == nullptr) return std::nullopt;
+  return match(*matcher, submap, T_global_submap.between(T_global_node), points_node);
 }
 
 }  // namespace cairn::mapping

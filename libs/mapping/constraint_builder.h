@@ -46,6 +46,14 @@ class ConstraintBuilder {
   // `submap` must be finished. The guesses are the current global estimates.
   std::optional<LoopClosure> search(const Submap& submap, const Pose2& T_global_submap, const PointCloud& points_node,
                                     const Pose2& T_global_node);
+
+  // search() in two parts, so that many searches can run at once: prepare() is serial
+  // (distance gate, sampling, the submap's precomputed grids) and returns the matcher to
+  // use, or null to skip; match() is const and safe to call from several threads.
+  const FastCorrelativeScanMatcher* prepare(const Submap& submap, const Pose2& T_global_submap,
+                                            const Pose2& T_global_node);
+  std::optional<LoopClosure> match(const FastCorrelativeScanMatcher& matcher, const Submap& submap,
+                                   const Pose2& initial_T_submap_node, const PointCloud& points_node) const;
   int numSearches() const { return num_searches_; }
 
  private:

@@ -53,6 +53,22 @@ Pose2 GraphSlam::constantVelocity(Utime utime) const {
   return last * Pose2::exp(std::min(t, 2.0) * previous.T_local_base.between(last).log());
 }
 
+std::vector<AlternativePrediction> GraphSlam::alternativePredictions(Utime utime) const {
+  std::vector<AlternativePrediction> alternatives;
+  if (scans_.empty()) return alternatives;
+  const auto& extra = options_.local_slam.extra_predictions;
+  const Pose2& last = scans_.back().T_local_base;
+  if (extra.constant_velocity.enabled) {
+    alternatives.push_back({constantVelocity(utime), extra.constant_velocity.min_score_gain});
+  }
+  if (extra.no_motion.enabled) alternatives.push_back({last, extra.no_motion.min_score_gain});
+  if (extra.reversed_odometry.enabled) {
+    const Pose2 d = last.between(predict(utime));
+    alternatives.push_back({last * Pose2(-d.x(), -d.y(), d.yaw()), extra.reversed_odometry.min_score_gain});
+  }
+  return alternatives;
+}
+
 Pose2 GraphSlam::predict(Utime utime) const {
   if (scans_.empty()) return Pose2();
   const auto odometry = odometryAt(utime);
@@ -70,9 +86,7 @@ ScanResult GraphSlam::addScan(Utime utime, const RangeData& scan_base) {
     result.T_map_base = snapshot->T_global_local * result.T_local_base;
     return result;
   }
-  // Odometry can stall and then jump (MIT CSAIL): constant velocity is the second guess.
-  std::vector<Pose2> alternatives;
-  if (!scans_.empty()) alternatives.push_back(constantVelocity(utime));
+  const std::vector<AlternativePrediction> alternatives = alternativePredictions(utime);
   LocalSlamResult local = local_slam_.addScan(utime, scan_base, predict(utime), alternatives);
   last_odometry_at_scan_ = odometryAt(utime);
   result.T_local_base = local.T_local_base;

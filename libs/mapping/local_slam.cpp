@@ -37,7 +37,7 @@ RangeData LocalSlam::filterRanges(const RangeData& scan_base) const {
   return filtered;
 }
 
-Pose2 LocalSlam::match(const Pose2& predicted_T_local_base, const std::vector<Pose2>& alternatives,
+Pose2 LocalSlam::match(const Pose2& predicted_T_local_base, const std::vector<AlternativePrediction>& alternatives,
                        const PointCloud& points_base, double* score) const {
   const Submap& submap = *active_submaps_.matchingSubmap();
   const Pose2 T_submap_local = submap.T_local_submap().inverse();
@@ -46,15 +46,16 @@ Pose2 LocalSlam::match(const Pose2& predicted_T_local_base, const std::vector<Po
   if (options_.use_online_correlative_scan_matching) {
     const auto& window = options_.real_time_correlative_scan_matcher;
     ScanMatchResult coarse = real_time_matcher_.match(initial, points_base, submap.grid());
-    for (const Pose2& alternative : alternatives) {
-      const Pose2 delta = predicted_T_local_base.between(alternative);
+    const double prediction_score = coarse.found ? coarse.score : 0.0;
+    for (const AlternativePrediction& alternative : alternatives) {
+      const Pose2 delta = predicted_T_local_base.between(alternative.T_local_base);
       if (delta.translation().norm() < 0.5 * window.linear_search_window_m &&
           std::abs(delta.yaw()) < 0.5 * degToRad(window.angular_search_window_deg)) {
         continue;  // already covered by the search around the prediction
       }
-      const Pose2 alternative_T_submap_base = T_submap_local * alternative;
+      const Pose2 alternative_T_submap_base = T_submap_local * alternative.T_local_base;
       const ScanMatchResult other = real_time_matcher_.match(alternative_T_submap_base, points_base, submap.grid());
-      if (other.found && (!coarse.found || other.score > coarse.score)) {
+      if (other.found && other.score > prediction_score + alternative.min_score_gain && other.score > coarse.score) {
         coarse = other;
         predicted_T_submap_base = alternative_T_submap_base;
       }
@@ -68,7 +69,7 @@ Pose2 LocalSlam::match(const Pose2& predicted_T_local_base, const std::vector<Po
 }
 
 LocalSlamResult LocalSlam::addScan(Utime utime, const RangeData& scan_base, const Pose2& predicted_T_local_base,
-                                   const std::vector<Pose2>& alternatives) {
+                                   const std::vector<AlternativePrediction>& alternatives) {
   LocalSlamResult result;
   result.T_local_base = predicted_T_local_base;
   const RangeData filtered = filterRanges(scan_base);

@@ -12,6 +12,35 @@ namespace cairn::mapping {
 
 // Cartographer's trajectory_builder_2d defaults, except that online correlative matching is
 // on (the issue asks for it as the initial guess).
+// Guesses searched besides the odometry prediction, for odometry that fails in ways real
+// logs show: it stalls and then jumps (MIT CSAIL), or reports speed without its sign when
+// the robot backs up (Freiburg 079). The best correlative score wins.
+struct ExtraPrediction {
+  bool enabled = true;
+  double min_score_gain = 0.1;  // it must beat the prediction's correlative score by this
+  template <class V> void visit(V& v) {
+    v("enabled", enabled);
+    v("min_score_gain", min_score_gain, options::Range(0.0, 1.0));
+  }
+};
+
+struct ExtraPredictionOptions {
+  ExtraPrediction constant_velocity{true, 0.1};   // the last two scans' motion continued
+  ExtraPrediction no_motion{false, 0.1};          // the last pose
+  ExtraPrediction reversed_odometry{true, 0.02};  // the odometry step with its translation reversed
+  template <class V> void visit(V& v) {
+    v("constant_velocity", constant_velocity);
+    v("no_motion", no_motion);
+    v("reversed_odometry", reversed_odometry);
+  }
+};
+
+// A guess searched besides the prediction, and the score gain it needs to win.
+struct AlternativePrediction {
+  Pose2 T_local_base;
+  double min_score_gain = 0.0;
+};
+
 struct LocalSlamOptions {
   double min_range_m = 0.0;
   double max_range_m = 30.0;
@@ -20,6 +49,7 @@ struct LocalSlamOptions {
   AdaptiveVoxelFilterOptions adaptive_voxel_filter;
   AdaptiveVoxelFilterOptions loop_closure_adaptive_voxel_filter{0.9, 100, 50.0};
   bool use_online_correlative_scan_matching = true;
+  ExtraPredictionOptions extra_predictions;  // needs the online correlative matcher
   RealTimeCorrelativeScanMatcherOptions real_time_correlative_scan_matcher;
   CeresScanMatcherOptions ceres_scan_matcher;
   MotionFilterOptions motion_filter;
@@ -32,6 +62,7 @@ struct LocalSlamOptions {
     v("adaptive_voxel_filter", adaptive_voxel_filter);
     v("loop_closure_adaptive_voxel_filter", loop_closure_adaptive_voxel_filter);
     v("use_online_correlative_scan_matching", use_online_correlative_scan_matching);
+    v("extra_predictions", extra_predictions);
     v("real_time_correlative_scan_matcher", real_time_correlative_scan_matcher);
     v("ceres_scan_matcher", ceres_scan_matcher);
     v("motion_filter", motion_filter);
@@ -62,14 +93,14 @@ class LocalSlam {
   // outside the correlative window around `predicted`, it is searched too and the better
   // score wins.
   LocalSlamResult addScan(Utime utime, const RangeData& scan_base, const Pose2& predicted_T_local_base,
-                          const std::vector<Pose2>& alternatives = {});
+                          const std::vector<AlternativePrediction>& alternatives = {});
   const ActiveSubmaps& activeSubmaps() const { return active_submaps_; }
 
   // Returns beyond max range become misses; misses are cut to missing_data_ray_length_m.
   RangeData filterRanges(const RangeData& scan_base) const;
 
  private:
-  Pose2 match(const Pose2& predicted_T_local_base, const std::vector<Pose2>& alternatives,
+  Pose2 match(const Pose2& predicted_T_local_base, const std::vector<AlternativePrediction>& alternatives,
               const PointCloud& points_base, double* score) const;
 
   LocalSlamOptions options_;

@@ -1,6 +1,7 @@
 #include "mapping/pose_graph.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 
 namespace cairn::mapping {
@@ -99,24 +100,51 @@ void PoseGraph::addNodeToGraph(NodeInsertion insertion) {
   nodes_.push_back(std::move(node));
   // The new node against finished submaps it is not part of, then newly finished submaps
   // against older nodes, as Cartographer does.
+  std::vector<std::pair<int, int>> pairs;  // (submap, node)
   for (int s = 0; s < static_cast<int>(submaps_.size()); ++s) {
     const auto& own = nodes_.back().submaps;
-    if (submaps_[s].finished && std::find(own.begin(), own.end(), s) == own.end()) searchLoopClosure(s, node_index);
+    if (submaps_[s].finished && std::find(own.begin(), own.end(), s) == own.end()) pairs.emplace_back(s, node_index);
   }
   for (int s : newly_finished) {
     for (int n = 0; n < node_index; ++n) {
       const auto& own = nodes_[n].submaps;
-      if (std::find(own.begin(), own.end(), s) == own.end()) searchLoopClosure(s, n);
+      if (std::find(own.begin(), own.end(), s) == own.end()) pairs.emplace_back(s, n);
     }
   }
+  searchLoopClosures(pairs);
 }
 
-void PoseGraph::searchLoopClosure(int submap_index, int node_index) {
-  const SubmapState& submap = submaps_[submap_index];
-  const NodeState& node = nodes_[node_index];
-  const auto closure =
-      constraint_builder_.search(*submap.submap, submap.T_global_submap, node.points, node.T_global_node);
-  if (closure) constraints_.push_back({submap_index, node_index, closure->T_submap_node, true});
+void PoseGraph::searchLoopClosures(const std::vector<std::pair<int, int>>& pairs) {
+  // Gate and sample in order (serial), match on several threads, then add the closures in
+  // the order of `pairs`: the result does not depend on the number of threads.
+  struct Search {
+    int submap, node;
+    const FastCorrelativeScanMatcher* matcher;
+    std::optional<LoopClosure> closure;
+  };
+  std::vector<Search> searches;
+  for (const auto& [s, n] : pairs) {
+    const auto* matcher = constraint_builder_.prepare(*submaps_[s].submap, submaps_[s].T_global_submap, nodes_[n].T_global_node);
+    if (matcher != nullptr) searches.push_back({s, n, matcher, std::nullopt});
+  }
+  std::atomic<size_t> next{0};
+  const auto work = [&] {
+    for (size_t k = next++; k < searches.size(); k = next++) {
+      Search& search = searches[k];
+      const SubmapState& submap = submaps_[search.submap];
+      const NodeState& node = nodes_[search.node];
+      search.closure = constraint_builder_.match(*search.matcher, *submap.submap,
+                                                 submap.T_global_submap.between(node.T_global_node), node.points);
+    }
+  };
+  const size_t num_threads = std::min<size_t>(static_cast<size_t>(options_.loop_closure_threads), searches.size());
+  std::vector<std::thread> helpers;
+  for (size_t t = 1; t < num_threads; ++t) helpers.emplace_back(work);
+  work();
+  for (auto& helper : helpers) helper.join();
+  for (const Search& search : searches) {
+    if (search.closure) constraints_.push_back({search.submap, search.node, search.closure->T_submap_node, true});
+  }
 }
 
 void PoseGraph::optimize(int max_num_iterations) {

@@ -23,6 +23,7 @@ struct PoseGraphOptions {
   double local_slam_pose_translation_weight = 1e5;
   double local_slam_pose_rotation_weight = 1e5;
   int max_num_final_iterations = 200;
+  int loop_closure_threads = 2;  // searches of one node insertion run on this many threads
   ConstraintBuilderOptions constraint_builder;
   SpaOptions optimization;
   template <class V> void visit(V& v) {
@@ -33,6 +34,7 @@ struct PoseGraphOptions {
     v("local_slam_pose_translation_weight", local_slam_pose_translation_weight, options::AtLeast(0.0));
     v("local_slam_pose_rotation_weight", local_slam_pose_rotation_weight, options::AtLeast(0.0));
     v("max_num_final_iterations", max_num_final_iterations, options::AtLeast(1));
+    v("loop_closure_threads", loop_closure_threads, options::Range(1, 64));
     v("constraint_builder", constraint_builder);
     v("optimization", optimization);
   }
@@ -106,7 +108,7 @@ class PoseGraph {
   void workerLoop();
   void process(Work work);
   void addNodeToGraph(NodeInsertion insertion);
-  void searchLoopClosure(int submap_index, int node_index);
+  void searchLoopClosures(const std::vector<std::pair<int, int>>& submap_node_pairs);
   void optimize(int max_num_iterations);
   void publish();
 

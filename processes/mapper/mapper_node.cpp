@@ -14,6 +14,7 @@
 #include "cairn/slam_status_t.hpp"
 #include "cairn/trajectory_t.hpp"
 #include "cairn/wheel_odometry_t.hpp"
+#include "io/map_server.h"
 #include "io/tum.h"
 #include "mapping/scan_collator.h"
 #include "scan_conversion.h"
@@ -110,19 +111,32 @@ void onScan(bus::Runtime& rt, State& state, const cairn::laser_scan_t& msg) {
   process(rt, state, state.collator.addScan(msg.utime, toRangeData(msg, Pose2(mount[0], mount[1], mount[2]), &state.beams)));
 }
 
-void finish(bus::Runtime& rt, State& state, const std::string& trajectory_out) {
+void writeMap(const mapping::OccupancyGrid& grid, const std::string& path) {
+  io::MapServerGrid out;
+  out.width = grid.width;
+  out.height = grid.height;
+  out.resolution_m = grid.resolution_m;
+  out.origin_x_m = grid.T_map_origin.x();
+  out.origin_y_m = grid.T_map_origin.y();
+  out.cells = grid.cells;
+  io::writeMapServer(path, out);
+  spdlog::info("mapper: wrote a {}x{} map to {}", grid.width, grid.height, path);
+}
+
+void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
   process(rt, state, state.collator.flush());
   state.slam.finish();
   publishMap(rt, state);
   publishTrajectory(rt, state);
   publishStatus(rt, state);
-  if (!trajectory_out.empty()) {
+  if (!outputs.map_yaml.empty()) writeMap(state.slam.occupancyGrid(), outputs.map_yaml);
+  if (!outputs.trajectory_tum.empty()) {
     io::Trajectory trajectory;
     for (Utime utime : state.scan_utimes) {
       if (auto pose = state.slam.poseAt(utime)) trajectory.push_back({utime, *pose});
     }
-    io::writeTum(trajectory_out, trajectory);
-    spdlog::info("mapper: wrote {} poses to {}", trajectory.size(), trajectory_out);
+    io::writeTum(outputs.trajectory_tum, trajectory);
+    spdlog::info("mapper: wrote {} poses to {}", trajectory.size(), outputs.trajectory_tum);
   }
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
@@ -136,7 +150,7 @@ void finish(bus::Runtime& rt, State& state, const std::string& trajectory_out) {
 
 }  // namespace
 
-void attachMapper(bus::Runtime& rt, MapperProcessOptions options, const std::string& trajectory_out) {
+void attachMapper(bus::Runtime& rt, MapperProcessOptions options, const Outputs& outputs) {
   if (rt.offline() && !options.process.background_when_offline) options.slam.pose_graph.run_in_background = false;
   auto state = std::make_shared<State>(options);
   rt.bus().subscribe<cairn::wheel_odometry_t>(options.process.odometry_channel, [&rt, state](const cairn::wheel_odometry_t& msg) {
@@ -148,7 +162,7 @@ void attachMapper(bus::Runtime& rt, MapperProcessOptions options, const std::str
   rt.every(options.process.map_period_s, [&rt, state] { publishMap(rt, *state); });
   rt.every(options.process.trajectory_period_s, [&rt, state] { publishTrajectory(rt, *state); });
   rt.every(1.0, [&rt, state] { publishStatus(rt, *state); });
-  rt.onShutdown([&rt, state, trajectory_out] { finish(rt, *state, trajectory_out); });
+  rt.onShutdown([&rt, state, outputs] { finish(rt, *state, outputs); });
 }
 
 }  // namespace cairn::mapper

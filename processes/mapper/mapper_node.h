@@ -7,10 +7,15 @@
 
 namespace cairn::mapper {
 
+// Files written at shutdown; empty paths are skipped.
+struct Outputs {
+  std::string trajectory_tum;  // the optimised pose at every scan stamp
+  std::string map_yaml;        // map_server PGM+YAML
+};
+
 // Wires graph SLAM to the bus: odometry and scans in; POSE_MAP (every scan), MAP,
 // TRAJECTORY and SLAM_STATUS out. At shutdown it runs the final optimisation, publishes
-// the final map and trajectory, and writes `trajectory_out` (TUM, the optimised pose at
-// every scan stamp) when it is set.
-void attachMapper(bus::Runtime& rt, MapperProcessOptions options, const std::string& trajectory_out);
+// the final map and trajectory, and writes `outputs`.
+void attachMapper(bus::Runtime& rt, MapperProcessOptions options, const Outputs& outputs);
 
 }  // namespace cairn::mapper
