@@ -147,7 +147,8 @@ calib::LoopReport runLoop(const LoopRequest& request) {
     }
     // SLAM rerun with an effect makes it vanish, and without it makes it come back:
     // the reference cannot decide, so stop rather than go round.
-    if (std::find(seen.begin(), seen.end(), sortedNames(model)) != seen.end() && pass + 1 < config.max_passes) {
+    const bool changed = sortedNames(model) != seen.back();
+    if (changed && std::find(seen.begin(), seen.end(), sortedNames(model)) != seen.end() && pass + 1 < config.max_passes) {
       report.stop_reason = "oscillating";
       break;
     }
