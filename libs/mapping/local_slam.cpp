@@ -41,7 +41,8 @@ Pose2 LocalSlam::match(const Pose2& predicted_T_local_base, const std::vector<Al
                        const PointCloud& points_base, double* score) const {
   const Submap& submap = *active_submaps_.matchingSubmap();
   const Pose2 T_submap_local = submap.T_local_submap().inverse();
-  Pose2 predicted_T_submap_base = T_submap_local * predicted_T_local_base;
+  const Pose2 predicted_T_submap_base = T_submap_local * predicted_T_local_base;
+  Pose2 target = predicted_T_submap_base;  // Ceres's translation prior
   Pose2 initial = predicted_T_submap_base;
   if (options_.use_online_correlative_scan_matching) {
     const auto& window = options_.real_time_correlative_scan_matcher;
@@ -55,16 +56,23 @@ Pose2 LocalSlam::match(const Pose2& predicted_T_local_base, const std::vector<Al
       }
       const Pose2 alternative_T_submap_base = T_submap_local * alternative.T_local_base;
       const ScanMatchResult other = real_time_matcher_.match(alternative_T_submap_base, points_base, submap.grid());
-      if (other.found && other.score > prediction_score + alternative.min_score_gain && other.score > coarse.score) {
-        coarse = other;
-        predicted_T_submap_base = alternative_T_submap_base;
+      if (!other.found || other.score <= prediction_score + alternative.min_score_gain || other.score <= coarse.score) {
+        continue;
       }
+      // A pose the search around the prediction could reach is not a reason to doubt it.
+      const Pose2 from_prediction = predicted_T_submap_base.between(other.T_grid_node);
+      if (from_prediction.translation().cwiseAbs().maxCoeff() <= window.linear_search_window_m &&
+          std::abs(from_prediction.yaw()) <= degToRad(window.angular_search_window_deg)) {
+        continue;
+      }
+      coarse = other;
+      target = other.T_grid_node;  // the prediction is not trusted: Ceres is not pulled back to it
     }
-    initial = coarse.found ? coarse.T_grid_node : predicted_T_submap_base;
+    initial = coarse.found ? coarse.T_grid_node : target;
     *score = coarse.score;
   }
   const CeresScanMatchResult fine =
-      ceres_matcher_.match(predicted_T_submap_base.translation(), initial, points_base, submap.grid());
+      ceres_matcher_.match(target.translation(), initial, points_base, submap.grid());
   return submap.T_local_submap() * fine.T_grid_node;
 }
 
