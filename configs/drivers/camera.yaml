@@ -1,6 +1,6 @@
-# cairn-camera-driver on the robot: the first V4L2 camera at 10 Hz, JPEG on IMAGE.
+# cairn-camera-driver on the robot: the first V4L2 camera at 10 Hz, JPEG on CAMERA_IMAGE (what cairn-marker-detector reads).
 camera: {source: "0", rate_hz: 10.0, loop: false, width_px: 640, height_px: 480}
-channel: IMAGE
+channel: CAMERA_IMAGE
 frame_id: camera
 encoding: jpeg
 latency_correction_s: 0.0

@@ -275,9 +275,9 @@ TEST_CASE("gps: NMEA fixes match the emulator's GGA with fix quality across an u
   unplugAndReplug(rig, "STATUS_GPS_DRIVER", [&] { return got.size(); });
 }
 
-TEST_CASE("camera: a folder of images is published on IMAGE pixel for pixel and a missing source is waited for") {
+TEST_CASE("camera: a folder of images is published on CAMERA_IMAGE pixel for pixel and a missing source is waited for") {
   DriverRig rig("camera");
-  auto& got = collect<image_t>(rig, "IMAGE");
+  auto& got = collect<image_t>(rig, "CAMERA_IMAGE");
   const std::string folder = rig.dir() + "/frames";
   std::filesystem::create_directories(folder);
   std::vector<std::vector<uint8_t>> images;

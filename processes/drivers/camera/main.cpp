@@ -1,6 +1,6 @@
 // cairn-camera-driver: frames from OpenCV VideoCapture (a device or a file sequence)
-// or a folder of images -> IMAGE (image_t), for the marker detector. Frames that
-// cannot be read are counted as dropped on IMAGE; the source is reopened with back-off.
+// or a folder of images -> CAMERA_IMAGE (image_t), for the marker detector. Frames that
+// cannot be read are counted as dropped on CAMERA_IMAGE; the source is reopened with back-off.
 
 #include <memory>
 
@@ -15,7 +15,7 @@ namespace {
 
 struct CameraDriverOptions {
   cairn::drivers::CameraOptions camera;
-  std::string channel = "IMAGE";
+  std::string channel = "CAMERA_IMAGE";
   std::string frame_id = "camera";
   std::string encoding = "raw";  // "raw" (mono8/bgr8 as captured), "jpeg" or "png"
   double latency_correction_s = 0.0;
