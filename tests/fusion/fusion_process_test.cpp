@@ -14,6 +14,7 @@
 #include "cairn/imu_t.hpp"
 #include "cairn/pose2_stamped_t.hpp"
 #include "cairn/process_status_t.hpp"
+#include "support/log_messages.h"
 #include "support/process.h"
 #include "testing/catch.h"
 #include "testing/read_file.h"
@@ -34,15 +35,7 @@ int runChild(const std::vector<std::string>& argv) {
 }
 
 template <class Msg> std::vector<Msg> messages(const std::string& log, const std::string& channel) {
-  std::vector<Msg> out;
-  bus::LogReader reader(log);
-  while (auto event = reader.next()) {
-    Msg msg;
-    if (event->channel == channel && msg.decode(event->data.data(), 0, static_cast<int>(event->data.size())) > 0) {
-      out.push_back(msg);
-    }
-  }
-  return out;
+  return testing::logMessages<Msg>(log, channel);
 }
 
 // Copies a log, making every 10th IMU message NaN and every 25th go back 5 s in time.

@@ -17,6 +17,7 @@
 #include "cairn/image_t.hpp"
 #include "cairn/marker_localizer_status_t.hpp"
 #include "cairn/pose2_stamped_t.hpp"
+#include "support/log_messages.h"
 #include "support/process.h"
 #include "testing/catch.h"
 #include "testing/read_file.h"
@@ -37,15 +38,7 @@ int runChild(const std::vector<std::string>& argv) {
 }
 
 template <class Msg> std::vector<Msg> messages(const std::string& log, const std::string& channel) {
-  std::vector<Msg> out;
-  bus::LogReader reader(log);
-  while (auto event = reader.next()) {
-    Msg msg;
-    if (event->channel == channel && msg.decode(event->data.data(), 0, static_cast<int>(event->data.size())) > 0) {
-      out.push_back(msg);
-    }
-  }
-  return out;
+  return testing::logMessages<Msg>(log, channel);
 }
 
 std::string bin(const std::string& name) { return testing::binDir() + "/" + name; }
