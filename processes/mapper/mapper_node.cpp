@@ -16,16 +16,21 @@
 #include "cairn/wheel_odometry_t.hpp"
 #include "io/map_server.h"
 #include "io/tum.h"
+#include "mapping/graph_slam.h"
 #include "mapping/scan_collator.h"
+#include "particle_slam/rbpf_mapper.h"
 #include "scan_conversion.h"
 
 namespace cairn::mapper {
 namespace {
 
 struct State {
-  explicit State(const MapperProcessOptions& o) : options(o), slam(o.slam), collator(o.process.odometry_wait_s) {}
-  MapperProcessOptions options;
-  mapping::GraphSlam slam;
+  State(const ProcessOptions& p, std::unique_ptr<mapping::Mapper> mapper, std::string name)
+      : process(p), slam(std::move(mapper)), algorithm(std::move(name)), collator(p.odometry_wait_s) {}
+  ProcessOptions process;
+  std::unique_ptr<mapping::Mapper> slam;  // graph SLAM or the particle filter
+  std::string algorithm;                  // "graph_slam" or "rbpf" (SLAM_STATUS)
+  particle_slam::RbpfMapper* rbpf = nullptr;  // set for rbpf: N_eff and resampling in SLAM_STATUS
   mapping::ScanCollator collator;
   std::vector<Utime> scan_utimes;
   std::vector<double> latencies_s;
@@ -53,7 +58,7 @@ cairn::occupancy_grid_t toMsg(Utime utime, const mapping::OccupancyGrid& grid) {
 }
 
 void publishMap(bus::Runtime& rt, State& state) {
-  const mapping::OccupancyGrid grid = state.slam.occupancyGrid();
+  const mapping::OccupancyGrid grid = state.slam->occupancyGrid();
   if (grid.width > 0) rt.bus().publish("MAP", toMsg(rt.now(), grid));
 }
 
@@ -61,7 +66,7 @@ void publishTrajectory(bus::Runtime& rt, State& state) {
   cairn::trajectory_t msg;
   msg.utime = rt.now();
   msg.frame_id = "map";
-  for (const auto& point : state.slam.trajectory()) {
+  for (const auto& point : state.slam->trajectory()) {
     msg.pose_utimes.push_back(point.utime);
     msg.poses.push_back(bus::toMsg(point.T_map_base));
   }
@@ -70,10 +75,10 @@ void publishTrajectory(bus::Runtime& rt, State& state) {
 }
 
 void publishStatus(bus::Runtime& rt, State& state) {
-  const mapping::MapperStatus s = state.slam.status();
+  const mapping::MapperStatus s = state.slam->status();
   cairn::slam_status_t msg;
   msg.utime = rt.now();
-  msg.algorithm = "graph_slam";
+  msg.algorithm = state.algorithm;
   msg.num_scans = s.num_scans;
   msg.num_dropped_scans = s.num_dropped_scans;
   msg.num_nodes = s.num_nodes;
@@ -86,6 +91,14 @@ void publishStatus(bus::Runtime& rt, State& state) {
   msg.last_optimization_s = live ? s.last_optimization_s : 0.0;
   msg.local_slam_latency_median_s = live ? percentile(state.latencies_s, 0.5) : 0.0;
   msg.local_slam_latency_p99_s = live ? percentile(state.latencies_s, 0.99) : 0.0;
+  if (state.rbpf != nullptr) {
+    // N_eff goes in the process state until slam_status_t has fields for it.
+    const particle_slam::RbpfStatus r = state.rbpf->rbpfStatus();
+    rt.bus().publish("SLAM_STATUS", msg);
+    rt.setState("particles " + std::to_string(r.num_particles) + ", N_eff " + std::to_string(r.effective_sample_size) +
+                ", steps " + std::to_string(r.num_steps) + ", resamples " + std::to_string(r.num_resamples));
+    return;
+  }
   rt.bus().publish("SLAM_STATUS", msg);
   rt.setState("nodes " + std::to_string(s.num_nodes) + ", submaps " + std::to_string(s.num_submaps) +
               ", loop closures " + std::to_string(s.num_loop_closures));
@@ -94,7 +107,7 @@ void publishStatus(bus::Runtime& rt, State& state) {
 void process(bus::Runtime& rt, State& state, const std::vector<mapping::TimedScan>& scans) {
   for (const mapping::TimedScan& scan : scans) {
     const auto start = std::chrono::steady_clock::now();
-    const mapping::ScanResult result = state.slam.addScan(scan.utime, scan.scan_base);
+    const mapping::ScanResult result = state.slam->addScan(scan.utime, scan.scan_base);
     state.latencies_s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     state.scan_utimes.push_back(scan.utime);
     rt.bus().publish("POSE_MAP", bus::toStampedMsg(scan.utime, "map", "base_link", result.T_map_base));
@@ -102,9 +115,9 @@ void process(bus::Runtime& rt, State& state, const std::vector<mapping::TimedSca
 }
 
 void onScan(bus::Runtime& rt, State& state, const cairn::laser_scan_t& msg) {
-  const auto& mount = state.options.process.lidar_mount_xyyaw;
+  const auto& mount = state.process.lidar_mount_xyyaw;
   if (msg.utime <= state.last_scan_utime) {
-    rt.bus().countDropped(state.options.process.scan_channel, "scan stamp not after the previous one");
+    rt.bus().countDropped(state.process.scan_channel, "scan stamp not after the previous one");
     return;
   }
   state.last_scan_utime = msg.utime;
@@ -125,22 +138,22 @@ void writeMap(const mapping::OccupancyGrid& grid, const std::string& path) {
 
 void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
   process(rt, state, state.collator.flush());
-  state.slam.finish();
+  state.slam->finish();
   publishMap(rt, state);
   publishTrajectory(rt, state);
   publishStatus(rt, state);
-  if (!outputs.map_yaml.empty()) writeMap(state.slam.occupancyGrid(), outputs.map_yaml);
+  if (!outputs.map_yaml.empty()) writeMap(state.slam->occupancyGrid(), outputs.map_yaml);
   if (!outputs.trajectory_tum.empty()) {
     io::Trajectory trajectory;
     for (Utime utime : state.scan_utimes) {
-      if (auto pose = state.slam.poseAt(utime)) trajectory.push_back({utime, *pose});
+      if (auto pose = state.slam->poseAt(utime)) trajectory.push_back({utime, *pose});
     }
     io::writeTum(outputs.trajectory_tum, trajectory);
     spdlog::info("mapper: wrote {} poses to {}", trajectory.size(), outputs.trajectory_tum);
   }
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  const mapping::MapperStatus s = state.slam.status();
+  const mapping::MapperStatus s = state.slam->status();
   spdlog::info("mapper: {} scans, {} nodes, {} submaps, {} loop closures; local SLAM per scan median {:.2f} ms, "
                "p99 {:.2f} ms; peak RSS {:.0f} MB; beams: {} returns, {} misses, {} invalid",
                s.num_scans, s.num_nodes, s.num_submaps, s.num_loop_closures, 1e3 * percentile(state.latencies_s, 0.5),
@@ -148,21 +161,34 @@ void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
                state.beams.misses, state.beams.invalid);
 }
 
+void attach(bus::Runtime& rt, const std::shared_ptr<State>& state, const Outputs& outputs) {
+  rt.bus().subscribe<cairn::wheel_odometry_t>(state->process.odometry_channel, [&rt, state](const cairn::wheel_odometry_t& msg) {
+    state->slam->addOdometry(msg.utime, Pose2(msg.x_m, msg.y_m, msg.yaw_rad));
+    process(rt, *state, state->collator.addOdometry(msg.utime));
+  });
+  rt.bus().subscribe<cairn::laser_scan_t>(state->process.scan_channel,
+                                          [&rt, state](const cairn::laser_scan_t& msg) { onScan(rt, *state, msg); });
+  rt.every(state->process.map_period_s, [&rt, state] { publishMap(rt, *state); });
+  rt.every(state->process.trajectory_period_s, [&rt, state] { publishTrajectory(rt, *state); });
+  rt.every(1.0, [&rt, state] { publishStatus(rt, *state); });
+  rt.onShutdown([&rt, state, outputs] { finish(rt, *state, outputs); });
+}
+
+
 }  // namespace
 
 void attachMapper(bus::Runtime& rt, MapperProcessOptions options, const Outputs& outputs) {
   if (rt.offline() && !options.process.background_when_offline) options.slam.pose_graph.run_in_background = false;
-  auto state = std::make_shared<State>(options);
-  rt.bus().subscribe<cairn::wheel_odometry_t>(options.process.odometry_channel, [&rt, state](const cairn::wheel_odometry_t& msg) {
-    state->slam.addOdometry(msg.utime, Pose2(msg.x_m, msg.y_m, msg.yaw_rad));
-    process(rt, *state, state->collator.addOdometry(msg.utime));
-  });
-  rt.bus().subscribe<cairn::laser_scan_t>(options.process.scan_channel,
-                                          [&rt, state](const cairn::laser_scan_t& msg) { onScan(rt, *state, msg); });
-  rt.every(options.process.map_period_s, [&rt, state] { publishMap(rt, *state); });
-  rt.every(options.process.trajectory_period_s, [&rt, state] { publishTrajectory(rt, *state); });
-  rt.every(1.0, [&rt, state] { publishStatus(rt, *state); });
-  rt.onShutdown([&rt, state, outputs] { finish(rt, *state, outputs); });
+  attach(rt, std::make_shared<State>(options.process, std::make_unique<mapping::GraphSlam>(options.slam), "graph_slam"),
+         outputs);
+}
+
+void attachRbpfMapper(bus::Runtime& rt, const RbpfMapperProcessOptions& options, const Outputs& outputs) {
+  auto rbpf = std::make_unique<particle_slam::RbpfMapper>(options.rbpf);
+  auto* raw = rbpf.get();
+  auto state = std::make_shared<State>(options.process, std::move(rbpf), "rbpf");
+  state->rbpf = raw;
+  attach(rt, state, outputs);
 }
 
 }  // namespace cairn::mapper

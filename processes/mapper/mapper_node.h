@@ -17,5 +17,8 @@ struct Outputs {
 // TRAJECTORY and SLAM_STATUS out. At shutdown it runs the final optimisation, publishes
 // the final map and trajectory, and writes `outputs`.
 void attachMapper(bus::Runtime& rt, MapperProcessOptions options, const Outputs& outputs);
+// The same wiring and outputs with the particle filter (best particle's pose, map and
+// trajectory; N_eff, particles and resamples in SLAM_STATUS).
+void attachRbpfMapper(bus::Runtime& rt, const RbpfMapperProcessOptions& options, const Outputs& outputs);
 
 }  // namespace cairn::mapper

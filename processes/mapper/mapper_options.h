@@ -5,6 +5,7 @@
 
 #include "core/options.h"
 #include "mapping/graph_slam.h"
+#include "particle_slam/rbpf_mapper.h"
 
 namespace cairn::mapper {
 
@@ -35,6 +36,19 @@ struct MapperProcessOptions {
   ProcessOptions process;
   template <class V> void visit(V& v) {
     slam.visit(v);
+    v("process", process);
+  }
+};
+
+// A particle-filter config (configs/mapper/rbpf*.yaml): `algorithm: rbpf`, the filter's
+// keys under `rbpf` (libs/particle_slam), and the same `process` keys as graph SLAM's.
+struct RbpfMapperProcessOptions {
+  std::string algorithm = "rbpf";
+  particle_slam::RbpfOptions rbpf;
+  ProcessOptions process;
+  template <class V> void visit(V& v) {
+    v("algorithm", algorithm, options::OneOf{"rbpf"});
+    v("rbpf", rbpf);
     v("process", process);
   }
 };
