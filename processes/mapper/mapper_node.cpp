@@ -91,9 +91,14 @@ void publishStatus(bus::Runtime& rt, State& state) {
   msg.last_optimization_s = live ? s.last_optimization_s : 0.0;
   msg.local_slam_latency_median_s = live ? percentile(state.latencies_s, 0.5) : 0.0;
   msg.local_slam_latency_p99_s = live ? percentile(state.latencies_s, 0.99) : 0.0;
+  msg.num_particles = 0;
+  msg.effective_sample_size = 0.0;
+  msg.num_resamples = 0;
   if (state.rbpf != nullptr) {
-    // N_eff goes in the process state until slam_status_t has fields for it.
     const particle_slam::RbpfStatus r = state.rbpf->rbpfStatus();
+    msg.num_particles = r.num_particles;
+    msg.effective_sample_size = r.effective_sample_size;
+    msg.num_resamples = r.num_resamples;
     rt.bus().publish("SLAM_STATUS", msg);
     rt.setState("particles " + std::to_string(r.num_particles) + ", N_eff " + std::to_string(r.effective_sample_size) +
                 ", steps " + std::to_string(r.num_steps) + ", resamples " + std::to_string(r.num_resamples));
