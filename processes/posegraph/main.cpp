@@ -106,6 +106,10 @@ int main(int argc, char** argv) {
                 result.sesync_objective_final);
     std::printf("iterations: %d\nsolver_time_s: %.3f\ntotal_time_s: %.3f\ntermination: %s\n",
                 result.summary.iterations, result.summary.time_s, total_s, result.summary.termination.c_str());
+    if (result.summary.termination != "CONVERGENCE") {
+      spdlog::warn("{}: solver stopped with {} after {} iterations (--iterations to raise the limit)", input,
+                   result.summary.termination, result.summary.iterations);
+    }
     if (!output.empty()) {
       cairn::io::writeG2o(output, toPoseGraph(graph));
       std::printf("wrote: %s\n", output.c_str());
