@@ -41,7 +41,9 @@ int removeInvalidBeams(LaserScan* scan, const RangeFilterOptions& options) {
     const bool ok = std::isfinite(r) && std::isfinite(scan->angles_rad[i]) && r >= lo && r <= hi;
     if (!ok) {
       ++removed;
-      scan->ranges_m[i] = kNaN;
+      // No return within range stays +inf (free space along the beam); anything else is NaN.
+      const bool no_return = std::isfinite(scan->angles_rad[i]) && r > hi;
+      scan->ranges_m[i] = no_return ? std::numeric_limits<float>::infinity() : kNaN;
     }
   }
   return removed;

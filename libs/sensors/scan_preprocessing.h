@@ -21,6 +21,8 @@
 namespace cairn::sensors {
 
 // Inf, NaN and ranges outside [max(scan min, min_range_m), min(scan max, max_range_m)].
+// Beams beyond the upper limit (or +inf) become +inf, "no return" that still tells a
+// mapper the beam's direction is free; the others (NaN, negative, too near) become NaN.
 struct RangeFilterOptions {
   double min_range_m = 0.1;
   double max_range_m = 100.0;

@@ -85,8 +85,11 @@ TEST_CASE("inf, NaN and out-of-range beams are removed, the others kept") {
   CHECK(scan.ranges_m[0] == 1.0f);
   CHECK(scan.ranges_m[6] == 11.0f);
   CHECK(scan.ranges_m[7] == 0.2f);
-  CHECK(std::isnan(scan.ranges_m[1]));
-  CHECK(std::isnan(scan.ranges_m[5]));
+  CHECK(scan.ranges_m[1] == inf);  // no return stays no return
+  CHECK(scan.ranges_m[5] == inf);
+  CHECK(std::isnan(scan.ranges_m[2]));
+  CHECK(std::isnan(scan.ranges_m[3]));
+  CHECK(std::isnan(scan.ranges_m[4]));
   // The options narrow the sensor's limits further.
   options.min_range_m = 0.5;
   options.max_range_m = 10.0;
