@@ -105,7 +105,9 @@ void drain(bus::Runtime& rt, State& state, bool all) {
     const cairn::laser_scan_t& front = state.pending.front();
     const bool covered = !state.poses.empty() && state.poses.newest() >= sweepEnd(front);
     const bool timed_out = !state.poses.empty() && state.poses.newest() > sweepEnd(front) + wait;
-    if (!(all || covered || timed_out || state.pending.size() > 50)) break;
+    // Without any odometry, scan time decides how long a sweep waits.
+    const bool scans_moved_on = state.pending.back().utime > sweepEnd(front) + wait;
+    if (!(all || covered || timed_out || scans_moved_on)) break;
     processScan(rt, state, front);
     state.pending.pop_front();
   }

@@ -77,6 +77,19 @@ TEST_CASE("cairn-feature-extractor offline: both channels for every scan, de-ske
   CHECK(deskewed + 1 >= scans.size());  // only the first sweep can start before the first odometry
   CHECK(corners > scans.size());  // the corridor world has corners in nearly every sweep
   CHECK(flats > 50 * scans.size());
+
+  // Without odometry every sweep still comes out, filtered but not de-skewed, and is counted.
+  const std::string no_odom = (dir / "no_odom.yaml").string();
+  std::ofstream(no_odom) << "extends: " << src << "/configs/feature_extractor.yaml\n"
+                         << "process: {odometry_channel: NO_SUCH_CHANNEL}\n";
+  const std::string out_no_odom = (dir / "fe_no_odom.lcmlog").string();
+  runOrFail({testing::binDir() + "/cairn-feature-extractor", "--config", no_odom, "--offline", sim_log, "-o", out_no_odom},
+            (dir / "fe_no_odom.txt").string(), 60s);
+  const auto raw = testing::logMessages<cairn::laser_scan_t>(out_no_odom, "SCAN_FILTERED");
+  CHECK(raw.size() == scans.size());
+  CHECK(testing::logMessages<cairn::scan_features_t>(out_no_odom, "SCAN_FEATURES").size() == scans.size());
+  CHECK(readFile((dir / "fe_no_odom.txt").string()).find(std::to_string(scans.size()) + " without odometry") !=
+        std::string::npos);
   std::filesystem::remove_all(dir);
 }
 
