@@ -114,16 +114,9 @@ void Amcl::resample() {
 }
 
 bool Amcl::addScan(Utime utime, const Pose2& T_odom_base, const ScanBeams& scan) {
-  ++status_.num_scans;
   T_odom_latest_ = T_odom_base;
   latest_utime_ = utime;
-  if (status_.state == LocalizerState::kUninitialized) return false;
-  if (scan.empty()) {
-    ++status_.num_bad_scans;
-    status_.last_problem = "scan has no valid beams";
-    estimate_.stale = true;
-    return false;
-  }
+  if (!admitScan(scan, &status_, &estimate_)) return false;
   if (have_odom_ && !gate_.due(T_odom_last_update_, T_odom_base)) return false;
   if (have_odom_) {
     for (auto& p : particles_) p.pose = motion_.sample(p.pose, T_odom_last_update_, T_odom_base, rng_);

@@ -14,6 +14,16 @@ const char* toString(LocalizerState state) {
   return "unknown";
 }
 
+bool admitScan(const ScanBeams& scan, LocalizerStatus* status, LocalizationEstimate* estimate) {
+  ++status->num_scans;
+  if (status->state == LocalizerState::kUninitialized) return false;
+  if (!scan.empty()) return true;
+  ++status->num_bad_scans;
+  status->last_problem = "scan has no valid beams";
+  estimate->stale = true;
+  return false;
+}
+
 bool UpdateGate::due(const Pose2& T_odom_last, const Pose2& T_odom_now) const {
   const Pose2 delta = T_odom_last.between(T_odom_now);
   return delta.translation().norm() >= min_distance_m || std::abs(delta.yaw()) >= min_angle_rad;

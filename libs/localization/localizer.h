@@ -58,6 +58,10 @@ class Localizer {
   virtual const char* algorithm() const = 0;
 };
 
+// What every localizer does first with a scan: counts it, and refuses it (false) before
+// initialisation or when it has no valid beams, marking the pose stale.
+bool admitScan(const ScanBeams& scan, LocalizerStatus* status, LocalizationEstimate* estimate);
+
 // The odometry motion since the last filter update is large enough to update again.
 struct UpdateGate {
   double min_distance_m = 0.2;

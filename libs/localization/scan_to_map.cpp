@@ -131,16 +131,9 @@ bool ScanToMap::relocalize(const mapping::PointCloud& points, const Pose2& T_odo
 }
 
 bool ScanToMap::addScan(Utime utime, const Pose2& T_odom_base, const ScanBeams& scan) {
-  ++status_.num_scans;
   T_odom_latest_ = T_odom_base;
   latest_utime_ = utime;
-  if (status_.state == LocalizerState::kUninitialized) return false;
-  if (scan.empty()) {
-    ++status_.num_bad_scans;
-    status_.last_problem = "scan has no valid beams";
-    estimate_.stale = true;
-    return false;
-  }
+  if (!admitScan(scan, &status_, &estimate_)) return false;
   const mapping::PointCloud points = mapping::adaptiveVoxelFilter(scan.endpoints_base, options_.voxel_filter);
   if (status_.state != LocalizerState::kTracking) {
     // The first scan after losing the pose searches at once, then every n-th.
