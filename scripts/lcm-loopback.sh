@@ -2,9 +2,19 @@
 # LCM's UDP multicast needs a route; on a machine without one (containers, CI), send
 # multicast over loopback so that all traffic stays on this machine.
 set -euo pipefail
-if ! ip route show table all 2>/dev/null | grep -qE "^(multicast )?224\.0\.0\.0/4"; then
+# Read the table whole first: with pipefail, `ip ... | grep -q` fails when grep stops
+# reading early and ip gets SIGPIPE.
+routes=$(ip route show table all 2>/dev/null || true)
+if ! grep -qE "^(multicast )?224\.0\.0\.0/4" <<<"$routes"; then
   if [ "$(id -u)" -eq 0 ]; then
-    ip route add 224.0.0.0/4 dev lo && echo "lcm-loopback: routed 224.0.0.0/4 to lo"
+    if out=$(ip route add 224.0.0.0/4 dev lo 2>&1); then
+      echo "lcm-loopback: routed 224.0.0.0/4 to lo"
+    elif [[ "$out" == *"File exists"* ]]; then
+      echo "lcm-loopback: a route for 224.0.0.0/4 exists"
+    else
+      echo "lcm-loopback: ip route add 224.0.0.0/4 dev lo: $out" >&2
+      exit 1
+    fi
   else
     echo "lcm-loopback: no multicast route; run as root: ip route add 224.0.0.0/4 dev lo" >&2
   fi
