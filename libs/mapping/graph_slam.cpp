@@ -53,7 +53,7 @@ Pose2 GraphSlam::constantVelocity(Utime utime) const {
   return last * Pose2::exp(std::min(t, 2.0) * previous.T_local_base.between(last).log());
 }
 
-std::vector<AlternativePrediction> GraphSlam::alternativePredictions(Utime utime) const {
+std::vector<AlternativePrediction> GraphSlam::alternativePredictions(Utime utime, const Pose2& predicted) const {
   std::vector<AlternativePrediction> alternatives;
   if (scans_.empty()) return alternatives;
   const auto& extra = options_.local_slam.extra_predictions;
@@ -63,7 +63,7 @@ std::vector<AlternativePrediction> GraphSlam::alternativePredictions(Utime utime
   }
   if (extra.no_motion.enabled) alternatives.push_back({last, extra.no_motion.min_score_gain});
   if (extra.reversed_odometry.enabled) {
-    const Pose2 d = last.between(predict(utime));
+    const Pose2 d = last.between(predicted);
     alternatives.push_back({last * Pose2(-d.x(), -d.y(), d.yaw()), extra.reversed_odometry.min_score_gain});
   }
   return alternatives;
@@ -86,8 +86,8 @@ ScanResult GraphSlam::addScan(Utime utime, const RangeData& scan_base) {
     result.T_map_base = snapshot->T_global_local * result.T_local_base;
     return result;
   }
-  const std::vector<AlternativePrediction> alternatives = alternativePredictions(utime);
-  LocalSlamResult local = local_slam_.addScan(utime, scan_base, predict(utime), alternatives);
+  const Pose2 predicted = predict(utime);
+  LocalSlamResult local = local_slam_.addScan(utime, scan_base, predicted, alternativePredictions(utime, predicted));
   last_odometry_at_scan_ = odometryAt(utime);
   result.T_local_base = local.T_local_base;
   result.T_map_base = snapshot->T_global_local * local.T_local_base;

@@ -46,7 +46,7 @@ class GraphSlam : public Mapper {
 
   Pose2 predict(Utime utime) const;
   Pose2 constantVelocity(Utime utime) const;  // from the last two scans' local poses
-  std::vector<AlternativePrediction> alternativePredictions(Utime utime) const;
+  std::vector<AlternativePrediction> alternativePredictions(Utime utime, const Pose2& predicted) const;
   std::optional<Pose2> odometryAt(Utime utime) const;
   Pose2 T_global_node(const PoseGraphSnapshot& snapshot, int node) const;
 

@@ -104,10 +104,9 @@ void drain(bus::Runtime& rt, State& state, bool all) {
   while (!state.pending.empty()) {
     const cairn::laser_scan_t& front = state.pending.front();
     const bool covered = !state.poses.empty() && state.poses.newest() >= sweepEnd(front);
-    const bool timed_out = !state.poses.empty() && state.poses.newest() > sweepEnd(front) + wait;
-    // Without any odometry, scan time decides how long a sweep waits.
+    // Odometry that lags or is missing: scan time decides how long a sweep waits.
     const bool scans_moved_on = state.pending.back().utime > sweepEnd(front) + wait;
-    if (!(all || covered || timed_out || scans_moved_on)) break;
+    if (!(all || covered || scans_moved_on)) break;
     processScan(rt, state, front);
     state.pending.pop_front();
   }

@@ -99,14 +99,13 @@ void publishStatus(bus::Runtime& rt, State& state) {
     msg.num_particles = r.num_particles;
     msg.effective_sample_size = r.effective_sample_size;
     msg.num_resamples = r.num_resamples;
-    rt.bus().publish("SLAM_STATUS", msg);
     rt.setState("particles " + std::to_string(r.num_particles) + ", N_eff " + std::to_string(r.effective_sample_size) +
                 ", steps " + std::to_string(r.num_steps) + ", resamples " + std::to_string(r.num_resamples));
-    return;
+  } else {
+    rt.setState("nodes " + std::to_string(s.num_nodes) + ", submaps " + std::to_string(s.num_submaps) +
+                ", loop closures " + std::to_string(s.num_loop_closures));
   }
   rt.bus().publish("SLAM_STATUS", msg);
-  rt.setState("nodes " + std::to_string(s.num_nodes) + ", submaps " + std::to_string(s.num_submaps) +
-              ", loop closures " + std::to_string(s.num_loop_closures));
 }
 
 void process(bus::Runtime& rt, State& state, const std::vector<mapping::TimedScan>& scans) {
