@@ -23,13 +23,10 @@ namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 const fs::path kBag = "../shared/data/robot-localization-bags/test1.bag";
 
-std::string tempPath(const std::string& name) {
-  return (fs::temp_directory_path() / ("cairn_fusion_husky_" + std::to_string(getpid()) + "_" + name)).string();
-}
+std::string tempPath(const std::string& name) { return cairn::testing::tempPath("fusion_husky", name); }
 
 int runChild(const std::vector<std::string>& argv) {
-  cairn::testing::ChildProcess child(argv, tempPath("children.txt"));
-  return child.waitFor(120s).value_or(-1);
+  return cairn::testing::runToEnd(argv, tempPath("children.txt"), 120s);
 }
 
 const std::string& importedLog() {

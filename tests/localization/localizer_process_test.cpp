@@ -28,14 +28,10 @@ namespace {
 
 using namespace std::chrono_literals;
 
-std::string tempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("cairn_localizer_test_" + std::to_string(getpid()) + "_" + name))
-      .string();
-}
+std::string tempPath(const std::string& name) { return testing::tempPath("localizer_test", name); }
 
 int runChild(const std::vector<std::string>& argv) {
-  testing::ChildProcess child(argv, tempPath("children.txt"));
-  return child.waitFor(120s).value_or(-1);
+  return testing::runToEnd(argv, tempPath("children.txt"), 120s);
 }
 
 template <class Msg> std::vector<Msg> messages(const std::string& log, const std::string& channel) {

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <stdexcept>
 #include <thread>
 
@@ -65,5 +66,15 @@ bool waitUntil(const std::function<bool()>& done, const std::function<void()>& s
 std::string binDir() { return CAIRN_BIN_DIR; }
 
 std::string sourceDir() { return CAIRN_SOURCE_DIR; }
+
+int runToEnd(const std::vector<std::string>& argv, const std::string& log_path, std::chrono::milliseconds timeout) {
+  ChildProcess child(argv, log_path);
+  return child.waitFor(timeout).value_or(-1);
+}
+
+std::string tempPath(const std::string& suite, const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("cairn_" + suite + "_" + std::to_string(getpid()) + "_" + name))
+      .string();
+}
 
 }  // namespace cairn::testing

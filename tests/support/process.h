@@ -34,6 +34,12 @@ class ChildProcess {
 // Calls step() until done() or the deadline; returns done().
 bool waitUntil(const std::function<bool()>& done, const std::function<void()>& step, std::chrono::milliseconds deadline);
 
+// Runs argv to its end, output appended to log_path: its exit code, or -1 (killed) after timeout.
+int runToEnd(const std::vector<std::string>& argv, const std::string& log_path, std::chrono::milliseconds timeout);
+
+// A path in the temp folder unique to this test process: cairn_<suite>_<pid>_<name>.
+std::string tempPath(const std::string& suite, const std::string& name);
+
 // Where the cairn executables and the source tree are, fixed at build time.
 std::string binDir();
 std::string sourceDir();
