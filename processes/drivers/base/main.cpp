@@ -55,16 +55,7 @@ int main(int argc, char** argv) {
         rt.bus().countDropped(options.cmd_channel, "not finite");
       }
     });
-    driver->on_connected = [session](Utime now) { session->connected(now); };
-    driver->on_bytes = [driver, session](const std::vector<uint8_t>& bytes, Utime received) {
-      session->bytes(bytes, received);
-      driver->reportBadFrames(session->badFrames());
-    };
-    driver->on_tick = [session](Utime now) { session->tick(now); };
-    driver->describe = [session] { return session->describe(); };
-    rt.onShutdown([driver, session] {
-      if (driver->link().connected()) session->stop();
-    });
+    drivers::attachSession(rt, driver, session);
     driver->start();
   });
 }

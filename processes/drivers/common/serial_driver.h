@@ -6,6 +6,7 @@
 //   "connected /dev/ttyUSB0, 12 bad frames, 1 reconnects" or "waiting for /dev/ttyUSB0: ...".
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -57,5 +58,22 @@ class SerialDriver {
   int64_t bad_frames_reported_ = 0, bad_frames_total_ = 0, bad_frames_base_ = 0;
   std::vector<uint8_t> bytes_;
 };
+
+// Wires a session (an object with connected(now), bytes(bytes, received), tick(now),
+// badFrames(), describe() and stop()) to a driver: the session sees every poll, its bad
+// frames are counted, and it is stopped on shutdown while the device is connected.
+template <class Session>
+void attachSession(bus::Runtime& rt, const std::shared_ptr<SerialDriver>& driver, const std::shared_ptr<Session>& session) {
+  driver->on_connected = [session](Utime now) { session->connected(now); };
+  driver->on_bytes = [driver = driver.get(), session](const std::vector<uint8_t>& bytes, Utime received) {
+    session->bytes(bytes, received);
+    driver->reportBadFrames(session->badFrames());
+  };
+  driver->on_tick = [session](Utime now) { session->tick(now); };
+  driver->describe = [session] { return session->describe(); };
+  rt.onShutdown([driver, session] {
+    if (driver->link().connected()) session->stop();
+  });
+}
 
 }  // namespace cairn::drivers

@@ -19,16 +19,7 @@ int main(int argc, char** argv) {
     session->on_scan = [&rt, options](const LaserScan& scan) {
       rt.bus().publish(options.channel, bus::toMsg(scan, options.frame_id));
     };
-    driver->on_connected = [session](Utime now) { session->connected(now); };
-    driver->on_bytes = [driver, session](const std::vector<uint8_t>& bytes, Utime received) {
-      session->bytes(bytes, received);
-      driver->reportBadFrames(session->badFrames());
-    };
-    driver->on_tick = [session](Utime now) { session->tick(now); };
-    driver->describe = [session] { return session->describe(); };
-    rt.onShutdown([driver, session] {
-      if (driver->link().connected()) session->stop();
-    });
+    drivers::attachSession(rt, driver, session);
     driver->start();
   });
 }
