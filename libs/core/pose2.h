@@ -48,6 +48,16 @@ class Pose2 {
 
   bool isApprox(const Pose2& other, double tolerance = 1e-9) const;
 
+  // A pose whose yaw the caller knows to be in [-pi, pi] already (read back from a file), kept
+  // bit for bit: the constructor's wrapping can change the last bit.
+  static Pose2 fromWrapped(double x, double y, double yaw_rad) {
+    Pose2 pose;
+    pose.x_ = x;
+    pose.y_ = y;
+    pose.yaw_ = yaw_rad;
+    return pose;
+  }
+
  private:
   double x_ = 0.0;
   double y_ = 0.0;

@@ -31,6 +31,13 @@ struct ConstraintBuilderOptions {
   }
 };
 
+// One submap's loop-closure sampling counters, for saving and restoring them.
+struct SubmapSamplerCounts {
+  int submap = 0;
+  long num_pulses = 0;
+  long num_samples = 0;
+};
+
 struct LoopClosure {
   Pose2 T_submap_node;
   double score = 0.0;
@@ -55,6 +62,11 @@ class ConstraintBuilder {
   std::optional<LoopClosure> match(const FastCorrelativeScanMatcher& matcher, const Submap& submap,
                                    const Pose2& initial_T_submap_node, const PointCloud& points_node) const;
   int numSearches() const { return num_searches_; }
+
+  // Persistence (map_state.h): the sampling counters of every submap searched so far and the
+  // search count; the precomputed grids are rebuilt when next needed.
+  std::vector<SubmapSamplerCounts> samplerCounts() const;
+  void restoreCounters(const std::vector<SubmapSamplerCounts>& counts, int num_searches);
 
  private:
   struct PerSubmap {

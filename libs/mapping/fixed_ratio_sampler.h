@@ -6,6 +6,9 @@ namespace cairn::mapping {
 class FixedRatioSampler {
  public:
   explicit FixedRatioSampler(double ratio) : ratio_(ratio) {}
+  // A sampler read back from a saved state.
+  FixedRatioSampler(double ratio, long num_pulses, long num_samples)
+      : ratio_(ratio), num_pulses_(num_pulses), num_samples_(num_samples) {}
   bool pulse() {
     ++num_pulses_;
     if (static_cast<double>(num_samples_) / num_pulses_ < ratio_) {
@@ -14,6 +17,8 @@ class FixedRatioSampler {
     }
     return false;
   }
+  long numPulses() const { return num_pulses_; }
+  long numSamples() const { return num_samples_; }
 
  private:
   double ratio_;

@@ -9,6 +9,8 @@
 
 namespace cairn::mapping {
 
+struct MapState;  // map_state.h
+
 struct GraphSlamOptions {
   LocalSlamOptions local_slam;
   PoseGraphOptions pose_graph;
@@ -32,6 +34,12 @@ class GraphSlam : public Mapper {
   std::optional<Pose2> poseAt(Utime utime) const override;
   OccupancyGrid occupancyGrid() const override;
   MapperStatus status() const override;
+
+  // Persistence (map_state.h, slam_state.cpp): graph SLAM continuing from a saved state
+  // (`options` normally state.options), and the whole state, taken once the back end has
+  // processed the queued nodes (finish() first for the final optimisation).
+  GraphSlam(const MapState& state, const GraphSlamOptions& options);
+  MapState captureState();
 
  private:
   struct NodeRecord {

@@ -96,6 +96,10 @@ class LocalSlam {
                           const std::vector<AlternativePrediction>& alternatives = {});
   const ActiveSubmaps& activeSubmaps() const { return active_submaps_; }
 
+  // Persistence (map_state.h): local SLAM restored from a saved state, and what it saves.
+  LocalSlam(const LocalSlamOptions& options, const MotionFilterState& motion_filter, ActiveSubmaps active_submaps);
+  MotionFilterState motionFilterState() const { return motion_filter_.state(); }
+
   // Returns beyond max range become misses; misses are cut to missing_data_ray_length_m.
   RangeData filterRanges(const RangeData& scan_base) const;
 

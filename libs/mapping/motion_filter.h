@@ -18,10 +18,23 @@ struct MotionFilterOptions {
   }
 };
 
+// What a motion filter remembers, for saving and restoring it.
+struct MotionFilterState {
+  bool has_last = false;
+  Utime last_utime = 0;
+  Pose2 last_pose;
+  int num_passed = 0;
+  int num_total = 0;
+};
+
 // Passes a pose on when it moved, turned or aged enough since the last one passed.
 class MotionFilter {
  public:
   explicit MotionFilter(const MotionFilterOptions& options) : options_(options) {}
+  MotionFilter(const MotionFilterOptions& options, const MotionFilterState& state)
+      : options_(options), has_last_(state.has_last), last_utime_(state.last_utime), last_pose_(state.last_pose),
+        num_passed_(state.num_passed), num_total_(state.num_total) {}
+  MotionFilterState state() const { return {has_last_, last_utime_, last_pose_, num_passed_, num_total_}; }
 
   // True when the pose is too close to the last passed one and should be dropped.
   bool isSimilar(Utime utime, const Pose2& T_local_base);

@@ -50,6 +50,8 @@ struct NodeInsertion {
   std::vector<bool> finished;
 };
 
+struct PoseGraphState;  // map_state.h
+
 // What the optimiser last produced; immutable once published.
 struct PoseGraphSnapshot {
   std::vector<Pose2> T_global_node;  // by node index, as of the last optimisation
@@ -80,6 +82,11 @@ class PoseGraph {
   // Waits for queued nodes, then optimises with max_num_final_iterations.
   void runFinalOptimization();
   std::shared_ptr<const PoseGraphSnapshot> snapshot() const;
+
+  // Persistence (map_state.h, slam_state.cpp): a graph restored from a saved state, and a
+  // copy of the whole graph taken once queued nodes are processed.
+  PoseGraph(const PoseGraphOptions& options, const PoseGraphState& state);
+  PoseGraphState captureState();
 
  private:
   struct Work {

@@ -22,6 +22,19 @@ ProbabilityGrid::ProbabilityGrid(const ProbabilityGridOptions& options, const Ei
       min_probability_(static_cast<float>(options.min_probability)),
       max_probability_(static_cast<float>(options.max_probability)) {}
 
+ProbabilityGrid::ProbabilityGrid(const ProbabilityGridOptions& options, const Eigen::Vector2d& origin, int width,
+                                 int height, std::vector<float> cells, bool updatable)
+    : options_(options),
+      origin_(origin),
+      width_(width),
+      height_(height),
+      cells_(std::move(cells)),
+      updated_at_(updatable ? cells_.size() : 0, 0),
+      hit_odds_(odds(options.hit_probability)),
+      miss_odds_(odds(options.miss_probability)),
+      min_probability_(static_cast<float>(options.min_probability)),
+      max_probability_(static_cast<float>(options.max_probability)) {}
+
 Eigen::Array2i ProbabilityGrid::cellIndex(const Eigen::Vector2f& point) const {
   const double inverse = 1.0 / options_.resolution_m;
   return {static_cast<int>(std::floor((point.x() - origin_.x()) * inverse)),

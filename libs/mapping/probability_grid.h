@@ -33,6 +33,10 @@ struct ProbabilityGridOptions {
 class ProbabilityGrid {
  public:
   ProbabilityGrid(const ProbabilityGridOptions& options, const Eigen::Vector2f& center, int initial_cells = 100);
+  // A grid read back from a saved state: `cells` (width x height, 0 = unknown) as cells()
+  // gave them. `updatable`: false for a finished (cropped) grid, which keeps no update marks.
+  ProbabilityGrid(const ProbabilityGridOptions& options, const Eigen::Vector2d& origin, int width, int height,
+                  std::vector<float> cells, bool updatable);
 
   double resolution() const { return options_.resolution_m; }
   const Eigen::Vector2d& origin() const { return origin_; }

@@ -7,6 +7,10 @@ namespace cairn::mapping {
 Submap::Submap(int id, const Pose2& T_local_submap, const ProbabilityGridOptions& grid_options)
     : id_(id), T_local_submap_(T_local_submap), grid_(grid_options, Eigen::Vector2f::Zero()) {}
 
+Submap::Submap(int id, const Pose2& T_local_submap, ProbabilityGrid grid, int num_range_data, bool finished)
+    : id_(id), T_local_submap_(T_local_submap), grid_(std::move(grid)), num_range_data_(num_range_data),
+      finished_(finished) {}
+
 void Submap::insert(const RangeData& data_local, bool insert_free_space) {
   insertRangeData(transformRangeData(data_local, T_local_submap_.inverse()), insert_free_space, &grid_);
   ++num_range_data_;

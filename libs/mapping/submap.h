@@ -26,6 +26,8 @@ struct SubmapOptions {
 class Submap {
  public:
   Submap(int id, const Pose2& T_local_submap, const ProbabilityGridOptions& grid_options);
+  // A submap read back from a saved state.
+  Submap(int id, const Pose2& T_local_submap, ProbabilityGrid grid, int num_range_data, bool finished);
 
   int id() const { return id_; }
   const Pose2& T_local_submap() const { return T_local_submap_; }
@@ -51,6 +53,11 @@ class Submap {
 class ActiveSubmaps {
  public:
   explicit ActiveSubmaps(const SubmapOptions& options) : options_(options) {}
+  // Active submaps read back from a saved state: `submaps` oldest first, `next_id` the id
+  // the next new submap gets.
+  ActiveSubmaps(const SubmapOptions& options, std::vector<std::shared_ptr<Submap>> submaps, int next_id)
+      : options_(options), submaps_(std::move(submaps)), next_id_(next_id) {}
+  int nextId() const { return next_id_; }
 
   // Inserts a scan in the local frame, started at T_local_base. Returns the submaps it went
   // into, oldest first.
