@@ -16,6 +16,8 @@ DATASETS = ["intel", "fr079", "mit-csail"]
 LABELS = {"intel": "Intel", "fr079": "Freiburg 079", "mit-csail": "MIT CSAIL"}
 # Kuemmerle et al. 2009, RBPF (GMapping) with 50 particles, via ../shared/data/README.md §6.
 GMAPPING = {"intel": (0.070, 0.083), "fr079": (0.061, 0.044), "mit-csail": (0.049, 0.049)}
+GRID_PARTICLES = [30, 50, 70, 90, 120]
+GRID_SCORES = [0, 25, 50]
 COLORS = {0: "#1b9e77", 25: "#d95f02", 50: "#7570b3"}
 
 
@@ -54,6 +56,7 @@ def load_cells(out):
             "steps": st["steps"], "resamples": st["resamples"], "neff_mean": st["neff_mean"], "neff_min": st["neff_min"],
             "fallback_fraction": st["fallback_draws"] / max(1, st["fallback_draws"] + st["proposal_draws"]),
             "ms_per_step": st["ms_per_step"], "map_tiles_mb": st["map_tiles_mb"],
+            "reversed_odometry": st.get("reversed_odometry"),
         })
     order = {d: i for i, d in enumerate(DATASETS)}
     cells.sort(key=lambda c: (order.get(c["dataset"], 99), c["particles"], c["minimum_score"]))
@@ -62,16 +65,23 @@ def load_cells(out):
 
 def markdown(cells):
     lines = ["| dataset | particles | min. score | transl. error (m) | rot. (deg) | wall (s) | CPU (s) | x real time (CPU) "
-             "| peak RSS (MB) | steps | resamples | mean N_eff | fallback |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| peak RSS (MB) | steps | resamples | mean N_eff | fallback | reversed odom. (scans) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for c in cells:
         t, r = c["translation_m"], c["rotation_deg"]
         lines.append(f"| {LABELS.get(c['dataset'], c['dataset'])} | {c['particles']} | {c['minimum_score']} "
                      f"| {t['mean']:.3f} ± {t['std']:.3f} | {r['mean']:.2f} | {c['wall_s']:.0f} | {c['cpu_s']:.0f} "
                      f"| {c['real_time_factor']:.1f} | {c['peak_rss_mb']:.0f} | {c['steps']} | {c['resamples']} "
-                     f"| {c['neff_mean']:.1f} | {100 * c['fallback_fraction']:.0f} % |")
+                     f"| {c['neff_mean']:.1f} | {100 * c['fallback_fraction']:.0f} % "
+                     f"| {'' if c['reversed_odometry'] is None else c['reversed_odometry']} |")
     for d in DATASETS:
-        lines.append(f"| {LABELS[d]} | GMapping, 50 [K09] | | {GMAPPING[d][0]:.3f} ± {GMAPPING[d][1]:.3f} | | | | | | | | | |")
+        lines.append(f"| {LABELS[d]} | GMapping, 50 [K09] | | {GMAPPING[d][0]:.3f} ± {GMAPPING[d][1]:.3f} | | | | | | | | | | |")
+    done = {(c["dataset"], c["particles"], c["minimum_score"]) for c in cells}
+    missing = [f"{LABELS[d]} {n}/{s}" for d in DATASETS for n in GRID_PARTICLES for s in GRID_SCORES if (d, n, s) not in done]
+    if missing:
+        lines.append("")
+        lines.append(f"Not run ({len(missing)} of {len(DATASETS) * len(GRID_PARTICLES) * len(GRID_SCORES)} cells, "
+                     f"particles/minimum_score): " + ", ".join(missing) + ".")
     return "\n".join(lines) + "\n"
 
 

@@ -38,6 +38,9 @@ rbpf:
     angular_update_rad: 0.5      # angularUpdate
     temporal_update_s: -1.0      # temporalUpdate (off)
     match_between_steps: true    # GMapping: false (other scans placed by odometry alone)
+  extra_predictions:             # not in GMapping: odometry increments tried besides the measured one
+    reversed_odometry: {enabled: true, min_score_gain: 0.02}   # translation reversed (speed without sign)
+    constant_velocity: {enabled: false, min_score_gain: 0.1}   # the previous increment continued
 process:
   scan_channel: LIDAR_SCAN
   odometry_channel: ODOM_WHEEL

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <unordered_set>
 
+#include "core/angles.h"
+
 namespace cairn::particle_slam {
 
 RbpfMapper::RbpfMapper(const RbpfOptions& options)
@@ -11,6 +13,9 @@ RbpfMapper::RbpfMapper(const RbpfOptions& options)
 
 void RbpfMapper::addOdometry(Utime utime, const Pose2& T_odom_base) {
   if (!odometry_.empty() && utime <= odometry_.back().first) return;  // out of order: keep the older
+  // Scans before the first odometry stood still: the next increment starts here, not at
+  // the odometry frame's origin.
+  if (odometry_.empty()) last_scan_odometry_ = T_odom_base;
   odometry_.emplace_back(utime, T_odom_base);
 }
 
@@ -25,6 +30,66 @@ std::optional<Pose2> RbpfMapper::odometryAt(Utime utime) const {
   return Pose2::interpolate(before->second, after->second, t);
 }
 
+Pose2 RbpfMapper::chooseIncrement(Utime utime, const Pose2& measured, const MatchScan& scan,
+                                  std::optional<Pose2>* match) {
+  match->reset();
+  const RbpfExtraPredictionOptions& extra = options_.extra_predictions;
+  const bool match_between = options_.update.match_between_steps;
+  if (scan.empty() || !filter_.initialized() || scans_.empty()) return measured;
+  const bool moved = std::hypot(measured.x(), measured.y()) > 0.5 * options_.filter.resolution_m;
+  const bool try_reversed = extra.reversed_odometry.enabled && moved;
+  const bool try_constant_velocity = extra.constant_velocity.enabled && last_increment_dt_s_ > 0.0;
+  if (!match_between && !try_reversed && !try_constant_velocity) return measured;
+  const auto from = poseAt(scans_.back().utime);
+  if (!from) return measured;
+  const Particle& best = filter_.particles()[static_cast<size_t>(filter_.bestIndex())];
+  const double per_beam = 1.0 / static_cast<double>(scan.ends.size());
+  // Every guess is matched; the measured one's match stands unless another guess's scores
+  // min_score_gain more per beam. The increment kept is then the guess nearest the match
+  // that stands: hill climbing from the measured guess often finds the true pose on its
+  // own, and the filter's steps need the right increment as well as the right scan pose.
+  struct Guess {
+    Pose2 increment;
+    int* counter;
+    double min_score_gain;
+  };
+  std::vector<Guess> guesses = {{measured, nullptr, 0.0}};
+  if (try_reversed) {
+    guesses.push_back({Pose2(-measured.x(), -measured.y(), measured.yaw()), &num_reversed_,
+                       extra.reversed_odometry.min_score_gain});
+  }
+  if (try_constant_velocity) {
+    const double t = std::min(utimeToSeconds(utime - scans_.back().utime) / last_increment_dt_s_, 2.0);
+    guesses.push_back({Pose2::exp(t * last_increment_.log()), &num_constant_velocity_,
+                       extra.constant_velocity.min_score_gain});
+  }
+  Pose2 best_match;
+  double measured_score = 0.0, best_score = 0.0;
+  for (size_t g = 0; g < guesses.size(); ++g) {
+    Pose2 candidate;
+    const double score = matcher_.optimize(best.map, *from * guesses[g].increment, scan, &candidate) * per_beam;
+    if (g == 0) {
+      measured_score = best_score = score;
+      best_match = candidate;
+    } else if (score > measured_score + guesses[g].min_score_gain && score > best_score) {
+      best_score = score;
+      best_match = candidate;
+    }
+  }
+  const Pose2 implied = from->between(best_match);
+  auto distance = [&](const Pose2& increment) {
+    return std::hypot(implied.x() - increment.x(), implied.y() - increment.y()) +
+           0.5 * std::abs(wrapAngle(implied.yaw() - increment.yaw()));  // 0.5 m per rad
+  };
+  size_t chosen = 0;
+  for (size_t g = 1; g < guesses.size(); ++g) {
+    if (distance(guesses[g].increment) < distance(guesses[chosen].increment)) chosen = g;
+  }
+  if (guesses[chosen].counter != nullptr) ++*guesses[chosen].counter;
+  if (best_score * static_cast<double>(scan.ends.size()) > options_.filter.minimum_score) *match = best_match;
+  return guesses[chosen].increment;
+}
+
 mapping::ScanResult RbpfMapper::addScan(Utime utime, const mapping::RangeData& scan_base) {
   mapping::ScanResult result;
   if (!scans_.empty() && utime <= scans_.back().utime) {
@@ -33,12 +98,19 @@ mapping::ScanResult RbpfMapper::addScan(Utime utime, const mapping::RangeData& s
     if (auto pose = poseAt(scans_.back().utime)) result.T_map_base = result.T_local_base = *pose;
     return result;
   }
+  const ParticleFilterOptions& f = options_.filter;
+  const MatchScan scan = makeMatchScan(scan_base, f.max_usable_range_m, f.scan_matcher.beam_skip, f.resolution_m);
   const Pose2 odometry = odometryAt(utime).value_or(last_scan_odometry_);
+  std::optional<Pose2> match;  // this scan against the best particle's map, from the chosen increment
   if (!scans_.empty()) {
-    const Pose2 moved = last_scan_odometry_.between(odometry);
+    const double dt_s = utimeToSeconds(utime - scans_.back().utime);
+    const Pose2 moved = chooseIncrement(utime, last_scan_odometry_.between(odometry), scan, &match);
+    corrected_odometry_ = corrected_odometry_ * moved;
+    last_increment_ = moved;
+    last_increment_dt_s_ = dt_s;
     linear_since_step_ += std::hypot(moved.x(), moved.y());
     angular_since_step_ += std::abs(moved.yaw());
-    if (filter_.initialized()) filter_.predict(moved, utimeToSeconds(utime - scans_.back().utime));
+    if (filter_.initialized()) filter_.predict(moved, dt_s);
   }
   last_scan_odometry_ = odometry;
   const bool has_points = !scan_base.returns.empty();
@@ -46,15 +118,15 @@ mapping::ScanResult RbpfMapper::addScan(Utime utime, const mapping::RangeData& s
   bool step = false;
   if (has_points && !filter_.initialized()) {
     filter_.initialize(Pose2(), scan_base);
-    steps_.push_back({utime, odometry});
+    steps_.push_back({utime, corrected_odometry_});
     step = true;
   } else if (has_points && filter_.initialized()) {
     const double since_s = utimeToSeconds(utime - steps_.back().utime);
     step = linear_since_step_ >= gate.linear_update_m || angular_since_step_ >= gate.angular_update_rad ||
            (gate.temporal_update_s >= 0.0 && since_s >= gate.temporal_update_s);
     if (step) {
-      const StepStats stats = filter_.update(steps_.back().T_odom_base.between(odometry), since_s, scan_base);
-      steps_.push_back({utime, odometry});
+      const StepStats stats = filter_.update(steps_.back().T_odom_base.between(corrected_odometry_), since_s, scan_base);
+      steps_.push_back({utime, corrected_odometry_});
       num_fallbacks_ += stats.num_fallbacks;
       num_matched_ += stats.num_matched;
       last_neff_ = stats.effective_sample_size;
@@ -67,18 +139,10 @@ mapping::ScanResult RbpfMapper::addScan(Utime utime, const mapping::RangeData& s
   }
   Pose2 T_step_base;
   if (!step && !steps_.empty()) {
-    const StepRecord& last = steps_.back();
-    T_step_base = last.T_odom_base.between(odometry);
-    if (has_points && gate.match_between_steps) {
-      const Particle& best = filter_.particles()[static_cast<size_t>(filter_.bestIndex())];
-      const Pose2& T_map_step = bestPath()[steps_.size() - 1];
-      const ParticleFilterOptions& f = options_.filter;
-      const MatchScan scan = makeMatchScan(scan_base, f.max_usable_range_m, f.scan_matcher.beam_skip, f.resolution_m);
-      Pose2 match;
-      if (!scan.empty() && matcher_.optimize(best.map, T_map_step * T_step_base, scan, &match) > f.minimum_score) {
-        T_step_base = T_map_step.between(match);
-        ++num_matched_between_;
-      }
+    T_step_base = steps_.back().T_odom_base.between(corrected_odometry_);
+    if (has_points && gate.match_between_steps && match) {
+      T_step_base = bestPath()[steps_.size() - 1].between(*match);
+      ++num_matched_between_;
     }
   }
   scans_.push_back({utime, static_cast<int>(steps_.size()) - 1, T_step_base});
@@ -140,6 +204,8 @@ RbpfStatus RbpfMapper::rbpfStatus(bool with_map_memory) const {
   s.num_fallbacks = num_fallbacks_;
   s.num_matched = num_matched_;
   s.num_matched_between_steps = num_matched_between_;
+  s.num_reversed_odometry = num_reversed_;
+  s.num_constant_velocity = num_constant_velocity_;
   s.effective_sample_size = last_neff_;
   if (!with_map_memory) return s;
   std::unordered_set<const CowGrid::Tile*> tiles;

@@ -4,6 +4,7 @@
 #include <utility>
 #include <vector>
 
+#include "mapping/local_slam.h"
 #include "mapping/mapper_interface.h"
 #include "particle_slam/particle_filter.h"
 
@@ -28,12 +29,29 @@ struct UpdateGateOptions {
   }
 };
 
+// Odometry increments tried besides the measured one at every scan, for odometry that
+// fails in ways real logs show (as graph SLAM's extra_predictions): it reports speed
+// without its sign when the robot backs up (Freiburg 079), or stalls and then jumps. Each
+// guess is matched against the best particle's map from the previous scan's pose; one whose
+// score per beam beats the measured increment's by min_score_gain replaces it for every
+// particle (their motion-model draws and the step's increment).
+struct RbpfExtraPredictionOptions {
+  mapping::ExtraPrediction reversed_odometry{true, 0.02};   // the increment with its translation reversed
+  mapping::ExtraPrediction constant_velocity{false, 0.1};   // the previous scan's increment continued
+  template <class V> void visit(V& v) {
+    v("reversed_odometry", reversed_odometry);
+    v("constant_velocity", constant_velocity);
+  }
+};
+
 struct RbpfOptions {
   ParticleFilterOptions filter;
   UpdateGateOptions update;
+  RbpfExtraPredictionOptions extra_predictions;
   template <class V> void visit(V& v) {
     v("filter", filter);
     v("update", update);
+    v("extra_predictions", extra_predictions);
   }
 };
 
@@ -44,6 +62,8 @@ struct RbpfStatus {
   int num_fallbacks = 0;  // particle draws that fell back to the motion model
   int num_matched = 0;    // particle draws from the improved proposal
   int num_matched_between_steps = 0;  // scans between steps placed by a match
+  int num_reversed_odometry = 0;      // scans whose increment was taken reversed
+  int num_constant_velocity = 0;      // scans whose increment was the previous one continued
   double effective_sample_size = 0.0;  // after the last step, before its resampling
   int num_tiles = 0;            // distinct map tiles over all particles (with_map_memory)
   double map_memory_mb = 0.0;   // their cells
@@ -51,7 +71,9 @@ struct RbpfStatus {
 
 // GMapping-style SLAM behind the Mapper interface. The best particle (highest accumulated
 // weight) gives POSE_MAP, the trajectory and the map; a scan that does not run a filter
-// step is placed by odometry from the last step's pose.
+// step is placed by odometry from the last step's pose. "Odometry" inside is the measured
+// increments as corrected by extra_predictions, chained from the first scan (scans before
+// the first odometry message count as standing still).
 class RbpfMapper : public mapping::Mapper {
  public:
   explicit RbpfMapper(const RbpfOptions& options);
@@ -80,6 +102,9 @@ class RbpfMapper : public mapping::Mapper {
   };
 
   std::optional<Pose2> odometryAt(Utime utime) const;
+  // The increment since the last scan after extra_predictions; writes the match of the
+  // chosen guess against the best particle's map, when one was run.
+  Pose2 chooseIncrement(Utime utime, const Pose2& measured, const MatchScan& scan, std::optional<Pose2>* match);
   // The best particle's pose at every step (cached until the next step).
   const std::vector<Pose2>& bestPath() const;
 
@@ -91,12 +116,17 @@ class RbpfMapper : public mapping::Mapper {
   std::vector<ScanRecord> scans_;
   int num_dropped_scans_ = 0;
   int num_matched_between_ = 0;
+  int num_reversed_ = 0;
+  int num_constant_velocity_ = 0;
   int num_fallbacks_ = 0;
   int num_matched_ = 0;
   double last_neff_ = 0.0;
   double linear_since_step_ = 0.0;
   double angular_since_step_ = 0.0;
-  Pose2 last_scan_odometry_;
+  Pose2 last_scan_odometry_;   // measured
+  Pose2 corrected_odometry_;   // chained chosen increments: steps_ and scans_ are in this frame
+  Pose2 last_increment_;
+  double last_increment_dt_s_ = 0.0;
   mutable std::vector<Pose2> best_path_;
   mutable int best_path_steps_ = -1;
   mutable int best_path_particle_ = -1;

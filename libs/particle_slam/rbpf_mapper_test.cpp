@@ -61,3 +61,78 @@ TEST_CASE("rbpf mapper around a loop: gated steps, best trajectory closer to the
 }
 
 }  // namespace cairn::particle_slam
+
+namespace cairn::particle_slam {
+namespace {
+
+// The robot drives 4 m along the loop world's first corridor, backs up 2 m and drives on;
+// the odometry reports the back-up as forward motion (speed without its sign, as Freiburg
+// 079's). Returns the largest position error of the mapper against the truth.
+double reversedOdometryError(bool handle_reversal, int* num_reversed) {
+  const mapping::testing::World world = mapping::testing::makeLoopWorld();
+  const mapping::testing::LidarModel lidar{180, 20.0};
+  const std::vector<Pose2> loop = mapping::testing::loopTrajectory(0.1, 0.0);
+  std::vector<Pose2> truth(loop.begin(), loop.begin() + 41);
+  for (int i = 39; i >= 20; --i) truth.push_back(loop[static_cast<size_t>(i)]);
+  for (int i = 21; i <= 60; ++i) truth.push_back(loop[static_cast<size_t>(i)]);
+  RbpfOptions options;
+  options.filter.num_particles = 5;
+  options.extra_predictions.reversed_odometry.enabled = handle_reversal;
+  RbpfMapper mapper(options);
+  Pose2 odometry = truth.front();
+  for (size_t i = 0; i < truth.size(); ++i) {
+    const Utime utime = 1'000'000 + static_cast<Utime>(i) * 200'000;
+    if (i > 0) {
+      const Pose2 step = truth[i - 1].between(truth[i]);
+      odometry = odometry * Pose2(std::abs(step.x()), step.y(), step.yaw());
+    }
+    mapper.addOdometry(utime, odometry);
+    mapper.addScan(utime, mapping::testing::simulateScan(world, truth[i], lidar));
+  }
+  double max_error_m = 0.0;
+  for (size_t i = 0; i < truth.size(); ++i) {
+    const auto pose = mapper.poseAt(1'000'000 + static_cast<Utime>(i) * 200'000);
+    REQUIRE(pose);
+    max_error_m = std::max(max_error_m, (pose->translation() - truth.front().between(truth[i]).translation()).norm());
+  }
+  *num_reversed = mapper.rbpfStatus().num_reversed_odometry;
+  return max_error_m;
+}
+
+}  // namespace
+
+TEST_CASE("rbpf mapper: odometry that reports a back-up as forward motion is taken reversed when the map says so") {
+  int reversed_off = 0, reversed_on = 0;
+  const double error_off = reversedOdometryError(false, &reversed_off);
+  const double error_on = reversedOdometryError(true, &reversed_on);
+  INFO("max error without reversal " << error_off << " m, with " << error_on << " m (" << reversed_on
+                                     << " scans reversed)");
+  CHECK(reversed_off == 0);
+  CHECK(error_off > 0.5);
+  CHECK(reversed_on >= 15);  // the 20 back-up scans, less those matched the same either way
+  CHECK(reversed_on <= 25);
+  CHECK(error_on < 0.1);
+}
+
+TEST_CASE("rbpf mapper: scans before the first odometry message count as standing still") {
+  const mapping::testing::World world = mapping::testing::makeLoopWorld();
+  const mapping::testing::LidarModel lidar{180, 20.0};
+  const std::vector<Pose2> loop = mapping::testing::loopTrajectory(0.1, 0.0);
+  RbpfOptions options;
+  options.filter.num_particles = 3;
+  RbpfMapper mapper(options);
+  // The odometry frame's origin is far from the robot: a mapper that took the first
+  // odometry pose as motion from the origin would jump by 20 m.
+  const Pose2 T_odom_start(12.0, -16.0, 2.0);
+  mapper.addScan(1'000'000, mapping::testing::simulateScan(world, loop[0], lidar));
+  for (int i = 1; i <= 10; ++i) {
+    const Utime utime = 1'000'000 + i * 200'000;
+    mapper.addOdometry(utime, T_odom_start * loop[0].between(loop[static_cast<size_t>(i)]));
+    mapper.addScan(utime, mapping::testing::simulateScan(world, loop[static_cast<size_t>(i)], lidar));
+  }
+  const auto pose = mapper.poseAt(1'000'000 + 10 * 200'000);
+  REQUIRE(pose);
+  CHECK((pose->translation() - loop[0].between(loop[10]).translation()).norm() < 0.1);
+}
+
+}  // namespace cairn::particle_slam
