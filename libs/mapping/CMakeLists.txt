@@ -1,4 +1,5 @@
 find_package(Ceres REQUIRED)
+find_package(msgpack REQUIRED CONFIG)
 
 cairn_library(mapping
   SOURCES
@@ -8,7 +9,9 @@ cairn_library(mapping
     relative_pose_cost.cpp sparse_pose_adjustment.cpp
     constraint_builder.cpp pose_graph.cpp local_slam.cpp occupancy_grid.cpp graph_slam.cpp
     pose_graph_2d.cpp sesync_objective.cpp chordal_initialization.cpp scan_collator.cpp
+    map_state.cpp slam_state.cpp
   DEPS cairn::core Ceres::ceres Eigen3::Eigen)
+target_link_libraries(cairn_mapping PRIVATE msgpackc-cxx)  # map_state.cpp only; the header has no msgpack
 
 # Test-only helpers: a line-segment world and a simulated lidar.
 add_library(cairn_mapping_testing STATIC testing_world.cpp)
@@ -21,5 +24,5 @@ cairn_tests(mapping
     precomputation_grid_test.cpp fast_correlative_scan_matcher_test.cpp
     relative_pose_cost_test.cpp sparse_pose_adjustment_test.cpp
     local_slam_test.cpp occupancy_grid_test.cpp graph_slam_test.cpp graph_slam_options_test.cpp
-    pose_graph_2d_test.cpp scan_collator_test.cpp
+    pose_graph_2d_test.cpp scan_collator_test.cpp map_state_test.cpp
   DEPS cairn::mapping cairn_mapping_testing)

@@ -1,0 +1,103 @@
+#pragma once
+
+// The whole graph SLAM state (options, nodes, submaps, constraints, local SLAM's active
+// submaps and motion filter, the odometry and scan records), saved as msgpack so that a
+// later run can continue mapping from it or localize on its submaps.
+//
+// File layout: a msgpack array [magic "CAIRN_MAP_STATE", format version, body map]; the
+// body's keys are listed in map_state.cpp. Grids and point clouds are msgpack bin blobs of
+// little-endian float32. Loading checks everything (magic, version, types, sizes, finite
+// numbers, indices, stamp order) and throws MapStateError naming the file and the problem.
+
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/pose2.h"
+#include "core/time.h"
+#include "mapping/constraint_builder.h"
+#include "mapping/graph_slam.h"
+#include "mapping/motion_filter.h"
+#include "mapping/occupancy_grid.h"
+#include "mapping/submap.h"
+
+namespace cairn::mapping {
+
+constexpr int kMapStateVersion = 1;
+
+class MapStateError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct NodeData {
+  Utime utime = 0;
+  Pose2 T_local_node;
+  Pose2 T_global_node;
+  PointCloud points_node;    // the loop-closure points, in the node frame
+  std::vector<int> submaps;  // ids of the submaps the node went into
+};
+
+struct SubmapData {
+  std::shared_ptr<const Submap> submap;  // its id is its index
+  Pose2 T_global_submap;
+};
+
+struct ConstraintData {
+  int submap = 0;
+  int node = 0;
+  Pose2 T_submap_node;
+  bool loop_closure = false;
+};
+
+struct PoseGraphState {
+  std::vector<NodeData> nodes;
+  std::vector<SubmapData> submaps;
+  std::vector<ConstraintData> constraints;
+  std::vector<SubmapSamplerCounts> samplers;
+  Pose2 T_global_local;
+  int nodes_since_optimization = 0;
+  int num_optimizations = 0;
+  int num_loop_closure_searches = 0;
+  double last_optimization_s = 0.0;
+};
+
+struct LocalSlamState {
+  MotionFilterState motion_filter;
+  std::vector<int> active_submaps;  // ids, oldest first: the last one or two submaps
+};
+
+struct ScanData {
+  Utime utime = 0;
+  Pose2 T_local_base;
+  int nearest_node = -1;  // the last node at or before the scan
+};
+
+struct MapState {
+  GraphSlamOptions options;
+  LocalSlamState local_slam;
+  PoseGraphState pose_graph;
+  std::vector<std::pair<Utime, Pose2>> odometry;  // the recent odometry samples kept for prediction
+  std::vector<ScanData> scans;
+  int num_dropped_scans = 0;
+  std::optional<Pose2> last_odometry_at_scan;
+};
+
+// msgpack bytes and back. `name` (a file path) starts every error message.
+std::string encodeMapState(const MapState& state);
+MapState decodeMapState(const std::string& bytes, const std::string& name);
+
+// Files; errors (cannot open/write, corrupt, truncated, wrong version) throw MapStateError.
+void saveMapState(const std::string& path, const MapState& state);
+MapState loadMapState(const std::string& path);
+// True when the file starts with the state's magic (any version): how map loaders tell a
+// state file from a map_server YAML.
+bool isMapStateFile(const std::string& path);
+
+// The state's map as GraphSlam::occupancyGrid() renders it: every submap at its global pose.
+OccupancyGrid renderMapState(const MapState& state);
+
+}  // namespace cairn::mapping

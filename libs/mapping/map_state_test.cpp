@@ -1,0 +1,241 @@
+#include "mapping/map_state.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "core/angles.h"
+#include "mapping/testing_world.h"
+#include "testing/catch.h"
+
+namespace cairn::mapping {
+namespace {
+
+GraphSlamOptions testOptions(bool background) {
+  GraphSlamOptions options;
+  options.local_slam.submaps.num_range_data = 25;
+  options.local_slam.real_time_correlative_scan_matcher.angular_search_window_deg = 10.0;
+  options.pose_graph.run_in_background = background;
+  options.pose_graph.optimize_every_n_nodes = 40;
+  options.pose_graph.constraint_builder.max_constraint_distance_m = 5.0;
+  options.pose_graph.constraint_builder.fast_correlative_scan_matcher.linear_search_window_m = 2.0;
+  options.pose_graph.constraint_builder.fast_correlative_scan_matcher.angular_search_window_deg = 15.0;
+  return options;
+}
+
+// Odometry and scans around the loop world (2% odometry scale error, 1 cm range noise),
+// fed from step `begin` to `end`.
+struct Drive {
+  std::vector<Pose2> truth = testing::loopTrajectory(0.3, 4.0);
+  std::vector<Pose2> odometry;
+  std::vector<RangeData> scans;
+  Drive() {
+    const testing::World world = testing::makeLoopWorld();
+    testing::LidarModel lidar;
+    lidar.num_beams = 180;
+    lidar.max_range_m = 12.0;
+    std::mt19937 rng(11);
+    std::normal_distribution<double> noise(0.0, 0.01);
+    Pose2 T_odom_base;
+    for (size_t k = 0; k < truth.size(); ++k) {
+      if (k > 0) {
+        const Pose2 delta = truth[k - 1].between(truth[k]);
+        T_odom_base = T_odom_base * Pose2(1.02 * delta.x(), delta.y(), delta.yaw() + degToRad(0.5));
+      }
+      odometry.push_back(T_odom_base);
+      RangeData scan = testing::simulateScan(world, truth[k], lidar);
+      for (auto& p : scan.returns) p *= static_cast<float>(1.0 + noise(rng) / std::max(0.1f, p.norm()));
+      scans.push_back(std::move(scan));
+    }
+  }
+  static Utime stamp(size_t k) { return 1'000'000 + static_cast<Utime>(k) * 100'000; }
+  void feed(GraphSlam* slam, size_t begin, size_t end) const {
+    for (size_t k = begin; k < end; ++k) {
+      slam->addOdometry(stamp(k), odometry[k]);
+      slam->addScan(stamp(k), scans[k]);
+    }
+  }
+};
+
+const Drive& drive() {
+  static const Drive d;
+  return d;
+}
+
+std::string tempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("cairn_map_state_" + std::to_string(::getpid()) + "_" + name)).string();
+}
+
+void requireSameGrid(const OccupancyGrid& a, const OccupancyGrid& b) {
+  REQUIRE(a.width > 0);
+  CHECK(a.width == b.width);
+  CHECK(a.height == b.height);
+  CHECK(a.resolution_m == b.resolution_m);
+  CHECK(a.T_map_origin.x() == b.T_map_origin.x());
+  CHECK(a.T_map_origin.y() == b.T_map_origin.y());
+  CHECK(a.cells == b.cells);
+}
+
+void requireSameTrajectory(const Mapper& a, const Mapper& b) {
+  const auto ta = a.trajectory();
+  const auto tb = b.trajectory();
+  REQUIRE(ta.size() == tb.size());
+  for (size_t n = 0; n < ta.size(); ++n) {
+    CHECK(ta[n].utime == tb[n].utime);
+    CHECK(ta[n].T_map_base.vector() == tb[n].T_map_base.vector());
+  }
+}
+
+// A small state (about a quarter of the loop) for the corruption tests.
+const std::string& smallStateBytes() {
+  static const std::string bytes = [] {
+    GraphSlam slam(testOptions(false));
+    drive().feed(&slam, 0, drive().truth.size() / 4);
+    return encodeMapState(slam.captureState());
+  }();
+  return bytes;
+}
+
+}  // namespace
+
+TEST_CASE("a saved graph SLAM state loads back to the identical map and poses") {
+  GraphSlam slam(testOptions(true));  // the back end in its thread: capture waits for it
+  const Drive& d = drive();
+  d.feed(&slam, 0, d.truth.size());
+  slam.finish();
+  const std::string path = tempPath("full.state");
+  saveMapState(path, slam.captureState());
+  REQUIRE(isMapStateFile(path));
+  const MapState loaded = loadMapState(path);
+  std::filesystem::remove(path);
+
+  CHECK(options::toYaml(loaded.options) == options::toYaml(testOptions(true)));
+  requireSameGrid(renderMapState(loaded), slam.occupancyGrid());
+  GraphSlam restored(loaded, loaded.options);
+  requireSameGrid(restored.occupancyGrid(), slam.occupancyGrid());
+  requireSameTrajectory(restored, slam);
+  for (size_t k = 0; k < d.truth.size(); k += 7) {
+    CHECK(restored.poseAt(Drive::stamp(k))->vector() == slam.poseAt(Drive::stamp(k))->vector());
+  }
+  const MapperStatus a = restored.status();
+  const MapperStatus b = slam.status();
+  CHECK(a.num_scans == b.num_scans);
+  CHECK(a.num_nodes == b.num_nodes);
+  CHECK(a.num_submaps == b.num_submaps);
+  CHECK(a.num_constraints == b.num_constraints);
+  CHECK(a.num_loop_closures == b.num_loop_closures);
+  CHECK(a.num_optimizations == b.num_optimizations);
+}
+
+TEST_CASE("mapping continued from a saved state matches mapping without the break") {
+  const Drive& d = drive();
+  const size_t half = d.truth.size() / 2;
+  GraphSlam whole(testOptions(false));
+  d.feed(&whole, 0, d.truth.size());
+  whole.finish();
+
+  GraphSlam first(testOptions(false));
+  d.feed(&first, 0, half);
+  const MapState saved = decodeMapState(encodeMapState(first.captureState()), "<memory>");
+  const int saved_nodes = static_cast<int>(saved.pose_graph.nodes.size());
+  const int saved_submaps = static_cast<int>(saved.pose_graph.submaps.size());
+  GraphSlam continued(saved, saved.options);
+  d.feed(&continued, half, d.truth.size());
+  continued.finish();
+
+  requireSameTrajectory(continued, whole);
+  requireSameGrid(continued.occupancyGrid(), whole.occupancyGrid());
+  CHECK(continued.status().num_scans == static_cast<int>(d.truth.size()));
+  // Node ids went on from the saved ones, and new nodes closed loops with saved submaps.
+  const MapState end = continued.captureState();
+  REQUIRE(static_cast<int>(end.pose_graph.nodes.size()) > saved_nodes);
+  CHECK(end.pose_graph.nodes[static_cast<size_t>(saved_nodes)].utime > saved.pose_graph.nodes.back().utime);
+  int closures_to_saved_submaps = 0;
+  for (const ConstraintData& c : end.pose_graph.constraints) {
+    closures_to_saved_submaps += c.loop_closure && c.node >= saved_nodes && c.submap < saved_submaps - 2 ? 1 : 0;
+  }
+  CHECK(closures_to_saved_submaps > 0);
+}
+
+TEST_CASE("a truncated map state is refused with the file name and the reason") {
+  const std::string& bytes = smallStateBytes();
+  REQUIRE(bytes.size() > 1000);
+  std::vector<size_t> cuts;
+  for (size_t n = 0; n < 300; ++n) cuts.push_back(n);
+  for (size_t k = 1; k < 400; ++k) cuts.push_back(bytes.size() * k / 400);
+  cuts.push_back(bytes.size() - 1);
+  for (size_t cut : cuts) {
+    CAPTURE(cut);
+    try {
+      decodeMapState(bytes.substr(0, cut), "cut.state");
+      FAIL("a truncated state loaded");
+    } catch (const MapStateError& e) {
+      CHECK(std::string(e.what()).rfind("cut.state: ", 0) == 0);
+    }
+  }
+  CHECK_THROWS_WITH(decodeMapState(bytes + "x", "long.state"), Catch::Contains("bytes after the end"));
+}
+
+TEST_CASE("a map state with flipped bytes is refused or loads consistently, never crashes") {
+  const std::string& bytes = smallStateBytes();
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<size_t> position(0, bytes.size() - 1);
+  std::uniform_int_distribution<int> bit(0, 7);
+  int refused = 0;
+  const int trials = 1500;
+  for (int trial = 0; trial < trials; ++trial) {
+    std::string corrupt = bytes;
+    // Mostly the structure (the first bytes and the small records), sometimes anywhere.
+    const size_t at = trial % 3 == 0 ? position(rng) : position(rng) % std::min<size_t>(bytes.size(), 4000);
+    corrupt[at] = static_cast<char>(corrupt[at] ^ (1 << bit(rng)));
+    CAPTURE(trial, at);
+    try {
+      const MapState state = decodeMapState(corrupt, "flipped.state");
+      // What passed the checks must be usable.
+      renderMapState(state);
+      GraphSlam restored(state, state.options);
+      restored.trajectory();
+    } catch (const MapStateError& e) {
+      ++refused;
+      CHECK(std::string(e.what()).rfind("flipped.state: ", 0) == 0);
+    }
+  }
+  CHECK(refused > trials / 4);
+}
+
+TEST_CASE("a map state of another format version or no magic is refused") {
+  std::string bytes = smallStateBytes();
+  const size_t version_at = 1 + 1 + 15;  // fixarray, fixstr header, "CAIRN_MAP_STATE"
+  REQUIRE(bytes[version_at] == static_cast<char>(kMapStateVersion));
+  bytes[version_at] = 7;
+  CHECK_THROWS_WITH(decodeMapState(bytes, "v7.state"), Catch::Contains("v7.state: format version 7, this build reads version 1"));
+  CHECK_THROWS_WITH(decodeMapState(std::string("\x93\xa3" "abc\x01\x80", 7), "x.state"), Catch::Contains("no CAIRN_MAP_STATE magic"));
+  const std::string yaml = tempPath("map.yaml");
+  std::ofstream(yaml) << "image: map.pgm\n";
+  CHECK_FALSE(isMapStateFile(yaml));
+  CHECK_FALSE(isMapStateFile(tempPath("absent")));
+  CHECK_THROWS_WITH(loadMapState(yaml), Catch::Contains("map.yaml: "));
+  CHECK_THROWS_WITH(loadMapState(tempPath("absent")), Catch::Contains("cannot open"));
+  std::filesystem::remove(yaml);
+}
+
+TEST_CASE("a map state with indices out of range is refused naming the record") {
+  MapState state = decodeMapState(smallStateBytes(), "small.state");
+  REQUIRE(state.pose_graph.constraints.size() > 1);
+  MapState bad = state;
+  bad.pose_graph.constraints[1].node = static_cast<int>(bad.pose_graph.nodes.size());
+  CHECK_THROWS_WITH(decodeMapState(encodeMapState(bad), "bad.state"), Catch::Contains("constraints[1].node: value"));
+  bad = state;
+  bad.pose_graph.nodes[0].T_global_node = Pose2::fromWrapped(std::nan(""), 0.0, 0.0);
+  CHECK_THROWS_WITH(decodeMapState(encodeMapState(bad), "bad.state"), Catch::Contains("nodes[0].T_global_node.x: not a finite"));
+  bad = state;
+  bad.local_slam.active_submaps = {0};
+  CHECK_THROWS_WITH(decodeMapState(encodeMapState(bad), "bad.state"), Catch::Contains("active_submaps: not the newest"));
+  bad = state;
+  std::swap(bad.scans[0], bad.scans[1]);
+  CHECK_THROWS_WITH(decodeMapState(encodeMapState(bad), "bad.state"), Catch::Contains("scans[1]: stamp not after"));
+}
+
+}  // namespace cairn::mapping
