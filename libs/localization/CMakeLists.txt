@@ -13,4 +13,4 @@ target_link_libraries(cairn_localization_testing PUBLIC cairn::localization)
 cairn_tests(localization
   SOURCES localization_map_test.cpp distance_field_test.cpp sensor_model_test.cpp motion_model_test.cpp
           particle_set_test.cpp amcl_test.cpp scan_to_map_test.cpp
-  DEPS cairn::localization cairn_localization_testing)
+  DEPS cairn::localization cairn_localization_testing cairn_mapping_testing)

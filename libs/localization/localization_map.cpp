@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "io/map_server.h"
+#include "mapping/map_state.h"
 
 namespace cairn::localization {
 
@@ -49,11 +50,26 @@ bool LocalizationMap::isValid(std::string* error) const {
   return false;
 }
 
+namespace {
+
+// The map the mapper's --map-out would have written from this state, as read back from it.
+LocalizationMap fromMapState(const std::string& path) {
+  const mapping::OccupancyGrid grid = mapping::renderMapState(mapping::loadMapState(path));
+  return fromOccupancyPercent(grid.width, grid.height, grid.resolution_m, grid.T_map_origin.x(), grid.T_map_origin.y(),
+                              grid.cells);
+}
+
+LocalizationMap fromMapServer(const std::string& path) {
+  io::MapServerGrid grid = io::readMapServer(path);
+  return {grid.width, grid.height, grid.resolution_m, grid.origin_x_m, grid.origin_y_m, std::move(grid.cells)};
+}
+
+}  // namespace
+
 MapLoadResult loadMap(const std::string& path) {
   MapLoadResult result;
   try {
-    const io::MapServerGrid grid = io::readMapServer(path);
-    LocalizationMap map{grid.width, grid.height, grid.resolution_m, grid.origin_x_m, grid.origin_y_m, grid.cells};
+    LocalizationMap map = mapping::isMapStateFile(path) ? fromMapState(path) : fromMapServer(path);
     std::string error;
     if (!map.isValid(&error)) {
       result.error = path + ": " + error;

@@ -41,8 +41,10 @@ struct MapLoadResult {
   std::string error;  // why it did not load, naming the file
 };
 
-// The one entry point for maps: a map_server PGM+YAML today (the mapper's msgpack state
-// goes here later). Never throws: a map that does not load comes back with the reason.
+// The one entry point for maps: a map_server PGM+YAML, or a state saved by the mapper
+// (`cairn-mapper --save-state`, told apart by its magic), whose submaps are rendered as the
+// mapper's --map-out renders them and thresholded as that PGM+YAML export reads back.
+// Never throws: a map that does not load comes back with the reason.
 MapLoadResult loadMap(const std::string& path);
 
 // A map_server 0..100 / -1 grid as the trinary map (>= occupied_percent occupied,

@@ -1,11 +1,13 @@
 // cairn-mapper: graph SLAM or (`algorithm: rbpf`) the particle filter over the bus, live or over a log:
 //   cairn-mapper --config configs/mapper/intel.yaml --offline IN.lcmlog -o OUT.lcmlog --trajectory-out traj.tum [--map-out map.yaml]
+//     [--save-state map.state] [--load-state earlier.state]
 
 #include "bus/runtime.h"
 #include "mapper_node.h"
 
 int main(int argc, char** argv) {
   cairn::mapper::Outputs outputs;
+  std::string load_state;
   return cairn::bus::runProcess(
       argc, argv, "mapper",
       [&](cairn::bus::Runtime& rt) {
@@ -14,14 +16,18 @@ int main(int argc, char** argv) {
         const std::string& path = rt.flags().config_path;
         const YAML::Node config = path.empty() ? YAML::Node() : cairn::options::parseYamlFile(path);
         if (config["algorithm"] && config["algorithm"].IsScalar() && config["algorithm"].Scalar() == "rbpf") {
+          if (!load_state.empty()) throw std::runtime_error("--load-state needs graph SLAM: the particle filter saves no state");
           cairn::mapper::attachRbpfMapper(rt, cairn::options::loadNode<cairn::mapper::RbpfMapperProcessOptions>(config, path),
                                           outputs);
         } else {
-          cairn::mapper::attachMapper(rt, rt.loadOptions<cairn::mapper::MapperProcessOptions>(), outputs);
+          cairn::mapper::attachMapper(rt, rt.loadOptions<cairn::mapper::MapperProcessOptions>(), outputs, load_state);
         }
       },
       [&](CLI::App& app) {
         app.add_option("--trajectory-out", outputs.trajectory_tum, "at the end, the optimised pose at every scan stamp (TUM)");
         app.add_option("--map-out", outputs.map_yaml, "at the end, the map as map_server PGM+YAML (MAP.yaml, MAP.pgm)");
+        app.add_option("--save-state", outputs.state, "at the end (offline) or shutdown (live), graph SLAM's full state (msgpack)");
+        app.add_option("--load-state", load_state, "continue mapping from a state saved by --save-state")
+            ->check(CLI::ExistingFile);
       });
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <memory>
 
 #include <spdlog/spdlog.h>
@@ -17,6 +18,7 @@
 #include "io/map_server.h"
 #include "io/tum.h"
 #include "mapping/graph_slam.h"
+#include "mapping/map_state.h"
 #include "mapping/scan_collator.h"
 #include "particle_slam/rbpf_mapper.h"
 #include "scan_conversion.h"
@@ -31,6 +33,9 @@ struct State {
   std::unique_ptr<mapping::Mapper> slam;  // graph SLAM or the particle filter
   std::string algorithm;                  // "graph_slam" or "rbpf" (SLAM_STATUS)
   particle_slam::RbpfMapper* rbpf = nullptr;  // set for rbpf: N_eff and resampling in SLAM_STATUS
+  mapping::GraphSlam* graph_slam = nullptr;   // set for graph SLAM: its state can be saved
+  Utime resume_after_utime = 0;               // with a loaded state: its last scan
+  long num_skipped_before_state = 0;
   mapping::ScanCollator collator;
   std::vector<Utime> scan_utimes;
   std::vector<double> latencies_s;
@@ -120,6 +125,10 @@ void process(bus::Runtime& rt, State& state, const std::vector<mapping::TimedSca
 
 void onScan(bus::Runtime& rt, State& state, const cairn::laser_scan_t& msg) {
   const auto& mount = state.process.lidar_mount_xyyaw;
+  if (msg.utime <= state.resume_after_utime) {
+    ++state.num_skipped_before_state;  // already in the loaded state
+    return;
+  }
   if (msg.utime <= state.last_scan_utime) {
     rt.bus().countDropped(state.process.scan_channel, "scan stamp not after the previous one");
     return;
@@ -140,13 +149,29 @@ void writeMap(const mapping::OccupancyGrid& grid, const std::string& path) {
   spdlog::info("mapper: wrote a {}x{} map to {}", grid.width, grid.height, path);
 }
 
+void saveState(State& state, const std::string& path) {
+  const auto start = std::chrono::steady_clock::now();
+  const mapping::MapState saved = state.graph_slam->captureState();
+  mapping::saveMapState(path, saved);
+  spdlog::info("mapper: saved the state ({} nodes, {} submaps, {} constraints, {:.1f} MB) to {} in {:.2f} s",
+               saved.pose_graph.nodes.size(), saved.pose_graph.submaps.size(), saved.pose_graph.constraints.size(),
+               static_cast<double>(std::filesystem::file_size(path)) / 1e6, path,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+
 void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
   process(rt, state, state.collator.flush());
-  state.slam->finish();
+  // A loaded state was optimised before it was saved: with no new scan, optimising it again
+  // would only move it by solver noise.
+  if (state.resume_after_utime == 0 || !state.latencies_s.empty()) state.slam->finish();
   publishMap(rt, state);
   publishTrajectory(rt, state);
   publishStatus(rt, state);
   if (!outputs.map_yaml.empty()) writeMap(state.slam->occupancyGrid(), outputs.map_yaml);
+  if (!outputs.state.empty()) saveState(state, outputs.state);
+  if (state.num_skipped_before_state > 0) {
+    spdlog::info("mapper: skipped {} scans already in the loaded state", state.num_skipped_before_state);
+  }
   if (!outputs.trajectory_tum.empty()) {
     io::Trajectory trajectory;
     for (Utime utime : state.scan_utimes) {
@@ -178,16 +203,39 @@ void attach(bus::Runtime& rt, const std::shared_ptr<State>& state, const Outputs
   rt.onShutdown([&rt, state, outputs] { finish(rt, *state, outputs); });
 }
 
+// Graph SLAM continuing from a saved state, with the state's options.
+std::unique_ptr<mapping::GraphSlam> loadGraphSlam(const std::string& path, const mapping::GraphSlamOptions& config,
+                                                  State* state) {
+  const auto start = std::chrono::steady_clock::now();
+  const mapping::MapState saved = mapping::loadMapState(path);
+  mapping::GraphSlamOptions slam_options = saved.options;
+  slam_options.pose_graph.run_in_background = config.pose_graph.run_in_background;
+  if (options::toYaml(slam_options) != options::toYaml(config)) {
+    spdlog::warn("mapper: {} was mapped with SLAM options other than the config's; continuing with the state's", path);
+  }
+  auto slam = std::make_unique<mapping::GraphSlam>(saved, slam_options);
+  for (const mapping::ScanData& scan : saved.scans) state->scan_utimes.push_back(scan.utime);
+  if (!saved.scans.empty()) state->resume_after_utime = saved.scans.back().utime;
+  spdlog::info("mapper: continuing from {} ({} nodes, {} submaps, scans up to utime {}), loaded in {:.2f} s", path,
+               saved.pose_graph.nodes.size(), saved.pose_graph.submaps.size(), state->resume_after_utime,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return slam;
+}
 
 }  // namespace
 
-void attachMapper(bus::Runtime& rt, MapperProcessOptions options, const Outputs& outputs) {
+void attachMapper(bus::Runtime& rt, MapperProcessOptions options, const Outputs& outputs, const std::string& load_state) {
   if (rt.offline() && !options.process.background_when_offline) options.slam.pose_graph.run_in_background = false;
-  attach(rt, std::make_shared<State>(options.process, std::make_unique<mapping::GraphSlam>(options.slam), "graph_slam"),
-         outputs);
+  auto state = std::make_shared<State>(options.process, nullptr, "graph_slam");
+  std::unique_ptr<mapping::GraphSlam> slam = load_state.empty() ? std::make_unique<mapping::GraphSlam>(options.slam)
+                                                                : loadGraphSlam(load_state, options.slam, state.get());
+  state->graph_slam = slam.get();
+  state->slam = std::move(slam);
+  attach(rt, state, outputs);
 }
 
 void attachRbpfMapper(bus::Runtime& rt, const RbpfMapperProcessOptions& options, const Outputs& outputs) {
+  if (!outputs.state.empty()) throw std::runtime_error("--save-state needs graph SLAM: the particle filter saves no state");
   auto rbpf = std::make_unique<particle_slam::RbpfMapper>(options.rbpf);
   auto* raw = rbpf.get();
   auto state = std::make_shared<State>(options.process, std::move(rbpf), "rbpf");

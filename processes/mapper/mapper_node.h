@@ -11,12 +11,17 @@ namespace cairn::mapper {
 struct Outputs {
   std::string trajectory_tum;  // the optimised pose at every scan stamp
   std::string map_yaml;        // map_server PGM+YAML
+  std::string state;           // graph SLAM's full state (msgpack, mapping/map_state.h)
 };
 
 // Wires graph SLAM to the bus: odometry and scans in; POSE_MAP (every scan), MAP,
 // TRAJECTORY and SLAM_STATUS out. At shutdown it runs the final optimisation, publishes
 // the final map and trajectory, and writes `outputs`.
-void attachMapper(bus::Runtime& rt, MapperProcessOptions options, const Outputs& outputs);
+// With `load_state`, mapping continues from that saved state (its SLAM options win over the
+// config's, except run_in_background); scans up to its last one are skipped. A state that
+// does not load throws mapping::MapStateError naming the file and the reason.
+void attachMapper(bus::Runtime& rt, MapperProcessOptions options, const Outputs& outputs,
+                  const std::string& load_state = "");
 // The same wiring and outputs with the particle filter (best particle's pose, map and
 // trajectory; N_eff, particles and resamples in SLAM_STATUS).
 void attachRbpfMapper(bus::Runtime& rt, const RbpfMapperProcessOptions& options, const Outputs& outputs);
