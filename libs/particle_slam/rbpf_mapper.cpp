@@ -81,9 +81,18 @@ Pose2 RbpfMapper::chooseIncrement(Utime utime, const Pose2& measured, const Matc
     return std::hypot(implied.x() - increment.x(), implied.y() - increment.y()) +
            0.5 * std::abs(wrapAngle(implied.yaw() - increment.yaw()));  // 0.5 m per rad
   };
+  // Another guess replaces the measured increment only when the match is clearly off the
+  // measured one (beyond 3 sigma of the motion model's noise and two cells, the matcher's
+  // precision) and at most half as far from that guess.
+  const Eigen::Vector3d sigma = MotionModel(options_.filter.motion_model).sigmas(measured);
+  const double off = std::max(2.0 * options_.filter.resolution_m, 3.0 * std::hypot(sigma.x(), sigma.y()));
   size_t chosen = 0;
-  for (size_t g = 1; g < guesses.size(); ++g) {
-    if (distance(guesses[g].increment) < distance(guesses[chosen].increment)) chosen = g;
+  const double measured_distance = distance(measured);
+  if (measured_distance > off) {
+    for (size_t g = 1; g < guesses.size(); ++g) {
+      const double d = distance(guesses[g].increment);
+      if (d < 0.5 * measured_distance && d < distance(guesses[chosen].increment)) chosen = g;
+    }
   }
   if (guesses[chosen].counter != nullptr) ++*guesses[chosen].counter;
   if (best_score * static_cast<double>(scan.ends.size()) > options_.filter.minimum_score) *match = best_match;

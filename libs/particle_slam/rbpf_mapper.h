@@ -37,7 +37,7 @@ struct UpdateGateOptions {
 // particle (their motion-model draws and the step's increment).
 struct RbpfExtraPredictionOptions {
   mapping::ExtraPrediction reversed_odometry{true, 0.02};   // the increment with its translation reversed
-  mapping::ExtraPrediction constant_velocity{false, 0.1};   // the previous scan's increment continued
+  mapping::ExtraPrediction constant_velocity{true, 0.1};    // the previous scan's increment continued
   template <class V> void visit(V& v) {
     v("reversed_odometry", reversed_odometry);
     v("constant_velocity", constant_velocity);
