@@ -9,7 +9,7 @@
 namespace cairn::localizer {
 
 struct ProcessOptions {
-  std::string map_file;  // map_server PGM+YAML (see localization::loadMap)
+  std::string map_file;  // map_server PGM+YAML or a cairn-mapper --save-state file (see localization::loadMap)
   std::string scan_channel = "LIDAR_SCAN";
   std::string odometry_channel = "ODOM_WHEEL";
   std::string odometry_type = "wheel_odometry_t";  // or pose2_stamped_t (cairn-fusion's POSE_ODOM)
