@@ -55,7 +55,10 @@ OccupancyGrid renderOccupancyGrid(const std::vector<std::shared_ptr<const Submap
   for (size_t s = 0; s < submaps.size(); ++s) {
     if (boxes[s].empty()) continue;
     const ProbabilityGrid& grid = submaps[s]->grid();
+    // The rotation once per submap, not per cell (Pose2 * p computes its sine and cosine).
     const Pose2 T_submap_map = T_map_submap[s].inverse();
+    const Eigen::Matrix2d R_submap_map = T_submap_map.rotation();
+    const Eigen::Vector2d t_submap_map = T_submap_map.translation();
     const int x0 = static_cast<int>((boxes[s].min.x() - all.min.x()) / resolution_m);
     const int y0 = static_cast<int>((boxes[s].min.y() - all.min.y()) / resolution_m);
     const int x1 = std::min(map.width - 1, static_cast<int>((boxes[s].max.x() - all.min.x()) / resolution_m));
@@ -63,7 +66,7 @@ OccupancyGrid renderOccupancyGrid(const std::vector<std::shared_ptr<const Submap
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
         const Eigen::Vector2d center_map = all.min + (Eigen::Vector2d(x, y) + Eigen::Vector2d::Constant(0.5)) * resolution_m;
-        const Eigen::Array2i cell = grid.cellIndex((T_submap_map * center_map).cast<float>());
+        const Eigen::Array2i cell = grid.cellIndex((t_submap_map + R_submap_map * center_map).cast<float>());
         if (!grid.isKnown(cell)) continue;
         const float p = grid.probability(cell);
         const size_t index = static_cast<size_t>(y) * map.width + x;

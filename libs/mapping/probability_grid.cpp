@@ -35,12 +35,6 @@ ProbabilityGrid::ProbabilityGrid(const ProbabilityGridOptions& options, const Ei
       min_probability_(static_cast<float>(options.min_probability)),
       max_probability_(static_cast<float>(options.max_probability)) {}
 
-Eigen::Array2i ProbabilityGrid::cellIndex(const Eigen::Vector2f& point) const {
-  const double inverse = 1.0 / options_.resolution_m;
-  return {static_cast<int>(std::floor((point.x() - origin_.x()) * inverse)),
-          static_cast<int>(std::floor((point.y() - origin_.y()) * inverse))};
-}
-
 Eigen::Vector2f ProbabilityGrid::cellCenter(const Eigen::Array2i& cell) const {
   return (origin_ + (cell.cast<double>() + 0.5).matrix() * options_.resolution_m).cast<float>();
 }

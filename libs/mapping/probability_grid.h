@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -44,7 +45,12 @@ class ProbabilityGrid {
   int height() const { return height_; }
   const ProbabilityGridOptions& options() const { return options_; }
 
-  Eigen::Array2i cellIndex(const Eigen::Vector2f& point) const;
+  // Inline: scan matching and map rendering call this for every point and cell.
+  Eigen::Array2i cellIndex(const Eigen::Vector2f& point) const {
+    const double inverse = 1.0 / options_.resolution_m;
+    return {static_cast<int>(std::floor((point.x() - origin_.x()) * inverse)),
+            static_cast<int>(std::floor((point.y() - origin_.y()) * inverse))};
+  }
   Eigen::Vector2f cellCenter(const Eigen::Array2i& cell) const;
   bool contains(const Eigen::Array2i& cell) const {
     return cell.x() >= 0 && cell.y() >= 0 && cell.x() < width_ && cell.y() < height_;
