@@ -29,12 +29,15 @@ std::optional<Pose2> GraphSlam::odometryAt(Utime utime) const {
   if (odometry_.empty()) return std::nullopt;
   if (utime <= odometry_.front().first) return odometry_.front().second;
   if (utime >= odometry_.back().first) {
-    // Past the newest sample: extrapolate its velocity, for at most half a second.
+    // Past the newest sample: extrapolate its velocity for at most half a second; beyond
+    // that the odometry is missing (a frozen extrapolation would predict no motion, and the
+    // step to the next sample would count again the motion scan matching already found).
     if (odometry_.size() < 2 || utime == odometry_.back().first) return odometry_.back().second;
     const auto& [t1, T1] = odometry_.back();
     const auto& [t0, T0] = odometry_[odometry_.size() - 2];
+    if (utime - t1 > secondsToUtime(0.5)) return std::nullopt;
     if (t1 - t0 < secondsToUtime(1e-3)) return T1;
-    const double horizon = static_cast<double>(std::min<Utime>(utime - t1, secondsToUtime(0.5)));
+    const double horizon = static_cast<double>(utime - t1);
     return T1 * Pose2::exp((horizon / static_cast<double>(t1 - t0)) * T0.between(T1).log());
   }
   const auto after = std::lower_bound(odometry_.begin(), odometry_.end(), utime,
@@ -53,6 +56,21 @@ Pose2 GraphSlam::constantVelocity(Utime utime) const {
   return last * Pose2::exp(std::min(t, 2.0) * previous.T_local_base.between(last).log());
 }
 
+bool GraphSlam::plausibleVelocityChange(Utime utime, const Pose2& T_local_base) const {
+  if (scans_.size() < 2) return true;
+  const ScanRecord& last = scans_.back();
+  const ScanRecord& previous = scans_[scans_.size() - 2];
+  const double dt = utimeToSeconds(utime - last.utime);
+  const double dt_previous = utimeToSeconds(last.utime - previous.utime);
+  if (dt <= 0.0 || dt_previous <= 0.0) return true;
+  // Both velocities in the frame of the last scan.
+  const Pose2 step_previous = previous.T_local_base.between(last.T_local_base);
+  const Eigen::Vector2d v_previous =
+      Pose2(0.0, 0.0, -step_previous.yaw()) * (step_previous.translation() / dt_previous);
+  const Eigen::Vector2d v = last.T_local_base.between(T_local_base).translation() / dt;
+  return (v - v_previous).norm() <= options_.local_slam.extra_predictions.max_acceleration_mps2 * dt;
+}
+
 std::vector<AlternativePrediction> GraphSlam::alternativePredictions(Utime utime, const Pose2& predicted) const {
   std::vector<AlternativePrediction> alternatives;
   if (scans_.empty()) return alternatives;
@@ -64,7 +82,10 @@ std::vector<AlternativePrediction> GraphSlam::alternativePredictions(Utime utime
   if (extra.no_motion.enabled) alternatives.push_back({last, extra.no_motion.min_score_gain});
   if (extra.reversed_odometry.enabled) {
     const Pose2 d = last.between(predicted);
-    alternatives.push_back({last * Pose2(-d.x(), -d.y(), d.yaw()), extra.reversed_odometry.min_score_gain});
+    const Pose2 reversed = last * Pose2(-d.x(), -d.y(), d.yaw());
+    if (plausibleVelocityChange(utime, reversed)) {
+      alternatives.push_back({reversed, extra.reversed_odometry.min_score_gain});
+    }
   }
   return alternatives;
 }
@@ -73,7 +94,7 @@ Pose2 GraphSlam::predict(Utime utime) const {
   if (scans_.empty()) return Pose2();
   const auto odometry = odometryAt(utime);
   if (odometry && last_odometry_at_scan_) return scans_.back().T_local_base * last_odometry_at_scan_->between(*odometry);
-  return constantVelocity(utime);  // no odometry
+  return constantVelocity(utime);  // no odometry at this scan or at the last one
 }
 
 ScanResult GraphSlam::addScan(Utime utime, const RangeData& scan_base) {

@@ -55,6 +55,9 @@ class GraphSlam : public Mapper {
   Pose2 predict(Utime utime) const;
   Pose2 constantVelocity(Utime utime) const;  // from the last two scans' local poses
   std::vector<AlternativePrediction> alternativePredictions(Utime utime, const Pose2& predicted) const;
+  // Whether moving to T_local_base at utime keeps the acceleration since the last two scans
+  // within extra_predictions.max_acceleration_mps2.
+  bool plausibleVelocityChange(Utime utime, const Pose2& T_local_base) const;
   std::optional<Pose2> odometryAt(Utime utime) const;
   Pose2 T_global_node(const PoseGraphSnapshot& snapshot, int node) const;
 

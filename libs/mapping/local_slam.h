@@ -28,10 +28,15 @@ struct ExtraPredictionOptions {
   ExtraPrediction constant_velocity{true, 0.1};   // the last two scans' motion continued
   ExtraPrediction no_motion{false, 0.1};          // the last pose
   ExtraPrediction reversed_odometry{true, 0.02};  // the odometry step with its translation reversed
+  // A guess that would change the velocity of the last scans faster than this is not
+  // physical and is not searched (a corridor scores a reversed step almost as well as the
+  // true one; a real robot that backs up slows down first).
+  double max_acceleration_mps2 = 3.0;
   template <class V> void visit(V& v) {
     v("constant_velocity", constant_velocity);
     v("no_motion", no_motion);
     v("reversed_odometry", reversed_odometry);
+    v("max_acceleration_mps2", max_acceleration_mps2, options::AtLeast(0.0));
   }
 };
 
