@@ -18,6 +18,7 @@ local_slam:
     constant_velocity: {enabled: true, min_score_gain: 0.1}    # odometry that stalls, then jumps (MIT CSAIL)
     no_motion: {enabled: false, min_score_gain: 0.1}
     reversed_odometry: {enabled: true, min_score_gain: 0.02}   # odometry that loses its sign backing up (Freiburg 079)
+    max_acceleration_mps2: 3.0         # guesses needing more to follow the last scans' velocity are skipped
   real_time_correlative_scan_matcher:
     linear_search_window_m: 0.1
     angular_search_window_deg: 20.0
@@ -56,6 +57,8 @@ pose_graph:
     min_score: 0.55
     loop_closure_translation_weight: 11000.0
     loop_closure_rotation_weight: 100000.0
+    max_searches_per_node: 2              # of the sampled ones (0: all, as Cartographer): keeps
+    max_searches_per_finished_submap: 40  # a log that revisits a place from growing quadratically
     fast_correlative_scan_matcher:
       linear_search_window_m: 7.0
       angular_search_window_deg: 30.0

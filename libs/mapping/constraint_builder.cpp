@@ -2,19 +2,27 @@
 
 namespace cairn::mapping {
 
-const FastCorrelativeScanMatcher* ConstraintBuilder::prepare(const Submap& submap, const Pose2& T_global_submap,
-                                                             const Pose2& T_global_node) {
+bool ConstraintBuilder::sample(const Submap& submap, const Pose2& T_global_submap, const Pose2& T_global_node) {
   if ((T_global_node.translation() - T_global_submap.translation()).norm() > options_.max_constraint_distance_m) {
-    return nullptr;
+    return false;
   }
   auto it = per_submap_.try_emplace(submap.id(), PerSubmap{FixedRatioSampler(options_.sampling_ratio), nullptr}).first;
+  return it->second.sampler.pulse();
+}
+
+const FastCorrelativeScanMatcher* ConstraintBuilder::matcherFor(const Submap& submap) {
+  auto it = per_submap_.try_emplace(submap.id(), PerSubmap{FixedRatioSampler(options_.sampling_ratio), nullptr}).first;
   PerSubmap& state = it->second;
-  if (!state.sampler.pulse()) return nullptr;
   if (!state.matcher) {
     state.matcher = std::make_unique<FastCorrelativeScanMatcher>(submap.grid(), options_.fast_correlative_scan_matcher);
   }
   ++num_searches_;
   return state.matcher.get();
+}
+
+const FastCorrelativeScanMatcher* ConstraintBuilder::prepare(const Submap& submap, const Pose2& T_global_submap,
+                                                             const Pose2& T_global_node) {
+  return sample(submap, T_global_submap, T_global_node) ? matcherFor(submap) : nullptr;
 }
 
 std::optional<LoopClosure> ConstraintBuilder::match(const FastCorrelativeScanMatcher& matcher, const Submap& submap,

@@ -18,6 +18,13 @@ struct ConstraintBuilderOptions {
   double min_score = 0.55;
   double loop_closure_translation_weight = 1.1e4;
   double loop_closure_rotation_weight = 1e5;
+  // Budgets on the sampled searches (0: none). Cartographer searches every finished submap in
+  // reach, so a place visited k times costs k times more per node and per finished submap:
+  // quadratic in the length of a log that keeps revisiting (Intel). A node searches at most
+  // this many of its sampled submaps (spread over them, shifted from node to node), and a
+  // newly finished submap at most this many of its sampled older nodes (spread over time).
+  int max_searches_per_node = 2;
+  int max_searches_per_finished_submap = 40;
   FastCorrelativeScanMatcherOptions fast_correlative_scan_matcher;
   CeresScanMatcherOptions ceres_scan_matcher{20.0, 10.0, 1.0, 10};
   template <class V> void visit(V& v) {
@@ -26,6 +33,8 @@ struct ConstraintBuilderOptions {
     v("min_score", min_score, options::Range(0.0, 1.0));
     v("loop_closure_translation_weight", loop_closure_translation_weight, options::AtLeast(0.0));
     v("loop_closure_rotation_weight", loop_closure_rotation_weight, options::AtLeast(0.0));
+    v("max_searches_per_node", max_searches_per_node, options::AtLeast(0));
+    v("max_searches_per_finished_submap", max_searches_per_finished_submap, options::AtLeast(0));
     v("fast_correlative_scan_matcher", fast_correlative_scan_matcher);
     v("ceres_scan_matcher", ceres_scan_matcher);
   }
@@ -59,6 +68,11 @@ class ConstraintBuilder {
   // use, or null to skip; match() is const and safe to call from several threads.
   const FastCorrelativeScanMatcher* prepare(const Submap& submap, const Pose2& T_global_submap,
                                             const Pose2& T_global_node);
+  // prepare() in two steps, for choosing among sampled searches before running them:
+  // sample() is the distance gate and the submap's sampler; matcherFor() counts a search
+  // and returns the submap's matcher, building its grids the first time.
+  bool sample(const Submap& submap, const Pose2& T_global_submap, const Pose2& T_global_node);
+  const FastCorrelativeScanMatcher* matcherFor(const Submap& submap);
   std::optional<LoopClosure> match(const FastCorrelativeScanMatcher& matcher, const Submap& submap,
                                    const Pose2& initial_T_submap_node, const PointCloud& points_node) const;
   int numSearches() const { return num_searches_; }

@@ -99,34 +99,57 @@ void PoseGraph::addNodeToGraph(NodeInsertion insertion) {
   }
   nodes_.push_back(std::move(node));
   // The new node against finished submaps it is not part of, then newly finished submaps
-  // against older nodes, as Cartographer does.
+  // against older nodes, as Cartographer does; each within its budget.
+  const auto& builder_options = options_.constraint_builder;
   std::vector<std::pair<int, int>> pairs;  // (submap, node)
+  std::vector<std::pair<int, int>> sampled;
   for (int s = 0; s < static_cast<int>(submaps_.size()); ++s) {
     const auto& own = nodes_.back().submaps;
-    if (submaps_[s].finished && std::find(own.begin(), own.end(), s) == own.end()) pairs.emplace_back(s, node_index);
+    if (submaps_[s].finished && std::find(own.begin(), own.end(), s) == own.end() &&
+        constraint_builder_.sample(*submaps_[s].submap, submaps_[s].T_global_submap, nodes_.back().T_global_node)) {
+      sampled.emplace_back(s, node_index);
+    }
   }
+  // Shifted by the node index, so that consecutive nodes search different submaps.
+  spreadWithinBudget(sampled, builder_options.max_searches_per_node, node_index, &pairs);
   for (int s : newly_finished) {
+    sampled.clear();
     for (int n = 0; n < node_index; ++n) {
       const auto& own = nodes_[n].submaps;
-      if (std::find(own.begin(), own.end(), s) == own.end()) pairs.emplace_back(s, n);
+      if (std::find(own.begin(), own.end(), s) == own.end() &&
+          constraint_builder_.sample(*submaps_[s].submap, submaps_[s].T_global_submap, nodes_[n].T_global_node)) {
+        sampled.emplace_back(s, n);
+      }
     }
+    spreadWithinBudget(sampled, builder_options.max_searches_per_finished_submap, 0, &pairs);
   }
   searchLoopClosures(pairs);
 }
 
+void PoseGraph::spreadWithinBudget(const std::vector<std::pair<int, int>>& sampled, int budget, int shift,
+                                   std::vector<std::pair<int, int>>* pairs) {
+  const int m = static_cast<int>(sampled.size());
+  if (budget <= 0 || m <= budget) {
+    pairs->insert(pairs->end(), sampled.begin(), sampled.end());
+    return;
+  }
+  // budget picks evenly spaced over the m sampled pairs, in their order.
+  std::vector<int> picks;
+  for (int k = 0; k < budget; ++k) picks.push_back(static_cast<int>((static_cast<int64_t>(k) * m / budget + shift) % m));
+  std::sort(picks.begin(), picks.end());
+  for (int pick : picks) pairs->push_back(sampled[pick]);
+}
+
 void PoseGraph::searchLoopClosures(const std::vector<std::pair<int, int>>& pairs) {
-  // Gate and sample in order (serial), match on several threads, then add the closures in
-  // the order of `pairs`: the result does not depend on the number of threads.
+  // The pairs are gated and sampled already (serially); match on several threads, then add
+  // the closures in the order of `pairs`: the result does not depend on the number of threads.
   struct Search {
     int submap, node;
     const FastCorrelativeScanMatcher* matcher;
     std::optional<LoopClosure> closure;
   };
   std::vector<Search> searches;
-  for (const auto& [s, n] : pairs) {
-    const auto* matcher = constraint_builder_.prepare(*submaps_[s].submap, submaps_[s].T_global_submap, nodes_[n].T_global_node);
-    if (matcher != nullptr) searches.push_back({s, n, matcher, std::nullopt});
-  }
+  for (const auto& [s, n] : pairs) searches.push_back({s, n, constraint_builder_.matcherFor(*submaps_[s].submap), std::nullopt});
   std::atomic<size_t> next{0};
   const auto work = [&] {
     for (size_t k = next++; k < searches.size(); k = next++) {

@@ -118,6 +118,9 @@ class PoseGraph {
   void process(Work work);
   void addNodeToGraph(NodeInsertion insertion);
   void searchLoopClosures(const std::vector<std::pair<int, int>>& submap_node_pairs);
+  // Appends `sampled` to `pairs`, or `budget` of them evenly spread and rotated by `shift`.
+  static void spreadWithinBudget(const std::vector<std::pair<int, int>>& sampled, int budget, int shift,
+                                 std::vector<std::pair<int, int>>* pairs);
   void optimize(int max_num_iterations);
   void publish();
 
