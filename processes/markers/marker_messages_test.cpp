@@ -8,7 +8,7 @@
 
 namespace cairn::markers {
 
-TEST_CASE("images survive mono8 and png messages; bad bytes give a reason") {
+TEST_CASE("images survive mono8 and png messages and bad bytes give a reason") {
   cv::Mat image(48, 64, CV_8U);
   cv::RNG(3).fill(image, cv::RNG::UNIFORM, 0, 256);
   for (const std::string encoding : {"mono8", "png"}) {
@@ -28,7 +28,7 @@ TEST_CASE("images survive mono8 and png messages; bad bytes give a reason") {
   CHECK(!fromImageMsg(msg, &reason));
 }
 
-TEST_CASE("detections round-trip through camera_markers_t; NaN is refused") {
+TEST_CASE("detections round-trip through camera_markers_t and NaN is refused") {
   const Setup setup = loadSetupFile("configs/markers/setup.yaml");
   const MarkerRenderer renderer(*setup.layout, *setup.camera, setup.render);
   const MarkerDetector detector(*setup.layout, *setup.camera);

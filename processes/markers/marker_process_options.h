@@ -1,9 +1,11 @@
 #pragma once
 
-// Options of the three marker processes: cairn-camera-sim (a simulated camera driving
-// a loop on the field), cairn-marker-detector (images -> CAMERA_MARKERS) and
-// cairn-marker-localizer (CAMERA_MARKERS -> POSE_LOCALIZED).
+// Options of the marker processes: cairn-camera-sim (a simulated camera and wheel
+// odometry driving a loop on the field) and cairn-marker-detector (images ->
+// CAMERA_MARKERS). cairn-localizer's ArUco mode turns CAMERA_MARKERS into
+// POSE_LOCALIZED (processes/localizer/aruco_options.h).
 
+#include <cmath>
 #include <string>
 
 #include "core/options.h"
@@ -11,8 +13,7 @@
 #include "markers/image_effects.h"
 #include "markers/localization.h"
 #include "markers/marker_detector.h"
-#include "markers/mlp_localizer.h"
-#include "markers/pose_gate.h"
+#include "markers/odometry_model.h"
 #include "markers/setup.h"
 
 namespace cairn::markers {
@@ -23,9 +24,17 @@ struct CameraSimOptions {
   GridSpec region;            // the loop stays inside it (x/y bounds; step and headings unused)
   double loop_period_s = 20.0;
   double rate_hz = 10.0;
+  // Odometry and ground truth come at this rate, a whole multiple of rate_hz.
+  double odometry_rate_hz = 50.0;
+  OdometryNoise odometry;
+  // Every blind_period_s the camera sees nothing for blind_s (lens covered, someone in
+  // front): markers out of view for a while. 0 = never.
+  double blind_period_s = 0.0;
+  double blind_s = 0.0;
   std::string encoding = "png";
   int64_t seed = 1;
   std::string image_out = "CAMERA_IMAGE";
+  std::string odometry_out = "ODOM_WHEEL";
   std::string truth_out = "GROUND_TRUTH";
   std::string frame_id = "camera";
   template <class V> void visit(V& v) {
@@ -34,11 +43,28 @@ struct CameraSimOptions {
     v("region", region);
     v("loop_period_s", loop_period_s, options::Range(0.1, 1e5));
     v("rate_hz", rate_hz, options::Range(0.1, 200.0));
+    v("odometry_rate_hz", odometry_rate_hz, options::Range(0.1, 1000.0));
+    v("odometry", odometry);
+    v("blind_period_s", blind_period_s, options::Range(0.0, 1e5));
+    v("blind_s", blind_s, options::Range(0.0, 1e5));
     v("encoding", encoding, options::OneOf{"png", "mono8"});
     v("seed", seed);
     v("image_out", image_out);
+    v("odometry_out", odometry_out);
     v("truth_out", truth_out);
     v("frame_id", frame_id);
+  }
+  int odometryPerFrame() const { return static_cast<int>(std::lround(odometry_rate_hz / rate_hz)); }
+  bool isValid(std::string* error) const {
+    if (odometryPerFrame() < 1 || std::abs(odometryPerFrame() * rate_hz - odometry_rate_hz) > 1e-6 * odometry_rate_hz) {
+      *error = "odometry_rate_hz must be a whole multiple of rate_hz";
+      return false;
+    }
+    if (blind_period_s > 0.0 && blind_s >= blind_period_s) {
+      *error = "blind_s must be shorter than blind_period_s";
+      return false;
+    }
+    return true;
   }
 };
 
@@ -52,31 +78,6 @@ struct DetectorProcessOptions {
     v("detector", detector);
     v("image_in", image_in);
     v("markers_out", markers_out);
-  }
-};
-
-struct LocalizerProcessOptions {
-  SetupOptions setup;
-  AnalyticalOptions analytical;
-  std::string mlp_model;  // "" = analytical; else a model prefix from bench-markers
-  MlpOptions mlp;
-  PoseGateOptions gate;
-  std::string markers_in = "CAMERA_MARKERS";
-  std::string pose_out = "POSE_LOCALIZED";
-  std::string status_out = "MARKER_LOCALIZER_STATUS";
-  std::string frame_id = "map";
-  std::string child_frame_id = "base_link";
-  template <class V> void visit(V& v) {
-    v("setup", setup);
-    v("analytical", analytical);
-    v("mlp_model", mlp_model);
-    v("mlp", mlp);
-    v("gate", gate);
-    v("markers_in", markers_in);
-    v("pose_out", pose_out);
-    v("status_out", status_out);
-    v("frame_id", frame_id);
-    v("child_frame_id", child_frame_id);
   }
 };
 

@@ -1,5 +1,5 @@
 // The marker pipeline as processes over logs: cairn-camera-sim renders a drive over the
-// field, cairn-marker-detector finds the markers, cairn-marker-localizer publishes
+// field, cairn-marker-detector finds the markers, cairn-localizer (ArUco mode, markers only) publishes
 // POSE_LOCALIZED near the simulator's truth, deterministically; corrupt images are
 // counted and never make the pose jump.
 
@@ -60,8 +60,8 @@ TEST_CASE("markers: simulated camera -> detector -> localizer follows the truth,
                     b = tempPath("b.lcmlog");
   REQUIRE(runChild({bin("cairn-camera-sim"), "--config", "configs/markers/camera_sim.yaml", "--duration", "6", "-o", sim}) == 0);
   REQUIRE(runChild({bin("cairn-marker-detector"), "--config", "configs/markers/detector.yaml", "--offline", sim, "-o", det}) == 0);
-  REQUIRE(runChild({bin("cairn-marker-localizer"), "--config", "configs/markers/localizer.yaml", "--offline", det, "-o", a}) == 0);
-  REQUIRE(runChild({bin("cairn-marker-localizer"), "--config", "configs/markers/localizer.yaml", "--offline", det, "-o", b}) == 0);
+  REQUIRE(runChild({bin("cairn-localizer"), "--config", "configs/localizer/aruco_markers_only.yaml", "--offline", det, "-o", a}) == 0);
+  REQUIRE(runChild({bin("cairn-localizer"), "--config", "configs/localizer/aruco_markers_only.yaml", "--offline", det, "-o", b}) == 0);
   CHECK(testing::readFileBytes(a) == testing::readFileBytes(b));
 
   const auto frames = messages<cairn::camera_markers_t>(det, "CAMERA_MARKERS");
@@ -107,7 +107,7 @@ TEST_CASE("markers: corrupt and wrong-size images are counted and the pose does 
     }
   }
   REQUIRE(runChild({bin("cairn-marker-detector"), "--config", "configs/markers/detector.yaml", "--offline", bad, "-o", det}) == 0);
-  REQUIRE(runChild({bin("cairn-marker-localizer"), "--config", "configs/markers/localizer.yaml", "--offline", det, "-o", out}) == 0);
+  REQUIRE(runChild({bin("cairn-localizer"), "--config", "configs/localizer/aruco_markers_only.yaml", "--offline", det, "-o", out}) == 0);
   int corrupt = 0;
   for (const auto& frame : messages<cairn::camera_markers_t>(det, "CAMERA_MARKERS")) corrupt += frame.status == "corrupt_image";
   // 40 frames: every 5th truncated (8), every 7th resized (5, one of them also truncated).
@@ -127,7 +127,7 @@ TEST_CASE("markers: the three processes live over LCM give poses near the truth"
   bus.subscribe<cairn::pose2_stamped_t>("GROUND_TRUTH", [&](const auto& msg) { truth[msg.utime] = msg; });
   bus.subscribe<cairn::pose2_stamped_t>("POSE_LOCALIZED", [&](const auto& msg) { poses.push_back(msg); });
   const std::string log = tempPath("live.txt");
-  testing::ChildProcess localizer({bin("cairn-marker-localizer"), "--config", "configs/markers/localizer.yaml", "--lcm-url", url}, log);
+  testing::ChildProcess localizer({bin("cairn-localizer"), "--config", "configs/localizer/aruco_markers_only.yaml", "--lcm-url", url}, log);
   testing::ChildProcess detector({bin("cairn-marker-detector"), "--config", "configs/markers/detector.yaml", "--lcm-url", url}, log);
   testing::ChildProcess camera({bin("cairn-camera-sim"), "--config", "configs/markers/camera_sim.yaml", "--lcm-url", url}, log);
   REQUIRE(testing::waitUntil([&] { return poses.size() >= 10; }, [&] { bus.handle(20); }, 20s));

@@ -1,0 +1,71 @@
+#pragma once
+
+// cairn-localizer's ArUco mode (`algorithm: aruco`, configs/localizer/aruco*.yaml): the
+// marker field and camera (`setup`), a marker localizer (analytical `planar`, `pnp`,
+// `fused`, or a trained MLP) and, with odometry, the filter that carries the pose
+// between marker sightings (libs/markers/odometry_filter.h).
+
+#include <string>
+#include <vector>
+
+#include "core/options.h"
+#include "markers/localization.h"
+#include "markers/mlp_localizer.h"
+#include "markers/odometry_filter.h"
+#include "markers/pose_gate.h"
+#include "markers/setup.h"
+
+namespace cairn::localizer {
+
+struct ArucoProcessOptions {
+  std::string markers_channel = "CAMERA_MARKERS";
+  // "" = markers only: each marker pose that passes `gate` goes out as it is.
+  std::string odometry_channel = "ODOM_WHEEL";
+  std::string odometry_type = "wheel_odometry_t";  // or pose2_stamped_t (cairn-fusion's POSE_ODOM)
+  std::string initial_pose_channel = "INITIAL_POSE";
+  std::string pose_channel = "POSE_LOCALIZED";
+  std::string correction_channel = "TF_MAP_ODOM";
+  std::string status_channel = "LOCALIZATION_STATUS";
+  std::string marker_status_channel = "MARKER_LOCALIZER_STATUS";
+  std::vector<double> initial_sigma_xyyaw{0.05, 0.05, 0.1};  // for an INITIAL_POSE without covariance
+  double max_odometry_gap_s = 0.5;  // a frame further than this from any odometry is dropped
+  double stale_after_s = 1.0;       // no marker pose for this long: the pose is odometry-only (stale)
+  double lost_std_m = 0.1;          // position sigma beyond which the pose is not trusted (lost)
+  template <class V> void visit(V& v) {
+    v("markers_channel", markers_channel);
+    v("odometry_channel", odometry_channel);
+    v("odometry_type", odometry_type, options::OneOf{"wheel_odometry_t", "pose2_stamped_t"});
+    v("initial_pose_channel", initial_pose_channel);
+    v("pose_channel", pose_channel);
+    v("correction_channel", correction_channel);
+    v("status_channel", status_channel);
+    v("marker_status_channel", marker_status_channel);
+    v("initial_sigma_xyyaw", initial_sigma_xyyaw, options::Size(3));
+    v("max_odometry_gap_s", max_odometry_gap_s, options::Range(0.0, 60.0));
+    v("stale_after_s", stale_after_s, options::Range(0.0, 3600.0));
+    v("lost_std_m", lost_std_m, options::Range(0.0, 1000.0));
+  }
+};
+
+struct ArucoLocalizerProcessOptions {
+  std::string algorithm = "aruco";
+  markers::SetupOptions setup;
+  markers::AnalyticalOptions analytical;
+  std::string mlp_model;  // "" = analytical; else a model prefix from bench-markers (relative to the config)
+  markers::MlpOptions mlp;
+  markers::PoseGateOptions gate;          // markers only
+  markers::OdometryFilterOptions filter;  // with odometry
+  ArucoProcessOptions process;
+  template <class V> void visit(V& v) {
+    v("algorithm", algorithm, options::OneOf{"aruco"});
+    v("setup", setup);
+    v("analytical", analytical);
+    v("mlp_model", mlp_model);
+    v("mlp", mlp);
+    v("gate", gate);
+    v("filter", filter);
+    v("process", process);
+  }
+};
+
+}  // namespace cairn::localizer
