@@ -1,30 +1,53 @@
 #!/usr/bin/env bash
 # Localization on a real log with a map made by cairn-mapper from the log's first half:
-# import the Kuemmerle benchmark bag, cut the first half, map it offline, export the map,
-# localize over the whole log (AMCL and scan-to-map, starting at the mapper's first pose)
-# and score POSE_LOCALIZED on the benchmark relations.
+# cut the imported Kuemmerle benchmark log at half its time span, map the first half
+# offline (cairn-mapper --map-out: PGM+YAML), localize over the whole log (AMCL and
+# scan-to-map, starting at the mapper's first pose, which is the map frame's origin) and
+# score POSE_LOCALIZED on the benchmark relations with real_data_report.py: all relations,
+# first half, second half (not mapped), second half where the robot is inside the map;
+# coverage, lost episodes and CPU time per update (against a run that never initialises).
 #
 #   bench/localization/real_data.sh [fr079|mit-csail|intel] [BUILD_DIR]
-#   REUSE_MAP=1 bench/localization/real_data.sh ...   keeps an earlier run's mapper output
+#   REUSE_MAP=1 ...        keeps an earlier run's first-half map
+#   FULL_LOG=path ...      the imported log (default: BUILD_DIR/bench/baseline/NAME.lcmlog,
+#                          then build/bench/baseline/NAME.lcmlog, else cairn-import of the bag)
+#   REFERENCE=path.tum ... a whole-log trajectory for the in-map split (default: the graph
+#                          mapper's, build/bench/mapping/NAME.tum, when it exists)
+#   VARIANTS="a b" ...     localizer configs under configs/localizer/ (default NAME NAME_scan_to_map)
 #
-# Exits 77 (skip) when ../shared/data is absent. Outputs land in BUILD_DIR/bench/localization/.
+# Exits 77 (skip) when ../shared/data is absent. Outputs land in BUILD_DIR/bench/localization/NAME/
+# (NAME.json, NAME.md).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 name=${1:-fr079}
 build=${2:-${BUILD_DIR:-build}}
 data=../shared/data
-[[ -f "$data/slameval-rosbags/$name.sort.bag" ]] || { echo "skip: $data/slameval-rosbags/$name.sort.bag not found"; exit 77; }
+relations=$data/slameval-relations/$name.relations
+[[ -f "$relations" ]] || { echo "skip: $relations not found"; exit 77; }
 bin=$build/bin
 out=$build/bench/localization/$name
 mkdir -p "$out"
-map_config=configs/mapper/$name.yaml
-loc_config=configs/localizer/$name.yaml
-[[ -f "$loc_config" ]] || { echo "no $loc_config"; exit 2; }
+variants=${VARIANTS:-"$name ${name}_scan_to_map"}
+for variant in $variants; do
+  [[ -f configs/localizer/$variant.yaml ]] || { echo "no configs/localizer/$variant.yaml"; exit 2; }
+done
 
-if [[ "${REUSE_MAP:-0}" != 1 || ! -f "$out/mapper.tum" ]]; then
-"$bin/cairn-import" "$data/slameval-rosbags/$name.sort.bag" -o "$out/full.lcmlog" > "$out/import.txt"
+full=${FULL_LOG:-}
+if [[ -z "$full" ]]; then
+  for candidate in "$build/bench/baseline/$name.lcmlog" "build/bench/baseline/$name.lcmlog"; do
+    [[ -f "$candidate" ]] && { full=$candidate; break; }
+  done
+fi
+if [[ -z "$full" ]]; then
+  bag=$data/slameval-rosbags/$name.sort.bag
+  [[ -f "$bag" ]] || { echo "skip: $bag not found"; exit 77; }
+  full=$out/full.lcmlog
+  "$bin/cairn-import" "$bag" -o "$full" > "$out/import.txt"
+fi
+echo "log: $full"
+
 # The first half by log time (LCM log events: 28-byte big-endian header, channel, data).
-python3 - "$out/full.lcmlog" "$out/half.lcmlog" <<'PY'
+t_half=$(python3 - "$full" "$out/half.lcmlog" <<'PY'
 import struct, sys
 src, dst = sys.argv[1], sys.argv[2]
 data = open(src, "rb").read()
@@ -34,39 +57,47 @@ while i + 28 <= len(data):
     assert sync == 0xEDA1DA01, f"bad sync at {i}"
     events.append((i, i + 28 + clen + dlen, utime))
     i += 28 + clen + dlen
-t_half = (events[0][2] + events[-1][2]) / 2
+t_half = (events[0][2] + events[-1][2]) // 2
 with open(dst, "wb") as f:
     for begin, end, utime in events:
         if utime > t_half:
             break
         f.write(data[begin:end])
-print(f"first half: until utime {int(t_half)} of {events[0][2]}..{events[-1][2]}")
+print(f"{t_half / 1e6:.6f}")
 PY
-start=$(date +%s)
-"$bin/cairn-mapper" --config "$map_config" --offline "$out/half.lcmlog" -o "$out/mapper.lcmlog" \
-  --trajectory-out "$out/mapper.tum" > "$out/mapper.txt" 2>&1
-echo "mapper over the first half: $(( $(date +%s) - start )) s"
+)
+echo "first half: log time up to $t_half s"
+
+if [[ "${REUSE_MAP:-0}" != 1 || ! -f "$out/map.yaml" || ! -f "$out/mapper.tum" ]]; then
+  start=$(date +%s)
+  "$bin/cairn-mapper" --config "configs/mapper/$name.yaml" --offline "$out/half.lcmlog" -o "$out/mapper.lcmlog" \
+    --trajectory-out "$out/mapper.tum" --map-out "$out/map.yaml" > "$out/mapper.txt" 2>&1
+  echo "mapper over the first half: $(( $(date +%s) - start )) s wall"
 fi
-map_yaml=$(sed -n 's/^  map_file: //p' "$loc_config")
-"$bin/cairn-map-export" --log "$out/mapper.lcmlog" -o "$map_yaml"
+
 # The localizer starts where the mapper started: its first pose is the map frame's.
 read -r _ x y _ _ _ qz qw < <(grep -v '^#' "$out/mapper.tum" | head -1)
 yaw=$(python3 -c "import math; print(2 * math.atan2($qz, $qw))")
-for variant in "$name" "${name}_scan_to_map"; do
-  cfg=configs/localizer/$variant.yaml
-  [[ -f "$cfg" ]] || continue
-  tmp_cfg=$out/$variant.yaml
-  printf 'extends: %s\nprocess:\n  initial_pose_xyyaw: [%s, %s, %s]\n  initial_sigma_xyyaw: [0.1, 0.1, 0.05]\n' \
-    "$PWD/$cfg" "$x" "$y" "$yaw" > "$tmp_cfg"
-  start=$(date +%s.%N)
-  "$bin/cairn-localizer" --config "$tmp_cfg" --offline "$out/full.lcmlog" -o "$out/$variant.lcmlog" > "$out/$variant.txt" 2>&1
-  wall=$(python3 -c "import time; print(f'{time.time() - $start:.1f}')")
-  "$bin/cairn-trajectory" "$out/$variant.lcmlog" --channel POSE_LOCALIZED -o "$out/$variant.tum" 2>/dev/null
-  echo "== $variant ($wall s): $(grep -o 'localizer: [a-z_]* [a-z]*, .*' "$out/$variant.txt" | head -1)"
-  "$bin/cairn-eval" relations --trajectory "$out/$variant.tum" --relations "$data/slameval-relations/$name.relations" \
-    --lookup nearest --tolerance 0.001 | tee "$out/$variant.eval.txt"
-done
-"$bin/cairn-eval" relations --trajectory "$out/mapper.tum" --relations "$data/slameval-relations/$name.relations" \
+localize() {  # localize RUN CONFIG [extra process lines]
+  local run=$1 cfg=$2 extra=${3:-}
+  printf 'extends: %s\nprocess:\n  map_file: %s\n  initial_pose_xyyaw: [%s, %s, %s]\n  initial_sigma_xyyaw: [0.1, 0.1, 0.05]\n%s' \
+    "$PWD/$cfg" "$PWD/$out/map.yaml" "$x" "$y" "$yaw" "$extra" > "$out/$run.yaml"
+  /usr/bin/time -f '%U %S %e' -o "$out/$run.time" \
+    "$bin/cairn-localizer" --config "$out/$run.yaml" --offline "$full" -o "$out/$run.lcmlog" > "$out/$run.txt" 2>&1
+  "$bin/cairn-trajectory" "$out/$run.lcmlog" --channel POSE_LOCALIZED -o "$out/$run.tum" > /dev/null 2>&1 || : > "$out/$run.tum"
+  echo "== $run: $(grep -o 'localizer: [a-z_]* [a-z]*, .*' "$out/$run.txt" | head -1)"
+}
+# The same log through a localizer that never gets a pose: the cost of reading and decoding.
+localize baseline "configs/localizer/$name.yaml" "  start: wait
+"
+for variant in $variants; do localize "$variant" "configs/localizer/$variant.yaml"; done
+
+reference=${REFERENCE:-build/bench/mapping/$name.tum}
+python3 bench/localization/real_data_report.py --name "$name" --dir "$out" --runs $variants \
+  --baseline-time "$out/baseline.time" --relations "$relations" --t-half "$t_half" --map "$out/map.yaml" \
+  --first-half-trajectory "$out/mapper.tum" --reference "$reference" --eval "$bin/cairn-eval" \
+  --json "$out/$name.json" | tee "$out/$name.md"
+"$bin/cairn-eval" relations --trajectory "$out/mapper.tum" --relations "$relations" \
   --lookup nearest --tolerance 0.001 > "$out/mapper.eval.txt" 2>&1 || true
-echo "== mapper itself, first half only (relations in the second half are missing):"
+echo "== cairn-mapper itself over the first half (relations in the second half are missing):"
 cat "$out/mapper.eval.txt"
