@@ -131,6 +131,8 @@ bool ScanToMap::relocalize(const mapping::PointCloud& points, const Pose2& T_odo
 }
 
 bool ScanToMap::addScan(Utime utime, const Pose2& T_odom_base, const ScanBeams& scan) {
+  // An initial pose set before any scan had no odometry to anchor map->odom: the first scan's.
+  if (status_.num_scans == 0 && estimate_.valid) estimate_.T_map_odom = estimate_.T_map_base * T_odom_base.inverse();
   T_odom_latest_ = T_odom_base;
   latest_utime_ = utime;
   if (!admitScan(scan, &status_, &estimate_)) return false;

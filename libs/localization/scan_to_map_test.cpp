@@ -83,5 +83,19 @@ TEST_CASE("scan-to-map rejects bad initial poses and empty scans") {
   CHECK(localizer.estimate().T_map_base.isApprox(Pose2(2.0, 2.0, 0.0)));
 }
 
+TEST_CASE("scan-to-map anchors an initial pose set before any scan at the first scan's odometry") {
+  const LocalizationMap room = testing::makeRoom();
+  ScanToMap localizer(ScanToMapOptions{}, room, UpdateGate{0.1, 0.1});
+  REQUIRE(localizer.setInitialPose(Pose2(2.0, 2.0, 0.0), Eigen::Matrix3d::Identity() * 0.01));
+  std::mt19937_64 rng(4);
+  const Pose2 T_odom_start(5.0, -3.0, 1.0);  // real odometry rarely starts at the origin
+  localizer.addScan(1, T_odom_start, beamsAt(room, Pose2(2.0, 2.0, 0.0), rng));
+  CHECK((localizer.estimate().T_map_base.translation() - Eigen::Vector2d(2.0, 2.0)).norm() < 0.05);
+  CHECK(localizer.status().state == LocalizerState::kTracking);
+  localizer.addScan(2, T_odom_start * Pose2(0.3, 0.0, 0.0), beamsAt(room, Pose2(2.3, 2.0, 0.0), rng));
+  CHECK((localizer.estimate().T_map_base.translation() - Eigen::Vector2d(2.3, 2.0)).norm() < 0.05);
+  CHECK(localizer.status().num_recoveries == 0);
+}
+
 }  // namespace
 }  // namespace cairn::localization
