@@ -1,2 +1,3 @@
 find_package(nlohmann_json REQUIRED)
 cairn_process(bench-markers SOURCES bench_markers.cpp DEPS cairn::markers nlohmann_json::nlohmann_json CLI11::CLI11)
+cairn_process(bench-markers-fusion SOURCES bench_fusion.cpp DEPS cairn::markers nlohmann_json::nlohmann_json CLI11::CLI11)
