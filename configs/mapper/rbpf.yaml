@@ -40,7 +40,7 @@ rbpf:
     match_between_steps: true    # GMapping: false (other scans placed by odometry alone)
   extra_predictions:             # not in GMapping: odometry increments tried besides the measured one
     reversed_odometry: {enabled: true, min_score_gain: 0.02}   # translation reversed (speed without sign)
-    constant_velocity: {enabled: true, min_score_gain: 0.1}    # the previous increment continued (odometry that stalls, then jumps)
+    constant_velocity: {enabled: false, min_score_gain: 0.1}   # the previous increment continued (on: MIT CSAIL 1.86 m)
 process:
   scan_channel: LIDAR_SCAN
   odometry_channel: ODOM_WHEEL

@@ -7,6 +7,12 @@
 #include "core/angles.h"
 
 namespace cairn::particle_slam {
+namespace {
+
+// An alternative increment needs a match scoring at least this fraction of the last scan's.
+constexpr double kGoodMatchFraction = 0.9;
+
+}  // namespace
 
 RbpfMapper::RbpfMapper(const RbpfOptions& options)
     : options_(options), filter_(options.filter), matcher_(options.filter.scan_matcher) {}
@@ -86,9 +92,13 @@ Pose2 RbpfMapper::chooseIncrement(Utime utime, const Pose2& measured, const Matc
   // precision) and at most half as far from that guess.
   const Eigen::Vector3d sigma = MotionModel(options_.filter.motion_model).sigmas(measured);
   const double off = std::max(2.0 * options_.filter.resolution_m, 3.0 * std::hypot(sigma.x(), sigma.y()));
+  // And the match must be about as good as the previous scan's: when both guesses are far
+  // off (odometry that stalled, then jumped) the better of two bad matches proves nothing.
   size_t chosen = 0;
   const double measured_distance = distance(measured);
-  if (measured_distance > off) {
+  const bool good_match = last_match_score_ < 0.0 || best_score >= kGoodMatchFraction * last_match_score_;
+  last_match_score_ = best_score;
+  if (measured_distance > off && good_match) {
     for (size_t g = 1; g < guesses.size(); ++g) {
       const double d = distance(guesses[g].increment);
       if (d < 0.5 * measured_distance && d < distance(guesses[chosen].increment)) chosen = g;

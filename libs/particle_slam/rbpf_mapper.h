@@ -37,7 +37,7 @@ struct UpdateGateOptions {
 // particle (their motion-model draws and the step's increment).
 struct RbpfExtraPredictionOptions {
   mapping::ExtraPrediction reversed_odometry{true, 0.02};   // the increment with its translation reversed
-  mapping::ExtraPrediction constant_velocity{true, 0.1};    // the previous scan's increment continued
+  mapping::ExtraPrediction constant_velocity{false, 0.1};   // the previous scan's increment continued
   template <class V> void visit(V& v) {
     v("reversed_odometry", reversed_odometry);
     v("constant_velocity", constant_velocity);
@@ -127,6 +127,7 @@ class RbpfMapper : public mapping::Mapper {
   Pose2 corrected_odometry_;   // chained chosen increments: steps_ and scans_ are in this frame
   Pose2 last_increment_;
   double last_increment_dt_s_ = 0.0;
+  double last_match_score_ = -1.0;  // per beam, of the last scan matched in chooseIncrement
   mutable std::vector<Pose2> best_path_;
   mutable int best_path_steps_ = -1;
   mutable int best_path_particle_ = -1;
