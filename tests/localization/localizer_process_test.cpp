@@ -127,6 +127,8 @@ TEST_CASE("cairn-localizer offline finds the robot with no initial pose by scan-
 
 TEST_CASE("cairn-localizer rejects bad initial poses and beamless scans, keeping the last pose as stale") {
   const SimData& sim = simData();
+  const std::string algorithm = GENERATE(std::string("amcl"), std::string("scan_to_map"));
+  INFO(algorithm);
   // The sim log with INITIAL_POSE NaN at 2 s, off the map at 3 s, good at 4 s, and no
   // valid beam in any scan from 20 s to 22 s.
   const std::string bad = tempPath("bad.lcmlog");
@@ -160,13 +162,14 @@ TEST_CASE("cairn-localizer rejects bad initial poses and beamless scans, keeping
       writer.write(event->utime, event->channel, event->data.data(), event->data.size());
     }
   }
-  const std::string out = tempPath("bad_out.lcmlog");
-  const std::string cfg = config("wait", sim.map, "");
+  const std::string out = tempPath("bad_out_" + algorithm + ".lcmlog");
+  const std::string cfg = config("wait_" + algorithm, sim.map, "algorithm: " + algorithm);
   std::ofstream(cfg, std::ios::app) << "  start: wait\n";
   REQUIRE(runChild({bin("localizer"), "--config", cfg, "--offline", bad, "-o", out}) == 0);
   const auto status = messages<cairn::localization_status_t>(out, "LOCALIZATION_STATUS");
   REQUIRE(!status.empty());
   CHECK(status.front().state == "uninitialized");
+  CHECK(status.back().algorithm == algorithm);
   CHECK(status.back().num_rejected_initial_poses == 2);
   CHECK(status.back().num_bad_scans >= 19);
   CHECK(status.back().num_bad_scans <= 21);
@@ -196,14 +199,20 @@ TEST_CASE("cairn-localizer rejects bad initial poses and beamless scans, keeping
 
 TEST_CASE("cairn-localizer with a map that does not load stays up and says why") {
   const SimData& sim = simData();
-  const std::string out = tempPath("nomap.lcmlog");
-  const std::string cfg = config("nomap", tempPath("absent_map.yaml"), "");
+  // Absent, an image cut short, and YAML that is not a map.
+  std::ofstream(tempPath("short.pgm"), std::ios::binary) << "P5\n200 200\n255\n" << std::string(1000, '\xfe');
+  std::ofstream(tempPath("short.yaml")) << "image: short.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n";
+  std::ofstream(tempPath("garbage.yaml")) << "[this is: not, a map\n";
+  const std::string map = GENERATE(std::string("absent_map"), std::string("short"), std::string("garbage"));
+  INFO(map);
+  const std::string out = tempPath("nomap_" + map + ".lcmlog");
+  const std::string cfg = config("nomap_" + map, tempPath(map + ".yaml"), "");
   REQUIRE(runChild({bin("localizer"), "--config", cfg, "--offline", sim.log, "-o", out}) == 0);
   const auto status = messages<cairn::localization_status_t>(out, "LOCALIZATION_STATUS");
   REQUIRE(status.size() >= 50);
   CHECK(status.back().state == "no_map");
   CHECK(status.back().lost);
-  CHECK(status.back().problem.find("absent_map.yaml") != std::string::npos);
+  CHECK(status.back().problem.find(map == "short" ? "short.pgm" : map + ".yaml") != std::string::npos);
   CHECK(messages<cairn::pose2_stamped_t>(out, "POSE_LOCALIZED").empty());
 }
 
