@@ -37,6 +37,8 @@ const std::vector<Preset> kPresets = {
     {"lidar_offset", {{"lidar_mount", "offset_x_m", -0.04, 0.01}, {"lidar_mount", "offset_y_m", 0.03, 0.01}}},
     {"time_offset", {{"lidar_time_offset", "lidar_time_offset_s", 0.03, 0.005}}},
     {"gyro", {{"gyro_bias_scale", "gyro_bias_radps", 0.008, 0.001}, {"gyro_bias_scale", "gyro_scale", 1.02, 0.005}}},
+    {"range", {{"range_scale", "range_scale", 1.02, 0.002 * 1.02}, {"range_bias", "range_bias_m", 0.03, 0.01}}},
+    {"slip_region", {{"region_slip", "slip_ratio", 0.25, 0.03}}},
     {"combined",
      {{"wheel_radii", "radius_ratio_right_left", 1.005, 0.001 * 1.005},
       {"track_width", "track_width_m", 0.33 * 1.03, 0.01 * 0.33 * 1.03},
@@ -66,7 +68,8 @@ int main(int argc, char** argv) {
   nlohmann::json results = nlohmann::json::array();
   int failures = 0;
   std::printf("| preset | effects named | parameter | true | recovered | ± | target | ok | held-out heading RMSE "
-              "before → after (deg) | s |\n|---|---|---|---|---|---|---|---|---|---|\n");
+              "before → after (deg) | held-out scan-to-map RMS before → after (mm) | s |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Preset& preset : kPresets) {
     const std::string dir = work + "/" + preset.name, log = dir + "/sim.lcmlog", report = dir + "/report";
     std::filesystem::create_directories(dir);
@@ -77,7 +80,7 @@ int main(int argc, char** argv) {
                              : -1;
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (cal != 0) {
-      std::printf("| %s | run failed | | | | | | no | | %.1f |\n", preset.name.c_str(), seconds);
+      std::printf("| %s | run failed | | | | | | no | | | %.1f |\n", preset.name.c_str(), seconds);
       ++failures;
       continue;
     }
@@ -98,9 +101,12 @@ int main(int argc, char** argv) {
                        {"slam_vs_ground_truth", r.at("slam_vs_ground_truth")}, {"parameters", nlohmann::json::array()}};
     const std::string heading = std::to_string(r.at("before").at("odometry_heading_rmse_deg").get<double>()).substr(0, 5) +
                                 " → " + std::to_string(r.at("after").at("odometry_heading_rmse_deg").get<double>()).substr(0, 5);
+    char scan[64];
+    std::snprintf(scan, sizeof(scan), "%.1f → %.1f", 1000.0 * r.at("before").value("scan_residual_rms_m", NAN),
+                  1000.0 * r.at("after").value("scan_residual_rms_m", NAN));
     if (preset.truth.empty()) {
-      std::printf("| %s | %s | | | | | | %s | %s | %.1f |\n", preset.name.c_str(), named.empty() ? "none" : named.c_str(),
-                  right_names ? "yes" : "no", heading.c_str(), seconds);
+      std::printf("| %s | %s | | | | | | %s | %s | %s | %.1f |\n", preset.name.c_str(),
+                  named.empty() ? "none" : named.c_str(), right_names ? "yes" : "no", heading.c_str(), scan, seconds);
       failures += right_names ? 0 : 1;
     }
     for (const Truth& t : preset.truth) {
@@ -112,9 +118,9 @@ int main(int argc, char** argv) {
       }
       const bool ok = right_names && std::abs(value - t.value) <= t.target;
       failures += ok ? 0 : 1;
-      std::printf("| %s | %s | %s.%s | %.6g | %.6g | %.2g | %.2g | %s | %s | %.1f |\n", preset.name.c_str(),
+      std::printf("| %s | %s | %s.%s | %.6g | %.6g | %.2g | %.2g | %s | %s | %s | %.1f |\n", preset.name.c_str(),
                   named.c_str(), t.effect.c_str(), t.parameter.c_str(), t.value, value, sd, t.target, ok ? "yes" : "no",
-                  heading.c_str(), seconds);
+                  heading.c_str(), scan, seconds);
       row["parameters"].push_back({{"effect", t.effect}, {"parameter", t.parameter}, {"true", t.value},
                                    {"recovered", value}, {"stddev", sd}, {"target", t.target}, {"ok", ok}});
     }

@@ -5,6 +5,10 @@ channels:
   ground_truth: GROUND_TRUTH
   wheel_source: auto          # ticks when the log has them, else the odometry poses
 max_passes: 3
+stack:
+  lidar_latency_correction_s: 0.0   # cairn-lidar-driver's driver.latency_correction_s when the log was recorded
+  lidar_range_scale: 1.0            # and its revolution.range_scale, range_bias_m
+  lidar_range_bias_m: 0.0
 calibration:
   windows:
     length_s: 2.0             # fitting windows (non-overlapping)
@@ -13,7 +17,18 @@ calibration:
     min_motion_m: 0.05
     min_turn_rad: 0.02
   selection:
-    candidates: [wheel_radii, track_width, lidar_mount, lidar_time_offset, gyro_bias_scale]
+    candidates: [wheel_radii, track_width, lidar_mount, lidar_time_offset, gyro_bias_scale, range_scale, range_bias,
+                 region_slip]
     train_fraction: 0.5
     bic_margin: 10.0
     min_heldout_improvement: 0.05
+    slip_cell_m: 2.0          # region_slip: the box is grown from grid cells this size
+    slip_min_z: 4.0           # whose forward residual per metre is this many standard errors off
+  scan_residuals:             # per-beam scan-to-map residuals (report, and the range bias fit)
+    neighbour_radius_m: 0.15
+    min_neighbours: 3
+    voxel_m: 0.03
+    bucket_s: 5.0             # map points from the query's 5 s bucket and the two beside it are left out
+    max_residual_m: 0.3
+    scan_stride: 2
+    beam_stride: 2

@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/laser_scan.h"
 #include "core/pose2.h"
 #include "core/time.h"
 #include "io/stamped_pose.h"
@@ -33,6 +34,7 @@ struct CalibData {
   std::vector<GyroSample> gyro;
   io::Trajectory reference;    // T_map_base from SLAM at scan stamps
   io::Trajectory ground_truth; // T_world_base, empty for real data
+  std::vector<LaserScan> scans; // for the scan-to-map residuals (no per-beam times or intensities)
 };
 
 // Appends one tick reading (cumulative counters) as wheel travel; the first reading is

@@ -5,22 +5,31 @@
 // part), a joint fit of the chosen effects, and the before/after errors.
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "calib/diagnosis.h"
 #include "calib/estimator.h"
+#include "calib/scan_residuals.h"
 
 namespace cairn::calib {
 
 struct SelectionOptions {
   std::vector<std::string> candidates{"wheel_radii", "track_width", "lidar_mount", "lidar_time_offset",
-                                      "gyro_bias_scale"};
+                                      "gyro_bias_scale", "range_scale", "range_bias", "region_slip"};
   double train_fraction = 0.5;            // the first part of the log fits, the rest scores
   double bic_margin = 10.0;               // an effect must lower BIC by more than this
   double min_heldout_improvement = 0.05;  // and the held-out weighted squares by this fraction
+  // region_slip: the box is proposed from where the forward residual per metre departs
+  // from its median: grid cells of this size, a seed cell this many standard errors off,
+  // grown by neighbours at least half as far off on the same side.
+  double slip_cell_m = 2.0;
+  double slip_min_z = 4.0;
   template <class V> void visit(V& v) {
     v("candidates", candidates);
+    v("slip_cell_m", slip_cell_m, options::Range(0.1, 100.0));
+    v("slip_min_z", slip_min_z, options::Range(0.0, 100.0));
     v("train_fraction", train_fraction, options::Range(0.1, 0.9));
     v("bic_margin", bic_margin, options::Range(-1e6, 1e6));
     v("min_heldout_improvement", min_heldout_improvement, options::Range(-10.0, 1.0));
@@ -30,9 +39,11 @@ struct SelectionOptions {
 struct CalibrationOptions {
   WindowOptions windows;
   SelectionOptions selection;
+  ScanResidualOptions scan_residuals;
   template <class V> void visit(V& v) {
     v("windows", windows);
     v("selection", selection);
+    v("scan_residuals", scan_residuals);
   }
 };
 
@@ -81,6 +92,9 @@ struct CalibrationResult {
   std::vector<Window> windows;
   std::vector<WindowResidual> residuals_before, residuals_after;  // all windows, declared vs final
   std::vector<CauseRelation> relations_before, relations_after;
+  double split_s = 0.0;  // fitting part before, held-out part after (seconds since the epoch)
+  RangeBiasFit range_bias;  // when range_bias is a candidate and there are scans
+  std::optional<Eigen::Vector4d> slip_region;  // the box region_slip was tried with, if one was proposed
 };
 
 // The data in seconds since an epoch, ready for the passes of the loop.
@@ -89,11 +103,19 @@ struct PreparedData {
   WheelTrack wheels;
   GyroTrack gyro;
   std::vector<TimedPose> reference;
+  const std::vector<LaserScan>* scans = nullptr;  // for scan-only effects (range bias)
+  double scan_time_shift_s = 0.0;
 };
-PreparedData prepare(const CalibData& data, double scan_time_shift_s);
+// `scans` (may be null: no scan-only effects) must outlive the result.
+PreparedData prepare(const CalibData& data, double scan_time_shift_s, const std::vector<LaserScan>* scans = nullptr);
 
 CalibrationResult calibrate(const PreparedData& data, const DeclaredModel& declared,
                             const CalibrationOptions& options);
+
+// The box (x_min, y_min, x_max, y_max) where the wheels slip, if the forward residuals of
+// `model` per metre of path point to one.
+std::optional<Eigen::Vector4d> proposeSlipRegion(const ModelState& model, const Predictor& predictor,
+                                                 const std::vector<Window>& windows, const SelectionOptions& options);
 
 // Errors of `model` over the windows against their reference.
 ErrorFigures errorFigures(const ModelState& model, const Predictor& predictor, const std::vector<Window>& windows);

@@ -23,11 +23,16 @@ namespace cairn::calib {
 struct DeclaredModel {
   sensors::DiffDriveParameters odometry;
   Pose2 T_base_laser;
+  double lidar_latency_correction_s = 0.0;  // the lidar driver's, when the log was recorded
+  double lidar_range_scale = 1.0;           // and its range calibration
+  double lidar_range_bias_m = 0.0;
 };
 
-// Where a corrected value belongs: `file` is the config file in the config directory
-// (odometry.yaml, mapper.yaml) or "calibration.yaml" for quantities the stack has no
-// key for yet; `key` is its dotted key.
+// Where a corrected value belongs: `file` is the stack's config file, relative to
+// configs/, of the process that reads the key (drivers/base.yaml: cairn-base-driver,
+// drivers/lidar.yaml: cairn-lidar-driver, fusion.yaml: cairn-fusion, mapper.yaml:
+// cairn-mapper); `key` is its dotted key there. tests/calib loads every patched key with
+// that process's strict options. An effect no process can apply patches nothing.
 struct PatchEntry {
   std::string file;
   std::string key;
@@ -64,6 +69,9 @@ class Effect {
   virtual Pose2 slamIncrement(const double* /*p*/, const Pose2& T_base_increment) const { return T_base_increment; }
   // Gyro: measured = scale * true + bias.
   virtual void gyro(const double* /*p*/, double* /*scale*/, double* /*bias_radps*/) const {}
+  // An effect on the scans alone (range bias): the odometry residuals cannot see it; it is
+  // fitted and scored on the scan-to-map residuals instead (scan_residuals.h).
+  virtual bool scanOnly() const { return false; }
 
   virtual std::vector<ReportedValue> report(const double* p) const = 0;
   virtual std::vector<PatchEntry> patch(const double* p) const = 0;

@@ -62,8 +62,10 @@ TEST_CASE("region slip acts only inside its box, and the report and patch carry 
   const std::vector<double> scales{1.0, 1.01};
   const auto patch = radii.patch(scales.data());
   REQUIRE(patch.size() == 2);
-  CHECK(patch[1].file == "odometry.yaml");
+  CHECK(patch[1].file == "drivers/base.yaml");
+  CHECK(patch[1].key == "odometry.wheel_radius_right_m");
   CHECK(patch[1].value[0] == Approx(0.077 * 1.01));
+  CHECK(slip.patch(&p).empty());  // no process applies a slip map
 }
 
 TEST_CASE("dead reckoning through the model's effects matches the declared integration at identity") {

@@ -80,6 +80,15 @@ std::array<double, kNumComponents> scalesFrom(const ResidualSummary& s) {
   return sigma;
 }
 
+// A common scale of both wheel radii and a range scale are one signal against SLAM: with
+// both in the model the wheels keep their declared mean radius (the ratio is theirs).
+struct WheelMeanGauge {
+  template <class T> bool operator()(const T* p, T* r) const {
+    r[0] = (T(0.5) * (p[0] + p[1]) - T(1.0)) / T(1e-5);
+    return true;
+  }
+};
+
 void solve(FitResult* result, const Predictor& predictor, const std::vector<Window>& windows,
            const FitOptions& options, bool want_covariance) {
   ModelState& model = result->model;
@@ -91,6 +100,13 @@ void solve(FitResult* result, const Predictor& predictor, const std::vector<Wind
     problem.AddResidualBlock(new PriorCost(effects[k]->identity(), effects[k]->priorStddev()), nullptr, blocks[k]);
   }
   const bool any_gyro = model.has("gyro_bias_scale");
+  if (model.has("wheel_radii") && model.has("range_scale")) {
+    for (size_t k = 0; k < effects.size(); ++k) {
+      if (effects[k]->name() != "wheel_radii") continue;
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<WheelMeanGauge, 1, 2>(new WheelMeanGauge), nullptr,
+                               blocks[k]);
+    }
+  }
   for (const Window& w : windows) {
     auto* cost = new ceres::DynamicNumericDiffCostFunction<WindowCost, ceres::CENTRAL>(
         new WindowCost{&effects, &predictor, &w, result->sigma[kForward], result->sigma[kHeading]});

@@ -74,6 +74,24 @@ void writeFile(const std::filesystem::path& path, const std::string& text) {
   if (!out) throw std::runtime_error(path.string() + ": cannot write");
 }
 
+void addScanFigures(nlohmann::json* figures, const ScanResidualFigures& s) {
+  (*figures)["scan_residual_rms_m"] = s.rms_m;
+  (*figures)["scan_residual_mean_abs_m"] = s.mean_abs_m;
+  (*figures)["scan_residual_matched_fraction"] = s.matchedFraction();
+  (*figures)["scan_residual_beams"] = s.beams;
+}
+
+nlohmann::json scanJson(const ScanResidualFigures& s) {
+  return {{"scans", s.scans}, {"beams", s.beams}, {"matched", s.matched}, {"rms_m", s.rms_m},
+          {"mean_abs_m", s.mean_abs_m}};
+}
+
+std::string scanRow(const std::string& name, const ScanResidualFigures& s) {
+  return "| " + name + " | " + std::to_string(s.scans) + " | " + std::to_string(s.beams) + " | " +
+         fmt("%.1f", 100.0 * s.matchedFraction()) + " | " + fmt("%.4f", s.rms_m) + " | " + fmt("%.4f", s.mean_abs_m) +
+         " |\n";
+}
+
 nlohmann::json effectsJson(const std::vector<EffectEstimate>& estimates) {
   nlohmann::json effects = nlohmann::json::array();
   for (const auto& e : estimates) {
@@ -103,6 +121,12 @@ nlohmann::json toJson(const LoopReport& report) {
   const CalibrationResult& r = report.final;
   const nlohmann::json effects = effectsJson(r.effects);
   nlohmann::json before = nlohmann::json(r.before.asMap()), after = nlohmann::json(r.after.asMap());
+  if (!report.iterations.empty()) {
+    // Scan-to-map: the reference of the first pass (SLAM with the declared model) and of
+    // the last (SLAM with the fitted one).
+    addScanFigures(&before, report.iterations.front().scan_residuals);
+    addScanFigures(&after, report.iterations.back().scan_residuals_fitted);
+  }
   nlohmann::json iterations = nlohmann::json::array();
   for (const auto& it : report.iterations) {
     nlohmann::json rounds = nlohmann::json::array();
@@ -112,11 +136,17 @@ nlohmann::json toJson(const LoopReport& report) {
                           {"effects", effectsJson(it.effects)},
                           {"yaw_rate_lag_s", it.lag.valid ? nlohmann::json(it.lag.lag_s) : nlohmann::json(nullptr)},
                           {"selection", rounds},
+                          {"scan_residuals", scanJson(it.scan_residuals)},
+                          {"scan_residuals_fitted", scanJson(it.scan_residuals_fitted)},
                           {"slam_vs_ground_truth", toJson(it.slam_truth)}});
   }
   nlohmann::json patch = nlohmann::json::object();
   for (const auto& [file, keys] : patchByFile(r.effects)) {
     for (const auto& [key, value] : keys) patch[file][key] = value.size() == 1 ? nlohmann::json(value[0]) : nlohmann::json(value);
+  }
+  nlohmann::json not_patched = nlohmann::json::array();
+  for (const auto& e : r.effects) {
+    if (e.patch.empty()) not_patched.push_back({{"effect", e.name}, {"reason", "no process of the stack applies it"}});
   }
   nlohmann::json slam = nlohmann::json::object();
   if (!report.iterations.empty()) {
@@ -134,6 +164,7 @@ nlohmann::json toJson(const LoopReport& report) {
                                    report.declared.T_base_laser.yaw()}}}},
           {"effects", effects},
           {"significant_effects_remaining", !report.converged},
+          {"reference_given", report.reference_given},
           {"loop_stopped", report.stop_reason},
           {"before", before},
           {"after", after},
@@ -141,9 +172,12 @@ nlohmann::json toJson(const LoopReport& report) {
            {{"fit_windows", r.num_fit_windows},
             {"test_windows", r.num_test_windows},
             {"note", "errors over windows of fixed path length in the held-out part of the log, against the final SLAM "
-                     "reference; 'before' is the declared model, 'after' the model fitted on the other part"}}},
+                     "reference; 'before' is the declared model, 'after' the model fitted on the other part; "
+                     "scan_residual_*: per-beam distances of the held-out part's scans to the map of the other scans, "
+                     "at the first pass's SLAM poses (before) and the last pass's (after)"}}},
           {"slam_vs_ground_truth", slam},
           {"config_patch", patch},
+          {"not_patched", not_patched},
           {"diagnosis", {{"before", relationsJson(r.relations_before)}, {"after", relationsJson(r.relations_after)}}},
           {"iterations", iterations},
           {"fit_summary", r.fit_summary}};
@@ -151,8 +185,9 @@ nlohmann::json toJson(const LoopReport& report) {
 
 std::string configPatchYaml(const std::vector<EffectEstimate>& effects) {
   std::ostringstream out;
-  out << "# Corrections found by cairn-calibrate, by config file and dotted key. calibration.yaml\n"
-         "# holds quantities the stack has no key for yet.\n";
+  out << "# Corrections found by cairn-calibrate: config files relative to configs/ (drivers/base.yaml:\n"
+         "# cairn-base-driver, drivers/lidar.yaml: cairn-lidar-driver, fusion.yaml: cairn-fusion,\n"
+         "# mapper.yaml: cairn-mapper), each with the dotted keys that process reads.\n";
   const auto by_file = patchByFile(effects);
   if (by_file.empty()) out << "{}\n";
   for (const auto& [file, keys] : by_file) {
@@ -187,7 +222,10 @@ std::string toMarkdown(const LoopReport& report) {
     }
     md << "\n";
   }
-  if (report.converged) {
+  if (report.reference_given) {
+    md << "\nOne pass against the given reference trajectory (`--reference`): SLAM was not rerun with the fitted "
+          "model, so the loop has not confirmed the effects.\n";
+  } else if (report.converged) {
     md << "\nThe last pass found what the pass before found: no further significant effect remains.\n";
   } else if (report.stop_reason == "oscillating") {
     md << "\nThe loop did not settle: rerunning SLAM with the effect made it vanish, and without it made it return. "
@@ -201,6 +239,14 @@ std::string toMarkdown(const LoopReport& report) {
   md << "| model | windows | translation RMSE (m) | translation / path (%) | heading RMSE (deg) | gyro heading RMSE "
         "(deg) |\n|---|---|---|---|---|---|\n";
   md << figuresRow("declared (before)", r.before) << figuresRow("calibrated (after)", r.after);
+  if (!report.iterations.empty()) {
+    md << "\n## Scan-to-map residuals\n\nEvery " << "queried beam of the held-out part's scans against the map of "
+          "the other scans (scans within one time bucket left out), at the SLAM poses of a pass; the residual is the "
+          "distance to the line through the map points around the endpoint.\n\n| SLAM pass | scans | beams | matched (%) "
+          "| RMS (m) | mean abs (m) |\n|---|---|---|---|---|---|\n";
+    md << scanRow("first (declared model)", report.iterations.front().scan_residuals)
+       << scanRow("last (calibrated model)", report.iterations.back().scan_residuals_fitted);
+  }
   if (!report.iterations.empty() && report.declared_slam_truth.available) {
     md << "\n## SLAM against ground truth\n\n| SLAM run | ATE RMSE (m) | ATE heading (deg) | relation RMSE (m) | "
           "relation heading (deg) |\n|---|---|---|---|---|\n";
@@ -236,6 +282,9 @@ std::string toMarkdown(const LoopReport& report) {
   md << "\nPlots: `residuals_forward_m.svg`, `residuals_lateral_m.svg`, `residuals_heading_rad.svg`, "
         "`residuals_gyro_rad.svg` (red before, blue after).\n\n## Config patch\n\n```yaml\n"
      << configPatchYaml(r.effects) << "```\n";
+  for (const auto& e : r.effects) {
+    if (e.patch.empty()) md << "\n" << e.name << " is reported, not patched: no process of the stack applies it.\n";
+  }
   return md.str();
 }
 

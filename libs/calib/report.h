@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "calib/calibrator.h"
+#include "calib/scan_residuals.h"
 #include "calib/truth_metrics.h"
 
 namespace cairn::calib {
@@ -21,6 +22,8 @@ struct LoopIteration {
   LagEstimate lag;
   std::vector<SelectionRound> rounds;
   TruthMetrics slam_truth;  // the SLAM reference of this pass against ground truth
+  ScanResidualFigures scan_residuals;         // of this pass's reference, held-out part, ranges as logged
+  ScanResidualFigures scan_residuals_fitted;  // the same with the range model this pass found
 };
 
 struct LoopReport {
@@ -30,7 +33,8 @@ struct LoopReport {
   std::vector<LoopIteration> iterations;
   CalibrationResult final;  // the last pass
   bool converged = false;   // the last pass found the effects of the one before
-  std::string stop_reason;  // settled, oscillating, pass limit
+  std::string stop_reason;  // settled, oscillating, pass limit, reference given
+  bool reference_given = false;  // --reference: one pass against a given trajectory
 };
 
 nlohmann::json toJson(const LoopReport& report);

@@ -22,11 +22,13 @@ TEST_CASE("report.json holds the effects with parameters and stddev, before, aft
   CHECK(e.at("stddev").at("wheel_radius_right_m").get<double>() > 0.0);
   CHECK(j.at("before").at("odometry_heading_rmse_deg").get<double>() >
         j.at("after").at("odometry_heading_rmse_deg").get<double>());
-  CHECK(j.at("config_patch").at("odometry.yaml").contains("wheel_radius_right_m"));
+  CHECK(j.at("config_patch").at("drivers/base.yaml").contains("odometry.wheel_radius_right_m"));
+  CHECK(j.at("not_patched").empty());
   CHECK(j.at("significant_effects_remaining") == false);
   const std::string md = toMarkdown(report);
   CHECK(md.find("wheel_radii") != std::string::npos);
-  CHECK(configPatchYaml(report.final.effects).find("odometry.yaml:\n  wheel_radius_left_m: ") != std::string::npos);
+  CHECK(configPatchYaml(report.final.effects).find("drivers/base.yaml:\n  odometry.wheel_radius_left_m: ") !=
+        std::string::npos);
 }
 
 TEST_CASE("an empty patch is valid YAML and plots render with non-finite points left out") {

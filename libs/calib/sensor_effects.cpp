@@ -27,7 +27,7 @@ std::vector<PatchEntry> LidarMountEffect::patch(const double* p) const {
 namespace cairn::calib {
 
 std::vector<std::string> builtinEffectNames() {
-  return {"wheel_radii", "track_width", "lidar_mount", "lidar_time_offset", "gyro_bias_scale"};
+  return {"wheel_radii", "track_width", "lidar_mount", "lidar_time_offset", "gyro_bias_scale", "range_scale", "range_bias"};
 }
 
 std::unique_ptr<Effect> makeEffect(const std::string& name, const DeclaredModel& declared) {
@@ -36,6 +36,8 @@ std::unique_ptr<Effect> makeEffect(const std::string& name, const DeclaredModel&
   if (name == "lidar_mount") return std::make_unique<LidarMountEffect>(declared);
   if (name == "lidar_time_offset") return std::make_unique<TimeOffsetEffect>(declared);
   if (name == "gyro_bias_scale") return std::make_unique<GyroEffect>(declared);
+  if (name == "range_scale") return std::make_unique<RangeScaleEffect>(declared);
+  if (name == "range_bias") return std::make_unique<RangeBiasEffect>(declared);
   throw std::invalid_argument("unknown effect '" + name + "'");
 }
 

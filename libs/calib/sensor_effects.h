@@ -35,8 +35,47 @@ class TimeOffsetEffect : public Effect {
   std::vector<double> priorStddev() const override { return {0.2}; }
   double odometryTime(const double* p, double t_scan_s) const override { return t_scan_s - p[0]; }
   std::vector<ReportedValue> report(const double* p) const override { return {{"lidar_time_offset_s", p[0]}}; }
+  // The lidar driver stamps scans at reception minus latency_correction_s: late stamps
+  // need a larger correction.
   std::vector<PatchEntry> patch(const double* p) const override {
-    return {{"calibration.yaml", "lidar_time_offset_s", {p[0]}}};
+    return {{"drivers/lidar.yaml", "driver.latency_correction_s", {declared_.lidar_latency_correction_s + p[0]}}};
+  }
+};
+
+// Ranges read `scale` times the true range: SLAM builds a world scaled by it and sees every
+// translation scaled. Against wheel odometry this is the same signal as a common scale of
+// both wheel radii; the selection takes the one-parameter explanation when both fit.
+class RangeScaleEffect : public Effect {
+ public:
+  using Effect::Effect;
+  std::string name() const override { return "range_scale"; }
+  std::string description() const override { return "the lidar's ranges are scaled (SLAM's world is scaled by it)"; }
+  std::vector<std::string> parameterNames() const override { return {"scale"}; }
+  std::vector<double> identity() const override { return {1.0}; }
+  std::vector<double> priorStddev() const override { return {0.05}; }
+  Pose2 slamIncrement(const double* p, const Pose2& T) const override { return Pose2(p[0] * T.x(), p[0] * T.y(), T.yaw()); }
+  std::vector<ReportedValue> report(const double* p) const override { return {{"range_scale", p[0]}}; }
+  // The log's ranges were (raw - b0) / s0 and read scale * true: raw = s0 * scale * true + b0.
+  std::vector<PatchEntry> patch(const double* p) const override {
+    return {{"drivers/lidar.yaml", "revolution.range_scale", {declared_.lidar_range_scale * p[0]}}};
+  }
+};
+
+// Ranges read `bias_m` long. SLAM stays self-consistent along a wall seen from one side,
+// but a wall seen at changing incidence moves by bias * cos(incidence): revisits disagree.
+class RangeBiasEffect : public Effect {
+ public:
+  using Effect::Effect;
+  std::string name() const override { return "range_bias"; }
+  std::string description() const override { return "the lidar's ranges read long or short by a constant"; }
+  std::vector<std::string> parameterNames() const override { return {"bias_m"}; }
+  std::vector<double> identity() const override { return {0.0}; }
+  std::vector<double> priorStddev() const override { return {0.1}; }
+  bool scanOnly() const override { return true; }
+  std::vector<ReportedValue> report(const double* p) const override { return {{"range_bias_m", p[0]}}; }
+  std::vector<PatchEntry> patch(const double* p) const override {
+    return {{"drivers/lidar.yaml", "revolution.range_bias_m",
+             {declared_.lidar_range_scale * p[0] + declared_.lidar_range_bias_m}}};
   }
 };
 
@@ -57,7 +96,7 @@ class GyroEffect : public Effect {
     return {{"gyro_bias_radps", p[0]}, {"gyro_scale", p[1]}};
   }
   std::vector<PatchEntry> patch(const double* p) const override {
-    return {{"calibration.yaml", "gyro_bias_radps", {p[0]}}, {"calibration.yaml", "gyro_scale", {p[1]}}};
+    return {{"fusion.yaml", "imu.gyro_bias_radps", {p[0]}}, {"fusion.yaml", "imu.gyro_scale", {p[1]}}};
   }
 };
 

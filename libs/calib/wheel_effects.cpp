@@ -17,8 +17,8 @@ std::vector<ReportedValue> WheelRadiiEffect::report(const double* p) const {
 }
 
 std::vector<PatchEntry> WheelRadiiEffect::patch(const double* p) const {
-  return {{"odometry.yaml", "wheel_radius_left_m", {declared_.odometry.wheel_radius_left_m * p[0]}},
-          {"odometry.yaml", "wheel_radius_right_m", {declared_.odometry.wheel_radius_right_m * p[1]}}};
+  return {{"drivers/base.yaml", "odometry.wheel_radius_left_m", {declared_.odometry.wheel_radius_left_m * p[0]}},
+          {"drivers/base.yaml", "odometry.wheel_radius_right_m", {declared_.odometry.wheel_radius_right_m * p[1]}}};
 }
 
 std::vector<ReportedValue> TrackWidthEffect::report(const double* p) const {
@@ -26,7 +26,7 @@ std::vector<ReportedValue> TrackWidthEffect::report(const double* p) const {
 }
 
 std::vector<PatchEntry> TrackWidthEffect::patch(const double* p) const {
-  return {{"odometry.yaml", "track_width_m", {declared_.odometry.track_width_m * p[0]}}};
+  return {{"drivers/base.yaml", "odometry.track_width_m", {declared_.odometry.track_width_m * p[0]}}};
 }
 
 std::string RegionSlipEffect::description() const {
@@ -49,10 +49,7 @@ std::vector<ReportedValue> RegionSlipEffect::report(const double* p) const {
           {"box_x_max_m", box_xyxy_m_[2]}, {"box_y_max_m", box_xyxy_m_[3]}};
 }
 
-std::vector<PatchEntry> RegionSlipEffect::patch(const double* p) const {
-  return {{"calibration.yaml", "slip_regions[0].box_xyxy_m",
-           {box_xyxy_m_[0], box_xyxy_m_[1], box_xyxy_m_[2], box_xyxy_m_[3]}},
-          {"calibration.yaml", "slip_regions[0].slip_ratio", {p[0]}}};
-}
+// No process applies a slip map to the odometry: the region is reported, not patched.
+std::vector<PatchEntry> RegionSlipEffect::patch(const double*) const { return {}; }
 
 }  // namespace cairn::calib

@@ -48,7 +48,7 @@ std::optional<LaserScan> RevolutionAssembler::add(const rplidar::Sample& sample)
     have_start_ = true;
   }
   if (!have_start_) return finished;  // the partial revolution before the first start
-  const double range_m = sample.distance_mm / 1000.0;
+  const double range_m = (sample.distance_mm / 1000.0 - options_.range_bias_m) / options_.range_scale;
   current_.ranges_m.push_back(sample.distance_mm > 0 ? static_cast<float>(range_m)
                                                      : std::numeric_limits<float>::infinity());
   current_.angles_rad.push_back(static_cast<float>(toRadians(sample.angle_deg)));

@@ -24,12 +24,18 @@ struct RevolutionOptions {
   double range_min_m = 0.15;
   double range_max_m = 12.0;
   int min_beams = 100;            // revolutions with fewer samples are dropped (counted)
+  // Range calibration (cairn-calibrate's range_scale and range_bias): the device reads
+  // range_scale * true range + range_bias_m, so the scan carries (reading - bias) / scale.
+  double range_scale = 1.0;
+  double range_bias_m = 0.0;
   template <class V> void visit(V& v) {
     v("upside_down", upside_down);
     v("angle_offset_deg", angle_offset_deg, options::Range(-360.0, 360.0));
     v("range_min_m", range_min_m, options::Range(0.0, 100.0));
     v("range_max_m", range_max_m, options::Range(0.01, 100.0));
     v("min_beams", min_beams, options::Range(1, 100000));
+    v("range_scale", range_scale, options::Range(0.5, 2.0));
+    v("range_bias_m", range_bias_m, options::Range(-1.0, 1.0));
   }
 };
 

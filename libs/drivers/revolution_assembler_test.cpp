@@ -44,6 +44,21 @@ TEST_CASE("one revolution becomes one scan stamped and timed per beam") {
   CHECK(scan.intensities[3] == 40.0f);
 }
 
+TEST_CASE("the range calibration takes the bias off the reading and divides by the scale") {
+  RevolutionOptions options;
+  options.min_beams = 10;
+  options.range_scale = 1.02;
+  options.range_bias_m = 0.03;
+  RevolutionAssembler assembler(options, 0.0);
+  std::vector<LaserScan> scans;
+  for (int i = 0; i < 400 * 2; ++i) {
+    if (auto scan = assembler.add(sample(i, 400, 1'000'000, 100'000))) scans.push_back(*scan);
+  }
+  REQUIRE(scans.size() == 1);
+  CHECK(scans[0].ranges_m[8] == Approx((2.0 - 0.03) / 1.02));
+  CHECK(std::isinf(scans[0].ranges_m[7]));  // no return stays no return
+}
+
 TEST_CASE("an upside-down mount with an offset maps device angles counter-clockwise") {
   RevolutionOptions options;
   options.upside_down = true;

@@ -24,12 +24,26 @@ struct ChannelOptions {
   }
 };
 
+// What the stack ran with beyond odometry.yaml and mapper.yaml, for the config patch.
+struct StackOptions {
+  double lidar_latency_correction_s = 0.0;  // cairn-lidar-driver's driver.latency_correction_s
+  double lidar_range_scale = 1.0;           // and its revolution.range_scale and range_bias_m
+  double lidar_range_bias_m = 0.0;
+  template <class V> void visit(V& v) {
+    v("lidar_latency_correction_s", lidar_latency_correction_s, options::Range(-1.0, 10.0));
+    v("lidar_range_scale", lidar_range_scale, options::Range(0.5, 2.0));
+    v("lidar_range_bias_m", lidar_range_bias_m, options::Range(-1.0, 1.0));
+  }
+};
+
 struct CalibrateConfig {
   ChannelOptions channels;
+  StackOptions stack;
   int max_passes = 3;  // SLAM runs; the loop ends earlier when a pass finds what the one before found
   calib::CalibrationOptions calibration;
   template <class V> void visit(V& v) {
     v("channels", channels);
+    v("stack", stack);
     v("max_passes", max_passes, options::Range(1, 10));
     v("calibration", calibration);
   }

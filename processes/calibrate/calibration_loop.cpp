@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "calib/sensor_effects.h"
+#include "io/tum.h"
 #include "log_input.h"
 #include "log_rewrite.h"
 #include "mapper_child.h"
@@ -57,11 +58,12 @@ calib::LoopReport runLoop(const LoopRequest& request) {
   const auto mapper = options::loadFile<mapper::MapperProcessOptions>(mapper_config);
   const auto config = options::loadFile<CalibrateConfig>((dir / "calibrate.yaml").string());
   for (const auto& name : config.calibration.selection.candidates) {
-    if (name == "region_slip") continue;
+    if (name == "region_slip") continue;  // needs a box: proposed from the residuals
     calib::makeEffect(name, {});  // throws for an unknown name before any work is done
   }
   const auto& m = mapper.process.lidar_mount_xyyaw;
-  const calib::DeclaredModel declared{odometry, Pose2(m[0], m[1], m[2])};
+  const calib::DeclaredModel declared{odometry, Pose2(m[0], m[1], m[2]), config.stack.lidar_latency_correction_s,
+                                      config.stack.lidar_range_scale, config.stack.lidar_range_bias_m};
 
   LogInput input = readLogInput(request.log_path, config.channels, mapper.process.scan_channel,
                                 mapper.process.odometry_channel, odometry);
@@ -75,6 +77,61 @@ calib::LoopReport runLoop(const LoopRequest& request) {
   report.log_path = request.log_path;
   report.config_dir = request.config_dir;
   report.declared = declared;
+
+  // One pass of the loop against a reference in the declared base frame at the original
+  // scan stamps: residuals, selection, fit, and the scan-to-map residuals of the reference.
+  std::vector<Eigen::Vector2d> positions;  // where the base was at each wheel sample, by the last reference
+  auto analyse = [&](int pass, const io::Trajectory& slam, const io::Trajectory& reference) {
+    input.data.reference = reference;
+    const calib::PreparedData prepared = calib::prepare(input.data, input.scan_time_shift_s, &input.data.scans);
+    positions = calib::positionsAt(prepared.reference, prepared.wheels);
+    calib::CalibrationResult result = calib::calibrate(prepared, declared, config.calibration);
+    calib::LoopIteration iteration;
+    iteration.index = pass;
+    iteration.reference_poses = static_cast<int>(slam.size());
+    iteration.effects = result.effects;
+    iteration.lag = result.lag;
+    iteration.rounds = result.rounds;
+    // Restamped scans: SLAM poses are stamped at their mid-sweep time on the odometry clock.
+    iteration.slam_truth = calib::truthMetrics(slam, input.data.ground_truth);
+    if (!prepared.reference.empty()) {
+      // The held-out part's scans at this pass's SLAM poses: ranges as logged, and with
+      // the range bias this pass found (if it found one).
+      const double t1 = prepared.reference.back().t_s + 1.0;
+      iteration.scan_residuals = calib::scanToMapResiduals(input.data.scans, prepared.reference, prepared.epoch,
+                                                           input.scan_time_shift_s, declared.T_base_laser, {},
+                                                           result.split_s, t1, config.calibration.scan_residuals);
+      iteration.scan_residuals_fitted = iteration.scan_residuals;
+      for (const auto& e : result.effects) {
+        if (e.name != "range_bias") continue;
+        iteration.scan_residuals_fitted = calib::scanToMapResiduals(
+            input.data.scans, prepared.reference, prepared.epoch, input.scan_time_shift_s, declared.T_base_laser,
+            {1.0, -e.parameters[0]}, result.split_s, t1, config.calibration.scan_residuals);
+      }
+    }
+    std::string names;
+    for (const auto& e : iteration.effects) {
+      names += (names.empty() ? "" : "; ") + e.name;
+      for (const auto& v : e.reported) names += " " + v.name + "=" + std::to_string(v.value);
+    }
+    spdlog::info("calibrate: pass {}: {} SLAM poses; held-out scan-to-map residual RMS {:.4f} m ({} of {} beams), "
+                 "{:.4f} m with this pass's model; effects: {}",
+                 pass, slam.size(), iteration.scan_residuals.rms_m, iteration.scan_residuals.matched,
+                 iteration.scan_residuals.beams, iteration.scan_residuals_fitted.rms_m, names.empty() ? "none" : names);
+    report.iterations.push_back(iteration);
+    return result;
+  };
+
+  if (!request.reference_path.empty()) {
+    io::TumReadResult tum = io::readTum(request.reference_path);
+    if (tum.trajectory.size() < 2) throw std::runtime_error(request.reference_path + ": fewer than two poses");
+    report.reference_given = true;
+    report.stop_reason = "reference given";
+    report.final = analyse(0, tum.trajectory, tum.trajectory);
+    report.converged = false;
+    return report;
+  }
+
   if (!input.data.ground_truth.empty()) {
     // The stack as it ran: the declared model and the scans as stamped, for the baseline.
     const std::string prefix = (fs::path(request.work_dir) / "declared").string();
@@ -104,7 +161,8 @@ calib::LoopReport runLoop(const LoopRequest& request) {
     const double scan_shift_s = input.scan_time_shift_s - time_offset_s;
     RewriteRequest rewrite{request.log_path, prefix + ".lcmlog", mapper.process.scan_channel,
                            mapper.process.odometry_channel,
-                           calib::deadReckoning(model, input.data.wheels, {}, odometry.track_width_m), scan_shift_s};
+                           calib::deadReckoning(model, input.data.wheels, positions, odometry.track_width_m),
+                           scan_shift_s};
     rewriteLog(rewrite);
     writeMapperConfig(prefix + "_mapper.yaml", mapper_config,
                       {T_base_laser_used.x(), T_base_laser_used.y(), T_base_laser_used.yaw()});
@@ -115,28 +173,9 @@ calib::LoopReport runLoop(const LoopRequest& request) {
     // The reference in the declared base frame and at the original scan stamps, so that
     // every pass measures the effects against the declared model.
     const Pose2 T_used_declared = T_base_laser_used * declared.T_base_laser.inverse();
-    input.data.reference.clear();
-    for (const auto& p : slam) {
-      input.data.reference.push_back({p.utime - secondsToUtime(scan_shift_s), p.pose * T_used_declared});
-    }
-    const calib::PreparedData prepared = calib::prepare(input.data, input.scan_time_shift_s);
-    calib::CalibrationResult result = calib::calibrate(prepared, declared, config.calibration);
-
-    calib::LoopIteration iteration;
-    iteration.index = pass;
-    iteration.reference_poses = static_cast<int>(slam.size());
-    iteration.effects = result.effects;
-    iteration.lag = result.lag;
-    iteration.rounds = result.rounds;
-    // Restamped scans: SLAM poses are stamped at their mid-sweep time on the odometry clock.
-    iteration.slam_truth = calib::truthMetrics(slam, input.data.ground_truth);
-    report.iterations.push_back(iteration);
-    std::string names;
-    for (const auto& e : iteration.effects) {
-      names += (names.empty() ? "" : "; ") + e.name;
-      for (const auto& v : e.reported) names += " " + v.name + "=" + std::to_string(v.value);
-    }
-    spdlog::info("calibrate: pass {}: {} SLAM poses; effects: {}", pass, slam.size(), names.empty() ? "none" : names);
+    io::Trajectory reference;
+    for (const auto& p : slam) reference.push_back({p.utime - secondsToUtime(scan_shift_s), p.pose * T_used_declared});
+    calib::CalibrationResult result = analyse(pass, slam, reference);
 
     report.converged = settled(model, result);
     model = result.final_model;

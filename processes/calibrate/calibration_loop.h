@@ -15,6 +15,10 @@ struct LoopRequest {
   std::string config_dir;  // odometry.yaml, mapper.yaml, calibrate.yaml
   std::string work_dir;    // rewritten logs and SLAM runs
   std::string mapper_executable;
+  // A shortcut: a SLAM trajectory (TUM, T_map_base of the declared base frame at the scan
+  // stamps) that cairn-mapper already made from this log with the declared configs. One
+  // pass against it; SLAM is not rerun with the fitted model.
+  std::string reference_path;
   bool keep_work = false;
 };
 

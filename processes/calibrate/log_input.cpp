@@ -52,6 +52,13 @@ LogInput readLogInput(const std::string& path, const ChannelOptions& channels, c
         continue;
       }
       ++in.scans;
+      LaserScan scan;
+      scan.utime = msg.utime;
+      scan.range_min_m = msg.range_min_m;
+      scan.range_max_m = msg.range_max_m;
+      scan.ranges_m = msg.ranges_m;
+      scan.angles_rad = msg.angles_rad;
+      in.data.scans.push_back(std::move(scan));
       if (msg.num_beams > 0) {
         shift_sum += std::accumulate(msg.time_offset_s.begin(), msg.time_offset_s.end(), 0.0) / msg.num_beams;
       }

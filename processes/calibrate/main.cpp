@@ -34,6 +34,10 @@ int main(int argc, char** argv) {
       ->required()->check(CLI::ExistingDirectory);
   app.add_option("--report", report_dir, "directory for report.json, report.md, config_patch.yaml and plots")->required();
   app.add_option("--mapper", request.mapper_executable, "the cairn-mapper to run (default: beside this program)");
+  app.add_option("--reference", request.reference_path,
+                 "shortcut: a TUM trajectory cairn-mapper made from LOG with the declared configs; one pass "
+                 "against it, SLAM not rerun")
+      ->check(CLI::ExistingFile);
   app.add_flag("--keep-work", request.keep_work, "keep the rewritten logs in REPORT/work");
   CLI11_PARSE(app, argc, argv);
   spdlog::set_default_logger(spdlog::stderr_color_st("stderr"));

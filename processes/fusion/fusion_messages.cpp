@@ -67,8 +67,8 @@ Observation fromMsg(const cairn::imu_t& msg, const ImuConversion& options) {
       R_base_imu * Eigen::Map<const RowMajor3>(msg.angular_velocity_covariance) * R_base_imu.transpose();
   const Eigen::Matrix3d accel_cov =
       R_base_imu * Eigen::Map<const RowMajor3>(msg.linear_acceleration_covariance) * R_base_imu.transpose();
-  o.z(kObsYawRate) = rate_base.z();
-  o.covariance(kObsYawRate, kObsYawRate) = rate_cov(2, 2);
+  o.z(kObsYawRate) = (rate_base.z() - options.gyro_bias_radps) / options.gyro_scale;
+  o.covariance(kObsYawRate, kObsYawRate) = rate_cov(2, 2) / (options.gyro_scale * options.gyro_scale);
   o.z(kObsAx) = accel_base.x();
   o.z(kObsAy) = accel_base.y();
   o.covariance.block<2, 2>(kObsAx, kObsAx) = accel_cov.topLeftCorner<2, 2>();

@@ -26,7 +26,7 @@ Observation fromMsg(const cairn::wheel_odometry_t& msg);
 Eigen::Matrix3d mountRotation(const ImuConversion& options);
 // Yaw of the base when the orientation is given, yaw rate, and ax, ay, all rotated
 // from the IMU into base_link by the mount (gravity removed when the orientation
-// allows it and the options ask).
+// allows it and the options ask); the yaw rate corrected by the gyro bias and scale.
 Observation fromMsg(const cairn::imu_t& msg, const ImuConversion& options);
 // x, y, yaw with the message covariance (a SLAM or localizer correction).
 Observation fromMsg(const cairn::pose2_stamped_t& msg);

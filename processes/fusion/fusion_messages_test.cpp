@@ -60,6 +60,16 @@ TEST_CASE("an IMU without orientation gives yaw rate and accelerations, no yaw")
   CHECK(o.z(kObsAx) == 0.0);
 }
 
+TEST_CASE("the gyro bias and scale from cairn-calibrate correct the yaw rate and its variance") {
+  ImuConversion options;
+  options.gyro_bias_radps = 0.01;
+  options.gyro_scale = 1.05;
+  const Observation o = fromMsg(restingImu(), options);
+  CHECK(o.z(kObsYawRate) == Approx((0.2 - 0.01) / 1.05));
+  CHECK(o.covariance(kObsYawRate, kObsYawRate) == Approx(1e-4 / (1.05 * 1.05)));
+  CHECK_THROWS_AS(options::loadString<ImuConversion>("gyro_scale: 0.0"), options::Error);
+}
+
 TEST_CASE("an IMU with orientation gives yaw, and gravity leaves the accelerations of a tilted IMU") {
   cairn::imu_t msg = restingImu();
   const Eigen::Quaterniond q = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) *

@@ -44,11 +44,17 @@ struct ImuConversion {
   // A TF_STATIC static_transform_t whose child_frame_id is the IMU messages' frame_id
   // replaces the mount's yaw (the 2D message has no roll or pitch: those stay).
   bool mount_yaw_from_tf_static = true;
+  // The gyro's calibration about the base's z axis (cairn-calibrate's gyro_bias_scale):
+  // it reads scale * true yaw rate + bias, so the fused yaw rate is (reading - bias) / scale.
+  double gyro_bias_radps = 0.0;
+  double gyro_scale = 1.0;
   template <class V> void visit(V& v) {
     v("remove_gravity", remove_gravity);
     v("gravity_mps2", gravity_mps2, options::Range(0.0, 20.0));
     v("mount_rpy_rad", mount_rpy_rad, options::Size(3));
     v("mount_yaw_from_tf_static", mount_yaw_from_tf_static);
+    v("gyro_bias_radps", gyro_bias_radps, options::Range(-1.0, 1.0));
+    v("gyro_scale", gyro_scale, options::Range(0.5, 2.0));
   }
   bool isValid(std::string* error) const {
     for (double a : mount_rpy_rad) {

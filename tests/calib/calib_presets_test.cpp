@@ -74,6 +74,8 @@ void check(const std::string& preset, const std::vector<Expected>& expected) {
   CHECK(report.contains("before"));
   CHECK(report.contains("after"));
   CHECK(report.contains("config_patch"));
+  CHECK(report.at("before").contains("scan_residual_rms_m"));
+  CHECK(report.at("after").at("scan_residual_matched_fraction").get<double>() > 0.5);
   if (!expected.empty()) {
     CHECK(report.at("after").at("odometry_translation_rmse_m").get<double>() <=
           report.at("before").at("odometry_translation_rmse_m").get<double>());
@@ -86,6 +88,10 @@ TEST_CASE("cairn-calibrate finds nothing on the preset with no undeclared effect
 
 TEST_CASE("cairn-calibrate recovers the lidar offset within 1 cm") {
   check("lidar_offset", {{"lidar_mount", "offset_x_m", -0.04, 0.01}, {"lidar_mount", "offset_y_m", 0.03, 0.01}});
+}
+
+TEST_CASE("cairn-calibrate recovers the range scale within 0.2% and the range bias") {
+  check("range", {{"range_scale", "range_scale", 1.02, 0.002 * 1.02}, {"range_bias", "range_bias_m", 0.03, 0.01}});
 }
 
 TEST_CASE("cairn-calibrate names every effect of the combined preset and recovers each") {
