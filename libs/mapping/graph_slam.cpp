@@ -107,6 +107,7 @@ ScanResult GraphSlam::addScan(Utime utime, const RangeData& scan_base) {
     result.T_map_base = snapshot->T_global_local * result.T_local_base;
     return result;
   }
+  if (!odometryAt(utime)) ++num_scans_without_odometry_;
   const Pose2 predicted = predict(utime);
   LocalSlamResult local = local_slam_.addScan(utime, scan_base, predicted, alternativePredictions(utime, predicted));
   last_odometry_at_scan_ = odometryAt(utime);
@@ -173,6 +174,7 @@ MapperStatus GraphSlam::status() const {
   MapperStatus status;
   status.num_scans = static_cast<int>(scans_.size());
   status.num_dropped_scans = num_dropped_scans_;
+  status.num_scans_without_odometry = num_scans_without_odometry_;
   status.num_nodes = static_cast<int>(nodes_.size());
   status.num_submaps = static_cast<int>(submaps_.size());
   status.num_constraints = snapshot->num_constraints;

@@ -69,6 +69,7 @@ class GraphSlam : public Mapper {
   std::vector<NodeRecord> nodes_;
   std::vector<std::shared_ptr<const Submap>> submaps_;
   int num_dropped_scans_ = 0;
+  int num_scans_without_odometry_ = 0;
   std::optional<Pose2> last_odometry_at_scan_;
 };
 

@@ -24,16 +24,26 @@ GraphSlamOptions testOptions(bool background) {
   return options;
 }
 
+// Input faults the mapper must report and ride through.
+struct BadInput {
+  bool invalid_scans = false;     // every beam of every 25th scan is NaN
+  bool stamp_jumps = false;       // a 30 s gap in the stamps; every 40th scan also sent stamped in the past
+  bool missing_odometry = false;  // no odometry for one second
+};
+
 struct Run {
   std::vector<Pose2> truth;
   std::vector<Utime> stamps;
   std::vector<ScanResult> results;
   std::unique_ptr<GraphSlam> slam;
+  int num_sent_invalid = 0;
+  int num_sent_out_of_order = 0;
+  int num_reported_out_of_order = 0;
 };
 
 // Drives the loop with biased, noisy wheel odometry (2% scale, 0.5 degrees per step) and a
 // 1 cm range noise lidar.
-Run drive(const GraphSlamOptions& options, double step_m = 0.2) {
+Run drive(const GraphSlamOptions& options, double step_m = 0.2, const BadInput& bad = {}) {
   Run run;
   run.truth = testing::loopTrajectory(step_m, 4.0);
   run.slam = std::make_unique<GraphSlam>(options);
@@ -45,14 +55,23 @@ Run drive(const GraphSlamOptions& options, double step_m = 0.2) {
   std::normal_distribution<double> noise(0.0, 0.01);
   Pose2 T_odom_base;
   for (size_t k = 0; k < run.truth.size(); ++k) {
-    const Utime utime = 1'000'000 + static_cast<Utime>(k) * 100'000;
+    const Utime utime = 1'000'000 + static_cast<Utime>(k) * 100'000 + (bad.stamp_jumps && k >= 60 ? 30'000'000 : 0);
     if (k > 0) {
       const Pose2 delta = run.truth[k - 1].between(run.truth[k]);
       T_odom_base = T_odom_base * Pose2(1.02 * delta.x(), delta.y(), delta.yaw() + degToRad(0.5));
     }
-    run.slam->addOdometry(utime, T_odom_base);
+    if (!(bad.missing_odometry && k >= 100 && k < 110)) run.slam->addOdometry(utime, T_odom_base);
     RangeData scan = testing::simulateScan(world, run.truth[k], lidar);
     for (auto& p : scan.returns) p *= static_cast<float>(1.0 + noise(rng) / std::max(0.1f, p.norm()));
+    if (bad.invalid_scans && k % 25 == 7) {
+      for (auto& p : scan.returns) p = Eigen::Vector2f::Constant(std::nanf(""));
+      ++run.num_sent_invalid;
+    }
+    if (bad.stamp_jumps && k % 40 == 13) {
+      ++run.num_sent_out_of_order;
+      const ScanStatus status = run.slam->addScan(utime - 500'000, scan).status;
+      run.num_reported_out_of_order += status == ScanStatus::kOutOfOrder ? 1 : 0;
+    }
     run.results.push_back(run.slam->addScan(utime, scan));
     run.stamps.push_back(utime);
   }
@@ -63,6 +82,7 @@ Run drive(const GraphSlamOptions& options, double step_m = 0.2) {
 double maxTranslationError(const Run& run) {
   double worst = 0.0;
   for (size_t k = 0; k < run.truth.size(); ++k) {
+    if (run.results[k].status == ScanStatus::kNoValidPoints) continue;  // nothing to locate it by
     const Pose2 estimate = *run.slam->poseAt(run.stamps[k]);
     const Pose2 T_world_map = run.truth[0];  // the map frame is the first base pose
     worst = std::max(worst, ((T_world_map * estimate).translation() - run.truth[k].translation()).norm());
@@ -122,6 +142,27 @@ TEST_CASE("graph SLAM reports scans it cannot use") {
   CHECK(status.num_nodes == 1);
   REQUIRE(slam.poseAt(3000));
   CHECK(slam.poseAt(3000)->isApprox(Pose2(), 0.05));  // three points match to within a cell
+}
+
+
+TEST_CASE("graph SLAM reports bad input and keeps mapping through it") {
+  BadInput bad;
+  SECTION("scans with every beam invalid") { bad.invalid_scans = true; }
+  SECTION("stamps that jump forward and back") { bad.stamp_jumps = true; }
+  SECTION("a second without odometry") { bad.missing_odometry = true; }
+  const Run run = drive(testOptions(false), 0.2, bad);
+  int num_invalid = 0;
+  for (const auto& result : run.results) num_invalid += result.status == ScanStatus::kNoValidPoints ? 1 : 0;
+  CHECK(num_invalid == run.num_sent_invalid);
+  CHECK(run.num_reported_out_of_order == run.num_sent_out_of_order);
+  CHECK(run.slam->status().num_dropped_scans == run.num_sent_out_of_order);
+  CHECK(run.slam->status().num_scans == static_cast<int>(run.truth.size()));
+  CHECK(run.slam->status().num_loop_closures > 0);
+  // Ten scans without odometry, from its last sample on (half a second of extrapolation).
+  CHECK(run.slam->status().num_scans_without_odometry == (bad.missing_odometry ? 5 : 0));
+  // Without odometry the prediction is the last scans' velocity, a little worse than wheels;
+  // counting the gap's motion twice when odometry returns would be off by about a metre.
+  CHECK(maxTranslationError(run) < (bad.missing_odometry ? 0.25 : 0.1));
 }
 
 }  // namespace cairn::mapping

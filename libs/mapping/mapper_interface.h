@@ -40,6 +40,7 @@ struct MapperStatus {
   int num_loop_closures = 0;
   int num_optimizations = 0;
   double last_optimization_s = 0.0;
+  int num_scans_without_odometry = 0;  // predicted without odometry at the scan's stamp
 };
 
 // A SLAM back end fed with odometry and scans: graph SLAM now, a particle filter later.

@@ -184,10 +184,11 @@ void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
   getrusage(RUSAGE_SELF, &usage);
   const mapping::MapperStatus s = state.slam->status();
   spdlog::info("mapper: {} scans, {} nodes, {} submaps, {} loop closures; local SLAM per scan median {:.2f} ms, "
-               "p99 {:.2f} ms; peak RSS {:.0f} MB; beams: {} returns, {} misses, {} invalid",
+               "p99 {:.2f} ms; peak RSS {:.0f} MB; beams: {} returns, {} misses, {} invalid; scans: {} out of order, "
+               "{} without odometry",
                s.num_scans, s.num_nodes, s.num_submaps, s.num_loop_closures, 1e3 * percentile(state.latencies_s, 0.5),
                1e3 * percentile(state.latencies_s, 0.99), usage.ru_maxrss / 1024.0, state.beams.returns,
-               state.beams.misses, state.beams.invalid);
+               state.beams.misses, state.beams.invalid, s.num_dropped_scans, s.num_scans_without_odometry);
 }
 
 void attach(bus::Runtime& rt, const std::shared_ptr<State>& state, const Outputs& outputs) {
