@@ -5,9 +5,10 @@
 // later run can continue mapping from it or localize on its submaps.
 //
 // File layout: a msgpack array [magic "CAIRN_MAP_STATE", format version, body map]; the
-// body's keys are listed in map_state.cpp. Grids and point clouds are msgpack bin blobs of
-// little-endian float32. Loading checks everything (magic, version, types, sizes, finite
-// numbers, indices, stamp order) and throws MapStateError naming the file and the problem.
+// body's keys are listed in map_state.cpp, the checks in map_state_decode.cpp. Grids and
+// point clouds are msgpack bin blobs of little-endian float32. Loading checks everything
+// (magic, version, types, sizes, finite numbers, indices, stamp order) and throws
+// MapStateError naming the file and the problem.
 
 #include <memory>
 #include <optional>
@@ -26,6 +27,7 @@
 
 namespace cairn::mapping {
 
+constexpr char kMapStateMagic[] = "CAIRN_MAP_STATE";
 constexpr int kMapStateVersion = 1;
 
 class MapStateError : public std::runtime_error {

@@ -197,6 +197,7 @@ TEST_CASE("a map state with flipped bytes is refused or loads consistently, neve
       renderMapState(state);
       GraphSlam restored(state, state.options);
       restored.trajectory();
+      if (trial % 5 == 0) drive().feed(&restored, drive().truth.size() / 4, drive().truth.size() / 4 + 2);
     } catch (const MapStateError& e) {
       ++refused;
       CHECK(std::string(e.what()).rfind("flipped.state: ", 0) == 0);
