@@ -14,6 +14,8 @@
 #   REFERENCE=path.tum ... a whole-log trajectory for the in-map split (default: the graph
 #                          mapper's, build/bench/mapping/NAME.tum, when it exists)
 #   VARIANTS="a b" ...     localizer configs under configs/localizer/ (default NAME NAME_scan_to_map)
+#   MAP_FORMAT=state ...   the localizer loads the mapper's saved state (--save-state, msgpack)
+#                          instead of its PGM+YAML export; outputs in BUILD_DIR/bench/localization/NAME-state/
 #
 # Exits 77 (skip) when ../shared/data is absent. Outputs land in BUILD_DIR/bench/localization/NAME/
 # (NAME.json, NAME.md).
@@ -25,7 +27,12 @@ data=../shared/data
 relations=$data/slameval-relations/$name.relations
 [[ -f "$relations" ]] || { echo "skip: $relations not found"; exit 77; }
 bin=$build/bin
-out=$build/bench/localization/$name
+format=${MAP_FORMAT:-pgm}
+case $format in
+  pgm) out=$build/bench/localization/$name; map_file=map.yaml ;;
+  state) out=$build/bench/localization/$name-state; map_file=map.state ;;
+  *) echo "MAP_FORMAT is pgm or state"; exit 2 ;;
+esac
 mkdir -p "$out"
 variants=${VARIANTS:-"$name ${name}_scan_to_map"}
 for variant in $variants; do
@@ -68,10 +75,12 @@ PY
 )
 echo "first half: log time up to $t_half s"
 
-if [[ "${REUSE_MAP:-0}" != 1 || ! -f "$out/map.yaml" || ! -f "$out/mapper.tum" ]]; then
+if [[ "${REUSE_MAP:-0}" != 1 || ! -f "$out/$map_file" || ! -f "$out/mapper.tum" ]]; then
   start=$(date +%s)
+  state_args=()
+  [[ $format == state ]] && state_args=(--save-state "$out/map.state")
   "$bin/cairn-mapper" --config "configs/mapper/$name.yaml" --offline "$out/half.lcmlog" -o "$out/mapper.lcmlog" \
-    --trajectory-out "$out/mapper.tum" --map-out "$out/map.yaml" > "$out/mapper.txt" 2>&1
+    --trajectory-out "$out/mapper.tum" --map-out "$out/map.yaml" "${state_args[@]}" > "$out/mapper.txt" 2>&1
   echo "mapper over the first half: $(( $(date +%s) - start )) s wall"
 fi
 
@@ -81,7 +90,7 @@ yaw=$(python3 -c "import math; print(2 * math.atan2($qz, $qw))")
 localize() {  # localize RUN CONFIG [extra process lines]
   local run=$1 cfg=$2 extra=${3:-}
   printf 'extends: %s\nprocess:\n  map_file: %s\n  initial_pose_xyyaw: [%s, %s, %s]\n  initial_sigma_xyyaw: [0.1, 0.1, 0.05]\n%s' \
-    "$PWD/$cfg" "$PWD/$out/map.yaml" "$x" "$y" "$yaw" "$extra" > "$out/$run.yaml"
+    "$PWD/$cfg" "$PWD/$out/$map_file" "$x" "$y" "$yaw" "$extra" > "$out/$run.yaml"
   /usr/bin/time -f '%U %S %e' -o "$out/$run.time" \
     "$bin/cairn-localizer" --config "$out/$run.yaml" --offline "$full" -o "$out/$run.lcmlog" > "$out/$run.txt" 2>&1
   "$bin/cairn-trajectory" "$out/$run.lcmlog" --channel POSE_LOCALIZED -o "$out/$run.tum" > /dev/null 2>&1 || : > "$out/$run.tum"
