@@ -30,8 +30,8 @@ struct DeclaredModel {
 
 // Where a corrected value belongs: `file` is the stack's config file, relative to
 // configs/, of the process that reads the key (drivers/base.yaml: cairn-base-driver,
-// drivers/lidar.yaml: cairn-lidar-driver, fusion.yaml: cairn-fusion, mapper.yaml:
-// cairn-mapper); `key` is its dotted key there. tests/calib loads every patched key with
+// drivers/lidar.yaml: cairn-lidar-driver, fusion.yaml: cairn-fusion), or mapper.yaml, the
+// cairn-mapper config of the calibrator's config directory; `key` is its dotted key there. tests/calib loads every patched key with
 // that process's strict options. An effect no process can apply patches nothing.
 struct PatchEntry {
   std::string file;

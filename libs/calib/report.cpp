@@ -185,9 +185,9 @@ nlohmann::json toJson(const LoopReport& report) {
 
 std::string configPatchYaml(const std::vector<EffectEstimate>& effects) {
   std::ostringstream out;
-  out << "# Corrections found by cairn-calibrate: config files relative to configs/ (drivers/base.yaml:\n"
-         "# cairn-base-driver, drivers/lidar.yaml: cairn-lidar-driver, fusion.yaml: cairn-fusion,\n"
-         "# mapper.yaml: cairn-mapper), each with the dotted keys that process reads.\n";
+  out << "# Corrections found by cairn-calibrate, by config file and the dotted keys its process reads:\n"
+         "# drivers/base.yaml (cairn-base-driver), drivers/lidar.yaml (cairn-lidar-driver) and fusion.yaml\n"
+         "# (cairn-fusion) under configs/; mapper.yaml is the --config directory's (cairn-mapper).\n";
   const auto by_file = patchByFile(effects);
   if (by_file.empty()) out << "{}\n";
   for (const auto& [file, keys] : by_file) {

@@ -37,16 +37,12 @@ const std::map<std::string, std::function<std::string(const std::string&)>>& loa
   return m;
 }
 
-YAML::Node lookup(const YAML::Node& root, const std::string& dotted) {
-  YAML::Node node = YAML::Clone(root);
-  size_t start = 0;
-  for (;;) {
-    const size_t dot = dotted.find('.', start);
-    // reset(), not =: assigning a YAML::Node writes through to the node it refers to.
-    node.reset(node[dotted.substr(start, dot == std::string::npos ? std::string::npos : dot - start)]);
-    if (dot == std::string::npos || !node) return node;
-    start = dot + 1;
-  }
+// The value at a dotted key; const access, so that nothing is created on the way.
+YAML::Node lookup(const YAML::Node& node, const std::string& dotted) {
+  const size_t dot = dotted.find('.');
+  const YAML::Node child = node[dotted.substr(0, dot)];
+  if (dot == std::string::npos || !child) return child;
+  return lookup(child, dotted.substr(dot + 1));
 }
 
 // Sets a dotted key in a (nested) map.
@@ -96,7 +92,9 @@ TEST_CASE("every key of the config patch loads with the strict options of the pr
     INFO("patched file " << name);
     REQUIRE(loaders().count(name) == 1);  // a file no process of the stack reads is a defect
     YAML::Node patched(YAML::NodeType::Map);
-    patched["extends"] = std::filesystem::absolute("configs/" + name).string();
+    // mapper.yaml is the mapper config the log was mapped with (CONFIG_DIR/mapper.yaml).
+    const std::string base = name == "mapper.yaml" ? "configs/calib/sim/mapper.yaml" : "configs/" + name;
+    patched["extends"] = std::filesystem::absolute(base).string();
     for (const auto& key : file.second) assign(patched, key.first.as<std::string>(), key.second);
     const std::string path = (dir / (std::to_string(keys) + ".yaml")).string();
     std::ofstream(path) << YAML::Dump(patched) << "\n";
@@ -105,6 +103,7 @@ TEST_CASE("every key of the config patch loads with the strict options of the pr
       const std::string k = key.first.as<std::string>();
       INFO("key " << k);
       const YAML::Node value = lookup(loaded, k);
+      INFO("loaded: " << YAML::Dump(loaded));
       REQUIRE(value);
       if (key.second.IsSequence()) {
         REQUIRE(value.size() == key.second.size());
