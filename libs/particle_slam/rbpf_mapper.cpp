@@ -9,8 +9,9 @@
 namespace cairn::particle_slam {
 namespace {
 
-// An alternative increment needs a match scoring at least this fraction of the last scan's.
-constexpr double kGoodMatchFraction = 0.9;
+// An alternative increment needs a match scoring at least this fraction of the last scan's
+// (MIT CSAIL's stall-then-jump: 0.58).
+constexpr double kGoodMatchFraction = 0.7;
 
 }  // namespace
 
@@ -88,10 +89,11 @@ Pose2 RbpfMapper::chooseIncrement(Utime utime, const Pose2& measured, const Matc
            0.5 * std::abs(wrapAngle(implied.yaw() - increment.yaw()));  // 0.5 m per rad
   };
   // Another guess replaces the measured increment only when the match is clearly off the
-  // measured one (beyond 3 sigma of the motion model's noise and two cells, the matcher's
-  // precision) and at most half as far from that guess.
+  // measured one (beyond 3 sigma of the motion model's noise and one cell) and at most half
+  // as far from that guess. A two-cell floor ignores Freiburg 079's slow back-ups while
+  // turning (1.33 m instead of 0.100 m at 30 particles).
   const Eigen::Vector3d sigma = MotionModel(options_.filter.motion_model).sigmas(measured);
-  const double off = std::max(2.0 * options_.filter.resolution_m, 3.0 * std::hypot(sigma.x(), sigma.y()));
+  const double off = std::max(options_.filter.resolution_m, 3.0 * std::hypot(sigma.x(), sigma.y()));
   // And the match must be about as good as the previous scan's: when both guesses are far
   // off (odometry that stalled, then jumped) the better of two bad matches proves nothing.
   size_t chosen = 0;
