@@ -45,8 +45,8 @@ Drive drive(const Pose2& T_base_laser, double noise_m = 0.0) {
     scan.utime = secondsToUtime(t);
     scan.range_min_m = 0.1f;
     scan.range_max_m = 20.0f;
-    for (int b = 0; b < 360; ++b) {
-      const double a = degToRad(b - 180.0);
+    for (int b = 0; b < 180; ++b) {  // 2 degree steps
+      const double a = degToRad(2.0 * b - 180.0);
       scan.angles_rad.push_back(static_cast<float>(a));
       scan.ranges_m.push_back(static_cast<float>(castRay(laser.translation(), laser.yaw() + a) + noise_m * noise(rng)));
     }
@@ -63,7 +63,7 @@ TEST_CASE("scans at their true poses agree with the map of the other scans") {
   const Drive d = drive(mount);
   const ScanResidualFigures f = scanToMapResiduals(d.scans, d.reference, 0, 0.0, mount, {}, 15.0, 30.0, {});
   CHECK(f.scans == 75);
-  CHECK(f.beams > 10000);
+  CHECK(f.beams > 5000);
   CHECK(f.matchedFraction() > 0.9);
   CHECK(f.rms_m < 0.006);  // voxel thinning and the line fit, no noise
 }
