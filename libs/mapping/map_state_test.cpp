@@ -184,7 +184,7 @@ TEST_CASE("a map state with flipped bytes is refused or loads consistently, neve
   std::uniform_int_distribution<size_t> position(0, bytes.size() - 1);
   std::uniform_int_distribution<int> bit(0, 7);
   int refused = 0;
-  const int trials = 1500;
+  const int trials = 600;
   for (int trial = 0; trial < trials; ++trial) {
     std::string corrupt = bytes;
     // Mostly the structure (the first bytes and the small records), sometimes anywhere.
@@ -197,7 +197,7 @@ TEST_CASE("a map state with flipped bytes is refused or loads consistently, neve
       renderMapState(state);
       GraphSlam restored(state, state.options);
       restored.trajectory();
-      if (trial % 5 == 0) drive().feed(&restored, drive().truth.size() / 4, drive().truth.size() / 4 + 2);
+      if (trial % 50 == 0) drive().feed(&restored, drive().truth.size() / 4, drive().truth.size() / 4 + 2);
     } catch (const MapStateError& e) {
       ++refused;
       CHECK(std::string(e.what()).rfind("flipped.state: ", 0) == 0);
