@@ -18,7 +18,7 @@ local_slam:
     constant_velocity: {enabled: true, min_score_gain: 0.1}    # odometry that stalls, then jumps (MIT CSAIL)
     no_motion: {enabled: false, min_score_gain: 0.1}
     reversed_odometry: {enabled: true, min_score_gain: 0.02}   # odometry that loses its sign backing up (Freiburg 079)
-    max_acceleration_mps2: 3.0         # guesses needing more to follow the last scans' velocity are skipped
+    max_acceleration_mps2: 8.0         # guesses needing more to follow the last scans' velocity are skipped
   real_time_correlative_scan_matcher:
     linear_search_window_m: 0.1
     angular_search_window_deg: 20.0

@@ -30,8 +30,10 @@ struct ExtraPredictionOptions {
   ExtraPrediction reversed_odometry{true, 0.02};  // the odometry step with its translation reversed
   // A guess that would change the velocity of the last scans faster than this is not
   // physical and is not searched (a corridor scores a reversed step almost as well as the
-  // true one; a real robot that backs up slows down first).
-  double max_acceleration_mps2 = 3.0;
+  // true one; a real robot that backs up slows down first). Reversing at 1.2 m/s within
+  // one 0.2 s scan period (MIT CSAIL's false reversals) needs about 12 m/s^2; scan-matching
+  // jitter while turning on the spot (Freiburg 079) reaches about 6, and 3 broke that log.
+  double max_acceleration_mps2 = 8.0;
   template <class V> void visit(V& v) {
     v("constant_velocity", constant_velocity);
     v("no_motion", no_motion);
