@@ -9,21 +9,6 @@
 namespace cairn::mapping {
 namespace {
 
-// Options for a small synthetic world: Cartographer's defaults with smaller submaps and
-// search windows, so that a 50 m loop closes in a test-sized run.
-GraphSlamOptions testOptions(bool background) {
-  GraphSlamOptions options;
-  options.local_slam.submaps.num_range_data = 25;
-  options.local_slam.real_time_correlative_scan_matcher.angular_search_window_deg = 10.0;
-  options.pose_graph.run_in_background = background;
-  options.pose_graph.optimize_every_n_nodes = 40;
-  options.pose_graph.constraint_builder.sampling_ratio = 0.3;
-  options.pose_graph.constraint_builder.max_constraint_distance_m = 5.0;
-  options.pose_graph.constraint_builder.fast_correlative_scan_matcher.linear_search_window_m = 2.0;
-  options.pose_graph.constraint_builder.fast_correlative_scan_matcher.angular_search_window_deg = 15.0;
-  return options;
-}
-
 // Input faults the mapper must report and ride through.
 struct BadInput {
   bool invalid_scans = false;     // every beam of every 25th scan is NaN
@@ -93,7 +78,7 @@ double maxTranslationError(const Run& run) {
 }  // namespace
 
 TEST_CASE("graph SLAM closes a loop in a synthetic world and keeps the error small") {
-  const Run run = drive(testOptions(true));
+  const Run run = drive(testing::loopWorldSlamOptions(true));
   const MapperStatus status = run.slam->status();
   CAPTURE(status.num_nodes, status.num_submaps, status.num_constraints, status.num_loop_closures,
           status.num_optimizations, status.last_optimization_s);
@@ -117,8 +102,8 @@ TEST_CASE("graph SLAM closes a loop in a synthetic world and keeps the error sma
 }
 
 TEST_CASE("graph SLAM gives the same result with the back end in the background or inline") {
-  const Run background = drive(testOptions(true), 0.3);
-  const Run inline_run = drive(testOptions(false), 0.3);
+  const Run background = drive(testing::loopWorldSlamOptions(true), 0.3);
+  const Run inline_run = drive(testing::loopWorldSlamOptions(false), 0.3);
   CHECK(background.slam->status().num_loop_closures > 0);
   const auto a = background.slam->trajectory();
   const auto b = inline_run.slam->trajectory();
@@ -127,7 +112,7 @@ TEST_CASE("graph SLAM gives the same result with the back end in the background 
 }
 
 TEST_CASE("graph SLAM reports scans it cannot use") {
-  GraphSlam slam(testOptions(false));
+  GraphSlam slam(testing::loopWorldSlamOptions(false));
   RangeData empty;
   CHECK(slam.addScan(1000, empty).status == ScanStatus::kNoValidPoints);
   RangeData one;
@@ -150,7 +135,7 @@ TEST_CASE("graph SLAM reports bad input and keeps mapping through it") {
   SECTION("scans with every beam invalid") { bad.invalid_scans = true; }
   SECTION("stamps that jump forward and back") { bad.stamp_jumps = true; }
   SECTION("a second without odometry") { bad.missing_odometry = true; }
-  const Run run = drive(testOptions(false), 0.2, bad);
+  const Run run = drive(testing::loopWorldSlamOptions(false), 0.2, bad);
   int num_invalid = 0;
   for (const auto& result : run.results) num_invalid += result.status == ScanStatus::kNoValidPoints ? 1 : 0;
   CHECK(num_invalid == run.num_sent_invalid);

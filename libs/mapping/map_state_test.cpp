@@ -13,18 +13,6 @@
 namespace cairn::mapping {
 namespace {
 
-GraphSlamOptions testOptions(bool background) {
-  GraphSlamOptions options;
-  options.local_slam.submaps.num_range_data = 25;
-  options.local_slam.real_time_correlative_scan_matcher.angular_search_window_deg = 10.0;
-  options.pose_graph.run_in_background = background;
-  options.pose_graph.optimize_every_n_nodes = 40;
-  options.pose_graph.constraint_builder.max_constraint_distance_m = 5.0;
-  options.pose_graph.constraint_builder.fast_correlative_scan_matcher.linear_search_window_m = 2.0;
-  options.pose_graph.constraint_builder.fast_correlative_scan_matcher.angular_search_window_deg = 15.0;
-  return options;
-}
-
 // Odometry and scans around the loop world (2% odometry scale error, 1 cm range noise),
 // fed from step `begin` to `end`.
 struct Drive {
@@ -91,7 +79,7 @@ void requireSameTrajectory(const Mapper& a, const Mapper& b) {
 // A small state (about a quarter of the loop) for the corruption tests.
 const std::string& smallStateBytes() {
   static const std::string bytes = [] {
-    GraphSlam slam(testOptions(false));
+    GraphSlam slam(testing::loopWorldSlamOptions(false));
     drive().feed(&slam, 0, drive().truth.size() / 4);
     return encodeMapState(slam.captureState());
   }();
@@ -101,7 +89,7 @@ const std::string& smallStateBytes() {
 }  // namespace
 
 TEST_CASE("a saved graph SLAM state loads back to the identical map and poses") {
-  GraphSlam slam(testOptions(true));  // the back end in its thread: capture waits for it
+  GraphSlam slam(testing::loopWorldSlamOptions(true));  // the back end in its thread: capture waits for it
   const Drive& d = drive();
   d.feed(&slam, 0, d.truth.size());
   slam.finish();
@@ -111,7 +99,7 @@ TEST_CASE("a saved graph SLAM state loads back to the identical map and poses") 
   const MapState loaded = loadMapState(path);
   std::filesystem::remove(path);
 
-  CHECK(options::toYaml(loaded.options) == options::toYaml(testOptions(true)));
+  CHECK(options::toYaml(loaded.options) == options::toYaml(testing::loopWorldSlamOptions(true)));
   requireSameGrid(renderMapState(loaded), slam.occupancyGrid());
   GraphSlam restored(loaded, loaded.options);
   requireSameGrid(restored.occupancyGrid(), slam.occupancyGrid());
@@ -132,11 +120,11 @@ TEST_CASE("a saved graph SLAM state loads back to the identical map and poses") 
 TEST_CASE("mapping continued from a saved state matches mapping without the break") {
   const Drive& d = drive();
   const size_t half = d.truth.size() / 2;
-  GraphSlam whole(testOptions(false));
+  GraphSlam whole(testing::loopWorldSlamOptions(false));
   d.feed(&whole, 0, d.truth.size());
   whole.finish();
 
-  GraphSlam first(testOptions(false));
+  GraphSlam first(testing::loopWorldSlamOptions(false));
   d.feed(&first, 0, half);
   const MapState saved = decodeMapState(encodeMapState(first.captureState()), "<memory>");
   const int saved_nodes = static_cast<int>(saved.pose_graph.nodes.size());

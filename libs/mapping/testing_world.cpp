@@ -116,4 +116,16 @@ ProbabilityGrid mapFromPoses(const World& world, const std::vector<Pose2>& T_wor
   return grid;
 }
 
+GraphSlamOptions loopWorldSlamOptions(bool run_in_background) {
+  GraphSlamOptions options;
+  options.local_slam.submaps.num_range_data = 25;
+  options.local_slam.real_time_correlative_scan_matcher.angular_search_window_deg = 10.0;
+  options.pose_graph.run_in_background = run_in_background;
+  options.pose_graph.optimize_every_n_nodes = 40;
+  options.pose_graph.constraint_builder.max_constraint_distance_m = 5.0;
+  options.pose_graph.constraint_builder.fast_correlative_scan_matcher.linear_search_window_m = 2.0;
+  options.pose_graph.constraint_builder.fast_correlative_scan_matcher.angular_search_window_deg = 15.0;
+  return options;
+}
+
 }  // namespace cairn::mapping::testing

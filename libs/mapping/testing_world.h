@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "core/pose2.h"
+#include "mapping/graph_slam.h"
 #include "mapping/probability_grid.h"
 #include "mapping/range_data.h"
 
@@ -26,6 +27,10 @@ struct World {
 World makeRoom();
 // Two rooms joined by corridors around a central block: a loop of about 30 m.
 World makeLoopWorld();
+
+// Options for the loop world: Cartographer's defaults with smaller submaps and search
+// windows, so that a 30 m loop closes in a test-sized run.
+GraphSlamOptions loopWorldSlamOptions(bool run_in_background);
 
 struct LidarModel {
   int num_beams = 360;
