@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/options.h"
+#include "localizer_options.h"
 #include "markers/localization.h"
 #include "markers/mlp_localizer.h"
 #include "markers/odometry_filter.h"
@@ -17,15 +18,9 @@
 
 namespace cairn::localizer {
 
-struct ArucoProcessOptions {
+// odometry_channel "" = markers only: each marker pose that passes `gate` goes out as it is.
+struct ArucoProcessOptions : LocalizerChannels {
   std::string markers_channel = "CAMERA_MARKERS";
-  // "" = markers only: each marker pose that passes `gate` goes out as it is.
-  std::string odometry_channel = "ODOM_WHEEL";
-  std::string odometry_type = "wheel_odometry_t";  // or pose2_stamped_t (cairn-fusion's POSE_ODOM)
-  std::string initial_pose_channel = "INITIAL_POSE";
-  std::string pose_channel = "POSE_LOCALIZED";
-  std::string correction_channel = "TF_MAP_ODOM";
-  std::string status_channel = "LOCALIZATION_STATUS";
   std::string marker_status_channel = "MARKER_LOCALIZER_STATUS";
   std::vector<double> initial_sigma_xyyaw{0.05, 0.05, 0.1};  // for an INITIAL_POSE without covariance
   double max_odometry_gap_s = 0.5;  // a frame further than this from any odometry is dropped
@@ -33,12 +28,7 @@ struct ArucoProcessOptions {
   double lost_std_m = 0.1;          // position sigma beyond which the pose is not trusted (lost)
   template <class V> void visit(V& v) {
     v("markers_channel", markers_channel);
-    v("odometry_channel", odometry_channel);
-    v("odometry_type", odometry_type, options::OneOf{"wheel_odometry_t", "pose2_stamped_t"});
-    v("initial_pose_channel", initial_pose_channel);
-    v("pose_channel", pose_channel);
-    v("correction_channel", correction_channel);
-    v("status_channel", status_channel);
+    visitChannels(v);
     v("marker_status_channel", marker_status_channel);
     v("initial_sigma_xyyaw", initial_sigma_xyyaw, options::Size(3));
     v("max_odometry_gap_s", max_odometry_gap_s, options::Range(0.0, 60.0));

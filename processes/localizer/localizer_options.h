@@ -8,15 +8,27 @@
 
 namespace cairn::localizer {
 
-struct ProcessOptions {
-  std::string map_file;  // map_server PGM+YAML or a cairn-mapper --save-state file (see localization::loadMap)
-  std::string scan_channel = "LIDAR_SCAN";
+// The channels every localizer mode reads and writes (flat keys under `process:`).
+struct LocalizerChannels {
   std::string odometry_channel = "ODOM_WHEEL";
   std::string odometry_type = "wheel_odometry_t";  // or pose2_stamped_t (cairn-fusion's POSE_ODOM)
   std::string initial_pose_channel = "INITIAL_POSE";
   std::string pose_channel = "POSE_LOCALIZED";
   std::string correction_channel = "TF_MAP_ODOM";
   std::string status_channel = "LOCALIZATION_STATUS";
+  template <class V> void visitChannels(V& v) {
+    v("odometry_channel", odometry_channel);
+    v("odometry_type", odometry_type, options::OneOf{"wheel_odometry_t", "pose2_stamped_t"});
+    v("initial_pose_channel", initial_pose_channel);
+    v("pose_channel", pose_channel);
+    v("correction_channel", correction_channel);
+    v("status_channel", status_channel);
+  }
+};
+
+struct ProcessOptions : LocalizerChannels {
+  std::string map_file;  // map_server PGM+YAML or a cairn-mapper --save-state file (see localization::loadMap)
+  std::string scan_channel = "LIDAR_SCAN";
   std::vector<double> lidar_mount_xyyaw{0.0, 0.0, 0.0};  // T_base_laser
   std::string start = "global";  // "global": search the whole map; "pose": initial_pose_xyyaw; "wait": INITIAL_POSE
   std::vector<double> initial_pose_xyyaw{0.0, 0.0, 0.0};
@@ -26,12 +38,7 @@ struct ProcessOptions {
   template <class V> void visit(V& v) {
     v("map_file", map_file);
     v("scan_channel", scan_channel);
-    v("odometry_channel", odometry_channel);
-    v("odometry_type", odometry_type, options::OneOf{"wheel_odometry_t", "pose2_stamped_t"});
-    v("initial_pose_channel", initial_pose_channel);
-    v("pose_channel", pose_channel);
-    v("correction_channel", correction_channel);
-    v("status_channel", status_channel);
+    visitChannels(v);
     v("lidar_mount_xyyaw", lidar_mount_xyyaw, options::Size(3));
     v("start", start, options::OneOf{"global", "pose", "wait"});
     v("initial_pose_xyyaw", initial_pose_xyyaw, options::Size(3));
