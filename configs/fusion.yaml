@@ -22,6 +22,8 @@ imu:
   gravity_mps2: 9.80665
   mount_rpy_rad: [0.0, 0.0, 0.0]   # R_base_imu = Rz(yaw) Ry(pitch) Rx(roll)
   mount_yaw_from_tf_static: true   # a TF_STATIC for the IMU's frame replaces the yaw above
+  gyro_bias_radps: 0.0             # the gyro reads gyro_scale * yaw rate + bias (cairn-calibrate's gyro_bias_scale)
+  gyro_scale: 1.0
 gps:
   datum_from_first_fix: true     # else the datum below
   datum_latitude_deg: 0.0

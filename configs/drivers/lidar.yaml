@@ -16,5 +16,7 @@ revolution:
   range_min_m: 0.15
   range_max_m: 12.0
   min_beams: 100
+  range_scale: 1.0     # the device reads range_scale * range + range_bias_m (cairn-calibrate's range effects)
+  range_bias_m: 0.0
 channel: LIDAR_SCAN
 frame_id: laser
