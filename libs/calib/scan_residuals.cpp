@@ -16,7 +16,9 @@ struct MapPoint {
   int64_t bucket;
 };
 
-int64_t cellKey(int64_t ix, int64_t iy) { return (ix << 32) ^ (iy & 0xffffffffLL); }
+int64_t cellKey(int64_t ix, int64_t iy) {
+  return static_cast<int64_t>((static_cast<uint64_t>(ix) << 32) ^ (static_cast<uint64_t>(iy) & 0xffffffffULL));
+}
 
 struct PlacedScan {
   const LaserScan* scan;

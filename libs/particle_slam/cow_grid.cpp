@@ -117,8 +117,8 @@ mapping::OccupancyGrid CowGrid::toOccupancyGrid() const {
       if (tile == nullptr) continue;
       for (int i = 0; i < kTileSize * kTileSize; ++i) {
         if (!tile->cells[static_cast<size_t>(i)].known()) continue;
-        const int x = ((tx + tile_x0_) << kTileBits) + (i & kTileMask);
-        const int y = ((ty + tile_y0_) << kTileBits) + (i >> kTileBits);
+        const int x = (tx + tile_x0_) * kTileSize + (i & kTileMask);
+        const int y = (ty + tile_y0_) * kTileSize + (i >> kTileBits);
         min_x = std::min(min_x, x);
         max_x = std::max(max_x, x);
         min_y = std::min(min_y, y);
