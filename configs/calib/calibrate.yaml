@@ -5,6 +5,7 @@ channels:
   ground_truth: GROUND_TRUTH
   wheel_source: auto          # ticks when the log has them, else the odometry poses
 max_passes: 3
+deskew_scans: true            # SLAM and the scan residuals on sweeps moved to their mid-sweep instant with the model's odometry
 stack:
   lidar_latency_correction_s: 0.0   # cairn-lidar-driver's driver.latency_correction_s when the log was recorded
   lidar_range_scale: 1.0            # and its revolution.range_scale, range_bias_m

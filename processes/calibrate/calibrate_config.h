@@ -40,11 +40,15 @@ struct CalibrateConfig {
   ChannelOptions channels;
   StackOptions stack;
   int max_passes = 3;  // SLAM runs; the loop ends earlier when a pass finds what the one before found
+  // The reference SLAM runs on sweeps de-skewed to their mid-sweep instant with the
+  // odometry of the model under test (calib/deskew.h); false: the sweeps as recorded.
+  bool deskew_scans = true;
   calib::CalibrationOptions calibration;
   template <class V> void visit(V& v) {
     v("channels", channels);
     v("stack", stack);
     v("max_passes", max_passes, options::Range(1, 10));
+    v("deskew_scans", deskew_scans);
     v("calibration", calibration);
   }
 };

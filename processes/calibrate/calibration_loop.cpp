@@ -48,6 +48,19 @@ bool settled(const calib::ModelState& previous, const calib::CalibrationResult& 
   return true;
 }
 
+template <class ProcessOptions>
+RewriteRequest rewriteRequest(const std::string& input, const std::string& output, const ProcessOptions& process,
+                              io::Trajectory odometry, double scan_shift_s) {
+  RewriteRequest r;
+  r.input = input;
+  r.output = output;
+  r.scan_channel = process.scan_channel;
+  r.odometry_channel = process.odometry_channel;
+  r.odometry = std::move(odometry);
+  r.scan_shift_s = scan_shift_s;
+  return r;
+}
+
 }  // namespace
 
 calib::LoopReport runLoop(const LoopRequest& request) {
@@ -81,9 +94,10 @@ calib::LoopReport runLoop(const LoopRequest& request) {
   // One pass of the loop against a reference in the declared base frame at the original
   // scan stamps: residuals, selection, fit, and the scan-to-map residuals of the reference.
   std::vector<Eigen::Vector2d> positions;  // where the base was at each wheel sample, by the last reference
-  auto analyse = [&](int pass, const io::Trajectory& slam, const io::Trajectory& reference) {
+  auto analyse = [&](int pass, const io::Trajectory& slam, const io::Trajectory& reference,
+                     const std::vector<LaserScan>& scans) {
     input.data.reference = reference;
-    const calib::PreparedData prepared = calib::prepare(input.data, input.scan_time_shift_s, &input.data.scans);
+    const calib::PreparedData prepared = calib::prepare(input.data, input.scan_time_shift_s, &scans);
     positions = calib::positionsAt(prepared.reference, prepared.wheels);
     calib::CalibrationResult result = calib::calibrate(prepared, declared, config.calibration);
     calib::LoopIteration iteration;
@@ -98,14 +112,14 @@ calib::LoopReport runLoop(const LoopRequest& request) {
       // The held-out part's scans at this pass's SLAM poses: ranges as logged, and with
       // the range bias this pass found (if it found one).
       const double t1 = prepared.reference.back().t_s + 1.0;
-      iteration.scan_residuals = calib::scanToMapResiduals(input.data.scans, prepared.reference, prepared.epoch,
+      iteration.scan_residuals = calib::scanToMapResiduals(scans, prepared.reference, prepared.epoch,
                                                            input.scan_time_shift_s, declared.T_base_laser, {},
                                                            result.split_s, t1, config.calibration.scan_residuals);
       iteration.scan_residuals_fitted = iteration.scan_residuals;
       for (const auto& e : result.effects) {
         if (e.name != "range_bias") continue;
         iteration.scan_residuals_fitted = calib::scanToMapResiduals(
-            input.data.scans, prepared.reference, prepared.epoch, input.scan_time_shift_s, declared.T_base_laser,
+            scans, prepared.reference, prepared.epoch, input.scan_time_shift_s, declared.T_base_laser,
             {1.0, -e.parameters[0]}, result.split_s, t1, config.calibration.scan_residuals);
       }
     }
@@ -127,7 +141,7 @@ calib::LoopReport runLoop(const LoopRequest& request) {
     if (tum.trajectory.size() < 2) throw std::runtime_error(request.reference_path + ": fewer than two poses");
     report.reference_given = true;
     report.stop_reason = "reference given";
-    report.final = analyse(0, tum.trajectory, tum.trajectory);
+    report.final = analyse(0, tum.trajectory, tum.trajectory, input.data.scans);
     report.converged = false;
     return report;
   }
@@ -135,9 +149,8 @@ calib::LoopReport runLoop(const LoopRequest& request) {
   if (!input.data.ground_truth.empty()) {
     // The stack as it ran: the declared model and the scans as stamped, for the baseline.
     const std::string prefix = (fs::path(request.work_dir) / "declared").string();
-    RewriteRequest rewrite{request.log_path, prefix + ".lcmlog", mapper.process.scan_channel,
-                           mapper.process.odometry_channel,
-                           calib::deadReckoning({}, input.data.wheels, {}, odometry.track_width_m), 0.0};
+    RewriteRequest rewrite = rewriteRequest(request.log_path, prefix + ".lcmlog", mapper.process,
+                                            calib::deadReckoning({}, input.data.wheels, {}, odometry.track_width_m), 0.0);
     rewriteLog(rewrite);
     const io::Trajectory slam = runMapper({request.mapper_executable, mapper_config, rewrite.output, prefix});
     if (!request.keep_work) fs::remove(rewrite.output);
@@ -159,11 +172,22 @@ calib::LoopReport runLoop(const LoopRequest& request) {
     // odometry prior at the scan stamp, and a prior from another time pulls the
     // reference towards the odometry it is meant to check.
     const double scan_shift_s = input.scan_time_shift_s - time_offset_s;
-    RewriteRequest rewrite{request.log_path, prefix + ".lcmlog", mapper.process.scan_channel,
-                           mapper.process.odometry_channel,
-                           calib::deadReckoning(model, input.data.wheels, positions, odometry.track_width_m),
-                           scan_shift_s};
+    RewriteRequest rewrite = rewriteRequest(
+        request.log_path, prefix + ".lcmlog", mapper.process,
+        calib::deadReckoning(model, input.data.wheels, positions, odometry.track_width_m), scan_shift_s);
+    // De-skewed sweeps: SLAM's pose of a sweep is then the pose at the stamp
+    // (calib/deskew.h); the scan-to-map residuals use the same sweeps.
+    std::vector<LaserScan> deskewed;
+    if (config.deskew_scans) {
+      rewrite.deskew = true;
+      rewrite.mid_sweep_s = input.scan_time_shift_s;
+      rewrite.T_base_laser = T_base_laser_used;
+      rewrite.deskewed_scans = &deskewed;
+    }
     rewriteLog(rewrite);
+    if (rewrite.deskew_failures > 0) {
+      spdlog::info("calibrate: pass {}: {} scans outside the odometry left as recorded", pass, rewrite.deskew_failures);
+    }
     writeMapperConfig(prefix + "_mapper.yaml", mapper_config,
                       {T_base_laser_used.x(), T_base_laser_used.y(), T_base_laser_used.yaw()});
     const io::Trajectory slam =
@@ -175,7 +199,7 @@ calib::LoopReport runLoop(const LoopRequest& request) {
     const Pose2 T_used_declared = T_base_laser_used * declared.T_base_laser.inverse();
     io::Trajectory reference;
     for (const auto& p : slam) reference.push_back({p.utime - secondsToUtime(scan_shift_s), p.pose * T_used_declared});
-    calib::CalibrationResult result = analyse(pass, slam, reference);
+    calib::CalibrationResult result = analyse(pass, slam, reference, config.deskew_scans ? deskewed : input.data.scans);
 
     report.converged = settled(model, result);
     model = result.final_model;

@@ -3,6 +3,8 @@
 #include <algorithm>
 
 #include "bus/log_file.h"
+#include "bus/msg_conversion.h"
+#include "calib/deskew.h"
 #include "cairn/laser_scan_t.hpp"
 #include "cairn/wheel_odometry_t.hpp"
 
@@ -34,19 +36,39 @@ cairn::wheel_odometry_t odometryMsg(const io::StampedPose& p, const io::StampedP
 
 }  // namespace
 
-int64_t rewriteLog(const RewriteRequest& request) {
+int64_t rewriteLog(RewriteRequest& request) {
   std::vector<bus::LogEvent> events;
   bus::LogReader reader(request.input);
   const Utime shift = secondsToUtime(request.scan_shift_s);
+  sensors::PoseSource odometry;
+  if (request.deskew) {
+    for (const auto& p : request.odometry) odometry.add(p.utime, p.pose);
+  }
   while (auto event = reader.next()) {
     if (event->channel == request.odometry_channel) continue;
-    if (event->channel == request.scan_channel && shift != 0) {
+    if (event->channel == request.scan_channel && (shift != 0 || request.deskew)) {
       cairn::laser_scan_t msg{};
       if (msg.decode(event->data.data(), 0, static_cast<int>(event->data.size())) !=
           static_cast<int>(event->data.size())) {
         continue;  // the mapper would drop it too
       }
-      msg.utime += shift;
+      LaserScan scan;
+      if (request.deskew && bus::fromMsg(msg, &scan)) {
+        const Utime stamp = scan.utime;
+        if (calib::deskewToMidSweep(&scan, odometry, request.T_base_laser, request.mid_sweep_s,
+                                    request.mid_sweep_s - request.scan_shift_s)) {
+          msg = bus::toMsg(scan, msg.frame_id);
+          if (request.deskewed_scans) {
+            request.deskewed_scans->push_back(scan);
+            request.deskewed_scans->back().utime = stamp;
+          }
+        } else {
+          ++request.deskew_failures;
+          msg.utime += shift;
+        }
+      } else {
+        msg.utime += shift;
+      }
       event->utime += shift;
       event->data = encode(msg);
     }

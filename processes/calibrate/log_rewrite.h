@@ -2,10 +2,14 @@
 
 // The input log as the stack would have recorded it with the extended model: wheel
 // odometry re-integrated under the corrected wheel model (replacing any odometry in the
-// log), scan stamps moved by the estimated time offset, everything else unchanged.
+// log), scan stamps moved by the estimated time offset, everything else unchanged. With
+// `deskew`, every sweep is moved to its mid-sweep instant with that odometry (calib/deskew.h).
 
 #include <string>
+#include <vector>
 
+#include "core/laser_scan.h"
+#include "core/pose2.h"
 #include "io/stamped_pose.h"
 
 namespace cairn::calibrate {
@@ -15,9 +19,18 @@ struct RewriteRequest {
   std::string scan_channel, odometry_channel;
   io::Trajectory odometry;   // T_odom_base to publish on odometry_channel
   double scan_shift_s = 0.0; // added to every scan stamp
+  // De-skew: beam i of a scan stamped t was captured at odometry time
+  // t + scan_shift_s + time_offset_s[i] - mid_sweep_s; the scan is re-expressed at
+  // t + scan_shift_s with `odometry` and the laser at T_base_laser.
+  bool deskew = false;
+  double mid_sweep_s = 0.0;
+  Pose2 T_base_laser;
+  // When not null: every de-skewed scan, stamped back at its original stamp t.
+  std::vector<LaserScan>* deskewed_scans = nullptr;
+  int deskew_failures = 0;   // scans the odometry does not cover (passed on as they were)
 };
 
 // Returns the number of events written; throws std::runtime_error on I/O failure.
-int64_t rewriteLog(const RewriteRequest& request);
+int64_t rewriteLog(RewriteRequest& request);
 
 }  // namespace cairn::calibrate
