@@ -4,12 +4,12 @@
 #include <random>
 #include <vector>
 
+#include "core/odometry_motion_model.h"
 #include "core/options.h"
 #include "core/pose2.h"
 #include "core/time.h"
 #include "mapping/range_data.h"
 #include "particle_slam/cow_grid.h"
-#include "particle_slam/motion_model.h"
 #include "particle_slam/scan_matcher.h"
 
 namespace cairn::particle_slam {
@@ -40,7 +40,7 @@ struct ParticleFilterOptions {
   double resolution_m = 0.05;        // GMapping delta
   double max_usable_range_m = 30.0;  // GMapping maxUrange: longer returns clear space only
   int seed = 1;
-  MotionModelOptions motion_model;
+  OdometryMotionModelOptions motion_model;
   ScanMatcherOptions scan_matcher;
   ProposalOptions proposal;
   template <class V> void visit(V& v) {
@@ -124,7 +124,7 @@ class ParticleFilter {
   bool predicted_since_step_ = false;
 
   ParticleFilterOptions options_;
-  MotionModel motion_;
+  OdometryMotionModel motion_;
   ScanMatcher matcher_;
   std::mt19937_64 rng_;
   std::vector<Particle> particles_;

@@ -62,7 +62,7 @@ Pose2 RbpfMapper::chooseIncrement(Utime utime, const Pose2& measured, const Matc
   };
   std::vector<Guess> guesses = {{measured, nullptr, 0.0}};
   if (try_reversed) {
-    guesses.push_back({Pose2(-measured.x(), -measured.y(), measured.yaw()), &num_reversed_,
+    guesses.push_back({OdometryMotionModel::reversed(measured), &num_reversed_,
                        extra.reversed_odometry.min_score_gain});
   }
   if (try_constant_velocity) {
@@ -92,8 +92,7 @@ Pose2 RbpfMapper::chooseIncrement(Utime utime, const Pose2& measured, const Matc
   // measured one (beyond 3 sigma of the motion model's noise and one cell) and at most half
   // as far from that guess. A two-cell floor ignores Freiburg 079's slow back-ups while
   // turning (1.33 m instead of 0.100 m at 30 particles).
-  const Eigen::Vector3d sigma = MotionModel(options_.filter.motion_model).sigmas(measured);
-  const double off = std::max(options_.filter.resolution_m, 3.0 * std::hypot(sigma.x(), sigma.y()));
+  const double off = OdometryMotionModel(options_.filter.motion_model).clearlyOffM(measured, options_.filter.resolution_m);
   // And the match must be about as good as the previous scan's: when both guesses are far
   // off (odometry that stalled, then jumped) the better of two bad matches proves nothing.
   size_t chosen = 0;
