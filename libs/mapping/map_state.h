@@ -102,4 +102,23 @@ bool isMapStateFile(const std::string& path);
 // The state's map as GraphSlam::occupancyGrid() renders it: every submap at its global pose.
 OccupancyGrid renderMapState(const MapState& state);
 
+// A node-to-submap constraint as the pose graph holds it, with what checking it against
+// ground truth needs. A submap's frame is local SLAM's frame moved to the sensor position of
+// its first node (yaw as in the local frame), so a constraint's truth is the true motion
+// from a member node of the same submap, through that member's intra-submap constraint.
+struct ConstraintRecord {
+  int submap = 0;
+  int node = 0;
+  Utime node_utime = 0;
+  bool loop_closure = false;  // false: local SLAM's (the node went into the submap)
+  Pose2 T_submap_node;
+  // Mean probability of the node's loop-closure points in the submap's grid at T_submap_node
+  // (the branch-and-bound score is of the coarse pose before refinement, and is not kept).
+  double score = 0.0;
+  // The same relative pose from the optimised global poses: what the graph made of it.
+  Pose2 T_submap_node_optimized;
+};
+// Every constraint of the state's pose graph, in graph order.
+std::vector<ConstraintRecord> constraintRecords(const MapState& state);
+
 }  // namespace cairn::mapping

@@ -1,6 +1,6 @@
 // cairn-mapper: graph SLAM or (`algorithm: rbpf`) the particle filter over the bus, live or over a log:
 //   cairn-mapper --config configs/mapper/intel.yaml --offline IN.lcmlog -o OUT.lcmlog --trajectory-out traj.tum [--map-out map.yaml]
-//     [--save-state map.state] [--load-state earlier.state]
+//     [--save-state map.state] [--load-state earlier.state] [--constraints-out constraints.txt]
 
 #include "bus/runtime.h"
 #include "mapper_node.h"
@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
         app.add_option("--trajectory-out", outputs.trajectory_tum, "at the end, the optimised pose at every scan stamp (TUM)");
         app.add_option("--map-out", outputs.map_yaml, "at the end, the map as map_server PGM+YAML (MAP.yaml, MAP.pgm)");
         app.add_option("--save-state", outputs.state, "at the end (offline) or shutdown (live), graph SLAM's full state (msgpack)");
+        app.add_option("--constraints-out", outputs.constraints,
+                       "at the end, graph SLAM's node-to-submap constraints (loop closures and local SLAM's), one line each");
         app.add_option("--load-state", load_state, "continue mapping from a state saved by --save-state")
             ->check(CLI::ExistingFile);
       });

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 
@@ -149,14 +151,39 @@ void writeMap(const mapping::OccupancyGrid& grid, const std::string& path) {
   spdlog::info("mapper: wrote a {}x{} map to {}", grid.width, grid.height, path);
 }
 
-void saveState(State& state, const std::string& path) {
+void saveState(const mapping::MapState& saved, const std::string& path) {
   const auto start = std::chrono::steady_clock::now();
-  const mapping::MapState saved = state.graph_slam->captureState();
   mapping::saveMapState(path, saved);
   spdlog::info("mapper: saved the state ({} nodes, {} submaps, {} constraints, {:.1f} MB) to {} in {:.2f} s",
                saved.pose_graph.nodes.size(), saved.pose_graph.submaps.size(), saved.pose_graph.constraints.size(),
                static_cast<double>(std::filesystem::file_size(path)) / 1e6, path,
                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+
+// One line per constraint, for checking loop closures against ground truth (bench/mapping_sim).
+void writeConstraints(const mapping::MapState& saved, const std::string& path) {
+  std::FILE* out = std::fopen(path.c_str(), "w");
+  if (out == nullptr) throw std::runtime_error(path + ": cannot open for writing");
+  std::fprintf(out,
+               "# cairn-mapper constraints: kind submap node node_utime x_m y_m yaw_rad score residual_m residual_deg\n"
+               "# kind: loop (an accepted loop closure) or local (local SLAM inserted the node into the submap).\n"
+               "# x_m y_m yaw_rad: T_submap_node, the node's base pose in the submap frame (local SLAM's frame\n"
+               "# moved to the sensor position of the submap's first node). score: mean probability of the\n"
+               "# node's loop-closure points in the submap's grid at that pose. residual: how far the optimised\n"
+               "# graph (T_global_submap^-1 T_global_node) is from the constraint, translation and |yaw|.\n");
+  int num_loop_closures = 0;
+  for (const mapping::ConstraintRecord& c : mapping::constraintRecords(saved)) {
+    const Pose2 residual = c.T_submap_node.between(c.T_submap_node_optimized);
+    std::fprintf(out, "%s %d %d %lld %.9f %.9f %.9f %.6f %.6f %.4f\n", c.loop_closure ? "loop" : "local", c.submap,
+                 c.node, static_cast<long long>(c.node_utime), c.T_submap_node.x(), c.T_submap_node.y(),
+                 c.T_submap_node.yaw(), c.score, residual.translation().norm(), std::abs(residual.yaw()) * 180.0 / M_PI);
+    num_loop_closures += c.loop_closure ? 1 : 0;
+  }
+  const bool ok = std::fflush(out) == 0 && !std::ferror(out);
+  std::fclose(out);
+  if (!ok) throw std::runtime_error(path + ": write failed");
+  spdlog::info("mapper: wrote {} constraints ({} loop closures) to {}", saved.pose_graph.constraints.size(),
+               num_loop_closures, path);
 }
 
 void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
@@ -168,7 +195,11 @@ void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
   publishTrajectory(rt, state);
   publishStatus(rt, state);
   if (!outputs.map_yaml.empty()) writeMap(state.slam->occupancyGrid(), outputs.map_yaml);
-  if (!outputs.state.empty()) saveState(state, outputs.state);
+  if (!outputs.state.empty() || !outputs.constraints.empty()) {
+    const mapping::MapState saved = state.graph_slam->captureState();
+    if (!outputs.state.empty()) saveState(saved, outputs.state);
+    if (!outputs.constraints.empty()) writeConstraints(saved, outputs.constraints);
+  }
   if (state.num_skipped_before_state > 0) {
     spdlog::info("mapper: skipped {} scans already in the loaded state", state.num_skipped_before_state);
   }
@@ -237,6 +268,7 @@ void attachMapper(bus::Runtime& rt, MapperProcessOptions options, const Outputs&
 
 void attachRbpfMapper(bus::Runtime& rt, const RbpfMapperProcessOptions& options, const Outputs& outputs) {
   if (!outputs.state.empty()) throw std::runtime_error("--save-state needs graph SLAM: the particle filter saves no state");
+  if (!outputs.constraints.empty()) throw std::runtime_error("--constraints-out needs graph SLAM: the particle filter has no pose graph");
   auto rbpf = std::make_unique<particle_slam::RbpfMapper>(options.rbpf);
   auto* raw = rbpf.get();
   auto state = std::make_shared<State>(options.process, std::move(rbpf), "rbpf");

@@ -12,6 +12,7 @@ struct Outputs {
   std::string trajectory_tum;  // the optimised pose at every scan stamp
   std::string map_yaml;        // map_server PGM+YAML
   std::string state;           // graph SLAM's full state (msgpack, mapping/map_state.h)
+  std::string constraints;     // graph SLAM's pose-graph constraints, one text line each
 };
 
 // Wires graph SLAM to the bus: odometry and scans in; POSE_MAP (every scan), MAP,

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Loop-closure precision in simulation (issue 5): cairn-sim -> cairn-feature-extractor
+# (de-skewing only) -> cairn-mapper --constraints-out, every accepted loop closure checked
+# against GROUND_TRUTH by bench/mapping_sim/closure_precision.py: at least 99% must be within
+# 0.2 m and 2 deg, and there must be closures to check. The checker itself must see a
+# closure moved by 0.3 m as wrong.
+#   loop_closure_precision_test.sh BIN_DIR [MAPPER_CONFIG] [DURATION_S]
+set -u
+bin=$1
+config=${2:-bench/feature_extractor/mapper_scan_filtered.yaml}
+duration=${3:-120}
+tmp=$(mktemp -d /tmp/cairn_closure_test_XXXX)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+check() { python3 bench/mapping_sim/closure_precision.py "$@"; }
+precision() { sed -n 's/.*anchor *precision \([0-9.]*\)% (\([0-9]*\)\/\([0-9]*\)).*/\1 \2 \3/p' "$1"; }
+
+"$bin/cairn-sim" --config configs/sim.yaml --duration "$duration" -o "$tmp/sim.lcmlog" 2>/dev/null || fail "cairn-sim"
+"$bin/cairn-trajectory" "$tmp/sim.lcmlog" --channel GROUND_TRUTH -o "$tmp/gt.tum" 2>/dev/null || fail "cairn-trajectory"
+"$bin/cairn-feature-extractor" --config bench/feature_extractor/deskew_only.yaml --offline "$tmp/sim.lcmlog" \
+  --copy-input -o "$tmp/fe.lcmlog" >"$tmp/fe.txt" 2>&1 || { cat "$tmp/fe.txt"; fail "cairn-feature-extractor"; }
+"$bin/cairn-mapper" --config "$config" --offline "$tmp/fe.lcmlog" -o "$tmp/map.lcmlog" --trajectory-out "$tmp/slam.tum" \
+  --constraints-out "$tmp/constraints.txt" >"$tmp/mapper.txt" 2>&1 || { cat "$tmp/mapper.txt"; fail "cairn-mapper"; }
+grep -q "loop closures) to" "$tmp/mapper.txt" || { cat "$tmp/mapper.txt"; fail "no 'wrote ... constraints' line"; }
+
+check "$tmp/constraints.txt" "$tmp/gt.tum" --list >"$tmp/check.txt" || { cat "$tmp/check.txt"; fail "checker"; }
+cat "$tmp/check.txt"
+read -r percent correct checked <<<"$(precision "$tmp/check.txt")"
+[ -n "${checked:-}" ] || fail "no precision line"
+[ "$checked" -ge 10 ] || fail "only $checked loop closures checked (expected at least 10)"
+awk -v c="$correct" -v n="$checked" 'BEGIN { exit !(c >= 0.99 * n) }' ||
+  fail "loop-closure precision $percent% ($correct/$checked) is below 99%"
+
+# The checker can fail: the first loop closure moved by 0.3 m along x must count as wrong.
+awk '!done && $1 == "loop" { $5 = $5 + 0.3; done = 1 } { print }' "$tmp/constraints.txt" >"$tmp/moved.txt"
+check "$tmp/moved.txt" "$tmp/gt.tum" >"$tmp/moved_check.txt" || fail "checker on the moved closure"
+read -r _ moved_correct _ <<<"$(precision "$tmp/moved_check.txt")"
+[ "$moved_correct" -eq $((correct - 1)) ] || fail "a closure moved by 0.3 m was not counted wrong ($correct -> $moved_correct)"
+echo "loop-closure precision: ok ($percent%, $checked closures)"
