@@ -45,6 +45,8 @@ local_slam:
 pose_graph:
   optimize_every_n_nodes: 90
   run_in_background: true          # false: loop closure and optimisation inline (for debugging)
+  deterministic_lag_nodes: 90      # with run_in_background false (offline): the back end in its own thread,
+                                   # its results shown exactly this many nodes late (0: inline in each node)
   matcher_translation_weight: 500.0     # node-to-submap constraints from local SLAM
   matcher_rotation_weight: 1600.0
   local_slam_pose_translation_weight: 100000.0   # between consecutive nodes

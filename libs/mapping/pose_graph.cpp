@@ -10,7 +10,8 @@ PoseGraph::PoseGraph(const PoseGraphOptions& options)
     : options_(options),
       constraint_builder_(options.constraint_builder),
       snapshot_(std::make_shared<PoseGraphSnapshot>()) {
-  if (options_.run_in_background) worker_ = std::thread([this] { workerLoop(); });
+  if (lagged()) history_.emplace_back(0, snapshot_);
+  if (options_.run_in_background || lagged()) worker_ = std::thread([this] { workerLoop(); });
 }
 
 PoseGraph::~PoseGraph() {
@@ -23,7 +24,7 @@ PoseGraph::~PoseGraph() {
 }
 
 void PoseGraph::addNode(NodeInsertion insertion) {
-  if (!options_.run_in_background) {
+  if (!options_.run_in_background && !lagged()) {
     process(Work{std::move(insertion), false});
     return;
   }
@@ -31,11 +32,12 @@ void PoseGraph::addNode(NodeInsertion insertion) {
     std::lock_guard<std::mutex> lock(queue_mutex_);
     queue_.push_back(Work{std::move(insertion), false});
   }
+  ++num_added_;
   queue_changed_.notify_all();
 }
 
 void PoseGraph::runFinalOptimization() {
-  if (!options_.run_in_background) {
+  if (!options_.run_in_background && !lagged()) {
     process(Work{{}, true});
     return;
   }
@@ -43,11 +45,25 @@ void PoseGraph::runFinalOptimization() {
   queue_.push_back(Work{{}, true});
   queue_changed_.notify_all();
   queue_changed_.wait(lock, [this] { return queue_.empty() && !busy_; });
+  synced_until_ = num_added_;
 }
 
 std::shared_ptr<const PoseGraphSnapshot> PoseGraph::snapshot() const {
+  if (!lagged()) {
+    std::lock_guard<std::mutex> lock(snapshot_mutex_);
+    return snapshot_;
+  }
+  // What the worker published after processing `target` nodes, whatever it has done since.
+  const long target = std::max(synced_until_, num_added_ - options_.deterministic_lag_nodes);
+  {
+    std::unique_lock<std::mutex> lock(queue_mutex_);
+    queue_changed_.wait(lock, [&] { return num_processed_ >= target; });
+  }
+  // Keys do not decrease: keep the last entry at or below target (a final optimisation's
+  // comes after the node's own).
   std::lock_guard<std::mutex> lock(snapshot_mutex_);
-  return snapshot_;
+  while (history_.size() > 1 && history_[1].first <= target) history_.pop_front();
+  return history_.front().second;
 }
 
 void PoseGraph::workerLoop() {
@@ -58,9 +74,11 @@ void PoseGraph::workerLoop() {
     Work work = std::move(queue_.front());
     queue_.pop_front();
     busy_ = true;
+    const bool node = !work.final_optimization;
     lock.unlock();
     process(std::move(work));
     lock.lock();
+    if (node) ++num_processed_;
     busy_ = false;
     queue_changed_.notify_all();
   }
@@ -73,6 +91,7 @@ void PoseGraph::process(Work work) {
     return;
   }
   addNodeToGraph(std::move(work.insertion));
+  ++num_worker_nodes_;
   if (options_.optimize_every_n_nodes > 0 && ++nodes_since_optimization_ >= options_.optimize_every_n_nodes) {
     optimize(options_.optimization.max_num_iterations);
     publish();
@@ -225,6 +244,7 @@ void PoseGraph::publish() {
   snapshot->last_summary = last_summary_;
   std::lock_guard<std::mutex> lock(snapshot_mutex_);
   snapshot_ = std::move(snapshot);
+  if (lagged()) history_.emplace_back(num_worker_nodes_, snapshot_);
 }
 
 }  // namespace cairn::mapping

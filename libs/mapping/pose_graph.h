@@ -18,6 +18,10 @@ namespace cairn::mapping {
 struct PoseGraphOptions {
   int optimize_every_n_nodes = 90;
   bool run_in_background = true;  // false: loop closure and optimisation run inside addNode
+  // With run_in_background false and this above 0, the back end still runs in its own thread
+  // but snapshot() shows its results exactly this many nodes late (waiting for them if the
+  // thread is behind): as deterministic as inline, while local SLAM and loop closure overlap.
+  int deterministic_lag_nodes = 90;
   double matcher_translation_weight = 5e2;
   double matcher_rotation_weight = 1.6e3;
   double local_slam_pose_translation_weight = 1e5;
@@ -29,6 +33,7 @@ struct PoseGraphOptions {
   template <class V> void visit(V& v) {
     v("optimize_every_n_nodes", optimize_every_n_nodes, options::AtLeast(0));
     v("run_in_background", run_in_background);
+    v("deterministic_lag_nodes", deterministic_lag_nodes, options::AtLeast(0));
     v("matcher_translation_weight", matcher_translation_weight, options::AtLeast(0.0));
     v("matcher_rotation_weight", matcher_rotation_weight, options::AtLeast(0.0));
     v("local_slam_pose_translation_weight", local_slam_pose_translation_weight, options::AtLeast(0.0));
@@ -123,6 +128,7 @@ class PoseGraph {
                                  std::vector<std::pair<int, int>>* pairs);
   void optimize(int max_num_iterations);
   void publish();
+  bool lagged() const { return !options_.run_in_background && options_.deterministic_lag_nodes > 0; }
 
   PoseGraphOptions options_;
   ConstraintBuilder constraint_builder_;
@@ -135,14 +141,21 @@ class PoseGraph {
   int num_optimizations_ = 0;
   SpaSummary last_summary_;
   double last_optimization_s_ = 0.0;
+  long num_worker_nodes_ = 0;  // nodes processed since construction (the worker's count)
   // Hand-off between threads.
   mutable std::mutex queue_mutex_;
-  std::condition_variable queue_changed_;
+  mutable std::condition_variable queue_changed_;
   std::deque<Work> queue_;
   bool busy_ = false;
   bool stop_ = false;
+  // Lagged mode: nodes queued (caller's thread), nodes the worker has processed, and what
+  // it published after each number of processed nodes (oldest first; pruned by snapshot()).
+  long num_added_ = 0;
+  long synced_until_ = 0;  // runFinalOptimization waited for everything up to here
+  long num_processed_ = 0;  // num_worker_nodes_ once each node is done, under queue_mutex_
   mutable std::mutex snapshot_mutex_;
   std::shared_ptr<const PoseGraphSnapshot> snapshot_;
+  mutable std::deque<std::pair<long, std::shared_ptr<const PoseGraphSnapshot>>> history_;
   std::thread worker_;
 };
 
