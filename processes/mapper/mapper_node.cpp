@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <utility>
 
 #include <spdlog/spdlog.h>
 
@@ -43,6 +45,11 @@ struct State {
   std::vector<double> latencies_s;
   ConversionCounts beams;
   Utime last_scan_utime = 0;
+  // The last map rendered, and what it was rendered from: the map changes only when a scan
+  // is inserted (new node) or an optimisation moves the submaps.
+  std::optional<mapping::OccupancyGrid> map;
+  std::pair<int, int> map_nodes_optimizations{-1, -1};
+  long num_map_renders = 0;
 };
 
 double percentile(std::vector<double> values, double p) {
@@ -64,9 +71,25 @@ cairn::occupancy_grid_t toMsg(Utime utime, const mapping::OccupancyGrid& grid) {
   return bus::toGridMsg(header, grid.cells);
 }
 
-void publishMap(bus::Runtime& rt, State& state) {
-  const mapping::OccupancyGrid grid = state.slam->occupancyGrid();
-  if (grid.width > 0) rt.bus().publish("MAP", toMsg(rt.now(), grid));
+// The map, rendered again only if it changed since the last render.
+const mapping::OccupancyGrid& currentMap(State& state) {
+  const mapping::MapperStatus s = state.slam->status();
+  const std::pair<int, int> version{s.num_nodes, s.num_optimizations};
+  if (!state.map || version != state.map_nodes_optimizations) {
+    state.map = state.slam->occupancyGrid();
+    state.map_nodes_optimizations = version;
+    ++state.num_map_renders;
+  }
+  return *state.map;
+}
+
+// MAP when it changed; live, also the unchanged map again (no redraw) for late subscribers.
+// Offline the log gets each distinct map once. `always`: publish even if unchanged (the end).
+void publishMap(bus::Runtime& rt, State& state, bool always = false) {
+  const long renders = state.num_map_renders;
+  const mapping::OccupancyGrid& grid = currentMap(state);
+  const bool changed = state.num_map_renders != renders;
+  if (grid.width > 0 && (changed || always || !rt.offline())) rt.bus().publish("MAP", toMsg(rt.now(), grid));
 }
 
 void publishTrajectory(bus::Runtime& rt, State& state) {
@@ -191,10 +214,10 @@ void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
   // A loaded state was optimised before it was saved: with no new scan, optimising it again
   // would only move it by solver noise.
   if (state.resume_after_utime == 0 || !state.latencies_s.empty()) state.slam->finish();
-  publishMap(rt, state);
+  publishMap(rt, state, true);
   publishTrajectory(rt, state);
   publishStatus(rt, state);
-  if (!outputs.map_yaml.empty()) writeMap(state.slam->occupancyGrid(), outputs.map_yaml);
+  if (!outputs.map_yaml.empty()) writeMap(currentMap(state), outputs.map_yaml);
   if (!outputs.state.empty() || !outputs.constraints.empty()) {
     const mapping::MapState saved = state.graph_slam->captureState();
     if (!outputs.state.empty()) saveState(saved, outputs.state);
@@ -216,10 +239,11 @@ void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
   const mapping::MapperStatus s = state.slam->status();
   spdlog::info("mapper: {} scans, {} nodes, {} submaps, {} loop closures; local SLAM per scan median {:.2f} ms, "
                "p99 {:.2f} ms; peak RSS {:.0f} MB; beams: {} returns, {} misses, {} invalid; scans: {} out of order, "
-               "{} without odometry",
+               "{} without odometry; map rendered {} times",
                s.num_scans, s.num_nodes, s.num_submaps, s.num_loop_closures, 1e3 * percentile(state.latencies_s, 0.5),
                1e3 * percentile(state.latencies_s, 0.99), usage.ru_maxrss / 1024.0, state.beams.returns,
-               state.beams.misses, state.beams.invalid, s.num_dropped_scans, s.num_scans_without_odometry);
+               state.beams.misses, state.beams.invalid, s.num_dropped_scans, s.num_scans_without_odometry,
+               state.num_map_renders);
 }
 
 void attach(bus::Runtime& rt, const std::shared_ptr<State>& state, const Outputs& outputs) {
