@@ -25,7 +25,7 @@ namespace {
 //   T_global_local, nodes_since_optimization, num_optimizations, num_loop_closure_searches,
 //   last_optimization_s, active_submaps [ids], motion_filter [has_last, last_utime, last_pose,
 //   num_passed, num_total], odometry [[utime, pose]], scans [[utime, T_local_base, nearest_node]],
-//   num_dropped_scans, last_odometry_at_scan (nil or pose)
+//   num_dropped_scans, num_scans_without_odometry, last_odometry_at_scan (nil or pose)
 // A pose is [x_m, y_m, yaw_rad] with yaw in [-pi, pi].
 
 using Packer = msgpack::packer<msgpack::sbuffer>;
@@ -80,7 +80,7 @@ std::string encodeMapState(const MapState& state) {
   p.pack_array(3);
   p.pack(kMapStateMagic);
   p.pack(kMapStateVersion);
-  p.pack_map(16);  // the keys below
+  p.pack_map(17);  // the keys below
   p.pack("options_yaml");
   p.pack(options::toYaml(state.options));
   const PoseGraphState& graph = state.pose_graph;
@@ -135,6 +135,8 @@ std::string encodeMapState(const MapState& state) {
   });
   p.pack("num_dropped_scans");
   p.pack(state.num_dropped_scans);
+  p.pack("num_scans_without_odometry");
+  p.pack(state.num_scans_without_odometry);
   p.pack("last_odometry_at_scan");
   if (state.last_odometry_at_scan) packPose(p, *state.last_odometry_at_scan);
   else p.pack_nil();

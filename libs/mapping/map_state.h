@@ -28,7 +28,9 @@
 namespace cairn::mapping {
 
 constexpr char kMapStateMagic[] = "CAIRN_MAP_STATE";
-constexpr int kMapStateVersion = 1;
+// 2: num_scans_without_odometry. Other versions are refused (the options are strict YAML, so
+// a state from another build's options would not load cleanly anyway): map the log again.
+constexpr int kMapStateVersion = 2;
 
 class MapStateError : public std::runtime_error {
  public:
@@ -85,6 +87,7 @@ struct MapState {
   std::vector<std::pair<Utime, Pose2>> odometry;  // the recent odometry samples kept for prediction
   std::vector<ScanData> scans;
   int num_dropped_scans = 0;
+  int num_scans_without_odometry = 0;
   std::optional<Pose2> last_odometry_at_scan;
 };
 

@@ -258,6 +258,9 @@ void readRecords(const Reader& r, const msgpack::object& body, MapState* state) 
     r.fail("scans", "nodes without the scans that made them");
   }
   state->num_dropped_scans = r.count(r.key(body, "num_dropped_scans"), "num_dropped_scans");
+  state->num_scans_without_odometry =
+      static_cast<int>(r.integer(r.key(body, "num_scans_without_odometry"), "num_scans_without_odometry", 0,
+                                 static_cast<int64_t>(state->scans.size())));
   const msgpack::object& last = r.key(body, "last_odometry_at_scan");
   if (last.type != msgpack::type::NIL) state->last_odometry_at_scan = r.pose(last, "last_odometry_at_scan");
 }
@@ -282,7 +285,8 @@ MapState decodeMapState(const std::string& bytes, const std::string& name) {
   }
   const auto version = r.integer(top.via.array.ptr[1], "version", INT64_MIN, INT64_MAX);
   if (version != kMapStateVersion) {
-    r.fail("", "format version " + std::to_string(version) + ", this build reads version " + std::to_string(kMapStateVersion));
+    r.fail("", "format version " + std::to_string(version) + ", this build reads version " + std::to_string(kMapStateVersion) +
+                   " (map the log again with this build to save a state it can read)");
   }
   if (offset != bytes.size()) r.fail("", std::to_string(bytes.size() - offset) + " bytes after the end of the state");
   const msgpack::object& body = top.via.array.ptr[2];

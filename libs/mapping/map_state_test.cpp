@@ -39,9 +39,11 @@ struct Drive {
     }
   }
   static Utime stamp(size_t k) { return 1'000'000 + static_cast<Utime>(k) * 100'000; }
-  void feed(GraphSlam* slam, size_t begin, size_t end) const {
+  // With `odometry_gap`, no odometry for steps 20 to 29: the scans more than 0.5 s after the
+  // last sample are predicted without odometry (and counted).
+  void feed(GraphSlam* slam, size_t begin, size_t end, bool odometry_gap = false) const {
     for (size_t k = begin; k < end; ++k) {
-      slam->addOdometry(stamp(k), odometry[k]);
+      if (!odometry_gap || k < 20 || k >= 30) slam->addOdometry(stamp(k), odometry[k]);
       slam->addScan(stamp(k), scans[k]);
     }
   }
@@ -115,17 +117,19 @@ TEST_CASE("a saved graph SLAM state loads back to the identical map and poses") 
   CHECK(a.num_constraints == b.num_constraints);
   CHECK(a.num_loop_closures == b.num_loop_closures);
   CHECK(a.num_optimizations == b.num_optimizations);
+  CHECK(a.num_scans_without_odometry == b.num_scans_without_odometry);
 }
 
 TEST_CASE("mapping continued from a saved state matches mapping without the break") {
   const Drive& d = drive();
   const size_t half = d.truth.size() / 2;
   GraphSlam whole(testing::loopWorldSlamOptions(false));
-  d.feed(&whole, 0, d.truth.size());
+  d.feed(&whole, 0, d.truth.size(), true);
   whole.finish();
+  REQUIRE(half > 30);
 
   GraphSlam first(testing::loopWorldSlamOptions(false));
-  d.feed(&first, 0, half);
+  d.feed(&first, 0, half, true);
   const MapState saved = decodeMapState(encodeMapState(first.captureState()), "<memory>");
   const int saved_nodes = static_cast<int>(saved.pose_graph.nodes.size());
   const int saved_submaps = static_cast<int>(saved.pose_graph.submaps.size());
@@ -136,6 +140,10 @@ TEST_CASE("mapping continued from a saved state matches mapping without the brea
   requireSameTrajectory(continued, whole);
   requireSameGrid(continued.occupancyGrid(), whole.occupancyGrid());
   CHECK(continued.status().num_scans == static_cast<int>(d.truth.size()));
+  // The scans of the first half predicted without odometry are still counted.
+  CHECK(first.status().num_scans_without_odometry > 0);
+  CHECK(saved.num_scans_without_odometry == first.status().num_scans_without_odometry);
+  CHECK(continued.status().num_scans_without_odometry == whole.status().num_scans_without_odometry);
   // Node ids went on from the saved ones, and new nodes closed loops with saved submaps.
   const MapState end = continued.captureState();
   REQUIRE(static_cast<int>(end.pose_graph.nodes.size()) > saved_nodes);
@@ -199,7 +207,11 @@ TEST_CASE("a map state of another format version or no magic is refused") {
   const size_t version_at = 1 + 1 + 15;  // fixarray, fixstr header, "CAIRN_MAP_STATE"
   REQUIRE(bytes[version_at] == static_cast<char>(kMapStateVersion));
   bytes[version_at] = 7;
-  CHECK_THROWS_WITH(decodeMapState(bytes, "v7.state"), Catch::Contains("v7.state: format version 7, this build reads version 1"));
+  CHECK_THROWS_WITH(decodeMapState(bytes, "v7.state"), Catch::Contains("v7.state: format version 7, this build reads version 2"));
+  // Version 1 (before num_scans_without_odometry) is refused too, saying what to do.
+  bytes[version_at] = 1;
+  CHECK_THROWS_WITH(decodeMapState(bytes, "v1.state"),
+                    Catch::Contains("v1.state: format version 1, this build reads version 2 (map the log again"));
   CHECK_THROWS_WITH(decodeMapState(std::string("\x93\xa3" "abc\x01\x80", 7), "x.state"), Catch::Contains("no CAIRN_MAP_STATE magic"));
   const std::string yaml = tempPath("map.yaml");
   std::ofstream(yaml) << "image: map.pgm\n";

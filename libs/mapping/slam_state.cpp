@@ -96,6 +96,7 @@ GraphSlam::GraphSlam(const MapState& state, const GraphSlamOptions& options)
       pose_graph_(options.pose_graph, state.pose_graph, local_slam_.activeSubmaps().submaps()),
       odometry_(state.odometry.begin(), state.odometry.end()),
       num_dropped_scans_(state.num_dropped_scans),
+      num_scans_without_odometry_(state.num_scans_without_odometry),
       last_odometry_at_scan_(state.last_odometry_at_scan) {
   for (const NodeData& node : state.pose_graph.nodes) nodes_.push_back({node.utime, node.T_local_node});
   for (const ScanData& scan : state.scans) scans_.push_back({scan.utime, scan.T_local_base, scan.nearest_node});
@@ -112,6 +113,7 @@ MapState GraphSlam::captureState() {
   state.odometry.assign(odometry_.begin(), odometry_.end());
   for (const ScanRecord& scan : scans_) state.scans.push_back({scan.utime, scan.T_local_base, scan.nearest_node});
   state.num_dropped_scans = num_dropped_scans_;
+  state.num_scans_without_odometry = num_scans_without_odometry_;
   state.last_odometry_at_scan = last_odometry_at_scan_;
   return state;
 }
