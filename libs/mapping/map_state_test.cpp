@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 
 #include "core/angles.h"
@@ -78,6 +79,18 @@ void requireSameTrajectory(const Mapper& a, const Mapper& b) {
   }
 }
 
+// The whole loop mapped inline, with the odometry gap, and finished: shared by the tests
+// that need a whole run.
+GraphSlam& wholeRun() {
+  static GraphSlam* slam = [] {
+    auto* s = new GraphSlam(testing::loopWorldSlamOptions(false));
+    drive().feed(s, 0, drive().truth.size(), true);
+    s->finish();
+    return s;
+  }();
+  return *slam;
+}
+
 // A small state (about a quarter of the loop) for the corruption tests.
 const std::string& smallStateBytes() {
   static const std::string bytes = [] {
@@ -123,9 +136,7 @@ TEST_CASE("a saved graph SLAM state loads back to the identical map and poses") 
 TEST_CASE("mapping continued from a saved state matches mapping without the break") {
   const Drive& d = drive();
   const size_t half = d.truth.size() / 2;
-  GraphSlam whole(testing::loopWorldSlamOptions(false));
-  d.feed(&whole, 0, d.truth.size(), true);
-  whole.finish();
+  GraphSlam& whole = wholeRun();
   REQUIRE(half > 30);
 
   GraphSlam first(testing::loopWorldSlamOptions(false));
@@ -153,6 +164,36 @@ TEST_CASE("mapping continued from a saved state matches mapping without the brea
     closures_to_saved_submaps += c.loop_closure && c.node >= saved_nodes && c.submap < saved_submaps - 2 ? 1 : 0;
   }
   CHECK(closures_to_saved_submaps > 0);
+}
+
+TEST_CASE("constraint records hold every constraint, and the closures agree with the truth through the submap's first node") {
+  const Drive& d = drive();
+  GraphSlam& slam = wholeRun();
+  const MapState state = slam.captureState();
+  const std::vector<ConstraintRecord> records = constraintRecords(state);
+  REQUIRE(records.size() == state.pose_graph.constraints.size());
+  std::map<int, const ConstraintRecord*> anchor;  // each submap's first node, from local SLAM's constraints
+  int num_loop_closures = 0;
+  for (const ConstraintRecord& r : records) {
+    CHECK(r.node_utime == state.pose_graph.nodes[static_cast<size_t>(r.node)].utime);
+    CHECK(r.score >= 0.1);
+    CHECK(r.score <= 0.9);
+    if (!r.loop_closure && (anchor.count(r.submap) == 0 || r.node < anchor[r.submap]->node)) anchor[r.submap] = &r;
+    num_loop_closures += r.loop_closure ? 1 : 0;
+  }
+  REQUIRE(num_loop_closures == slam.status().num_loop_closures);
+  REQUIRE(num_loop_closures > 0);
+  const auto truthAt = [&](Utime utime) { return d.truth[static_cast<size_t>((utime - Drive::stamp(0)) / 100'000)]; };
+  for (const ConstraintRecord& r : records) {
+    if (!r.loop_closure) continue;
+    const ConstraintRecord& a = *anchor.at(r.submap);
+    const Pose2 measured = a.T_submap_node.between(r.T_submap_node);
+    const Pose2 error = measured.between(truthAt(a.node_utime).between(truthAt(r.node_utime)));
+    CHECK(error.translation().norm() < 0.2);
+    CHECK(std::abs(error.yaw()) < degToRad(2.0));
+    // The optimised graph agrees with the closure (no wrong closure in this world).
+    CHECK(r.T_submap_node.between(r.T_submap_node_optimized).translation().norm() < 0.2);
+  }
 }
 
 TEST_CASE("a truncated map state is refused with the file name and the reason") {
