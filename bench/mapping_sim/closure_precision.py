@@ -142,8 +142,13 @@ def evaluate(constraints_path, truth_path, max_translation_m, max_rotation_deg):
     def summary(key):
         errors_m = [r[key + "_error_m"] for r in rows]
         errors_deg = [r[key + "_error_deg"] for r in rows]
-        good = sum(1 for m, d in zip(errors_m, errors_deg) if m < max_translation_m and d < max_rotation_deg)
-        return {"correct": good, "precision": good / len(rows) if rows else float("nan"),
+        ok = [m < max_translation_m and d < max_rotation_deg for m, d in zip(errors_m, errors_deg)]
+        good = sum(ok)
+        # How the optimised graph treats them: a wrong closure the robust loss overruled keeps a
+        # large residual, a right one a small one.
+        residual_correct = max((r["residual_m"] for r, k in zip(rows, ok) if k), default=float("nan"))
+        residual_wrong = min((r["residual_m"] for r, k in zip(rows, ok) if not k), default=float("nan"))
+        return {"correct": good, "residual_m_max_correct": residual_correct, "residual_m_min_wrong": residual_wrong, "precision": good / len(rows) if rows else float("nan"),
                 "error_m_median": percentile(errors_m, 0.5), "error_m_max": max(errors_m, default=float("nan")),
                 "error_deg_median": percentile(errors_deg, 0.5), "error_deg_max": max(errors_deg, default=float("nan"))}
 
@@ -174,7 +179,8 @@ def main():
     for name, s in (("anchor", a), ("nearest", n)):
         print(f"  {name:8s} precision {100 * s['precision']:.2f}% ({s['correct']}/{r['num_checked']}); error median "
               f"{s['error_m_median']:.3f} m {s['error_deg_median']:.2f} deg, max {s['error_m_max']:.3f} m "
-              f"{s['error_deg_max']:.2f} deg")
+              f"{s['error_deg_max']:.2f} deg; optimised residual max {s['residual_m_max_correct']:.3f} m (right), "
+              f"min {s['residual_m_min_wrong']:.3f} m (wrong)")
     if args.list:
         for c in r["closures"]:
             if not (c["anchor_error_m"] < args.max_translation_m and c["anchor_error_deg"] < args.max_rotation_deg):
