@@ -1,6 +1,7 @@
 #include "mapping/fast_correlative_scan_matcher.h"
 
 #include <algorithm>
+#include <array>
 
 #include "core/angles.h"
 
@@ -10,35 +11,45 @@ FastCorrelativeScanMatcher::FastCorrelativeScanMatcher(const ProbabilityGrid& gr
                                                        const FastCorrelativeScanMatcherOptions& options)
     : grid_(grid), options_(options), stack_(grid, options.branch_and_bound_depth) {}
 
-void FastCorrelativeScanMatcher::score(const Scans& scans, int level, std::vector<Candidate>* candidates) const {
+void FastCorrelativeScanMatcher::score(const Scans& scans, int level, double prune_at, Candidate* begin,
+                                       Candidate* end) const {
   const PrecomputationGrid& bound = stack_.at(level);
-  for (auto& candidate : *candidates) {
-    const int k = candidate.scan_index;
-    const int64_t sum = bound.sum(scans.cells[k], scans.lo[k], scans.hi[k], candidate.x_offset, candidate.y_offset);
-    candidate.score = bound.toScore(sum, scans.cells[k].size());
+  for (Candidate* candidate = begin; candidate != end; ++candidate) {
+    const int k = candidate->scan_index;
+    const size_t n = scans.cells[k].size();
+    const int64_t sum = bound.sum(scans.cells[k], scans.flat[k], scans.lo[k], scans.hi[k], candidate->x_offset,
+                                  candidate->y_offset, bound.sumAbove(prune_at, n) - 2);
+    candidate->score = bound.toScore(sum, n);
   }
-  std::sort(candidates->begin(), candidates->end(),
-            [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+  // Ties in a fixed order, so that the result does not depend on how the sort meets them.
+  std::sort(begin, end, [](const Candidate& a, const Candidate& b) {
+    if (a.score != b.score) return a.score > b.score;
+    if (a.scan_index != b.scan_index) return a.scan_index < b.scan_index;
+    if (a.x_offset != b.x_offset) return a.x_offset < b.x_offset;
+    return a.y_offset < b.y_offset;
+  });
 }
 
 FastCorrelativeScanMatcher::Candidate FastCorrelativeScanMatcher::branchAndBound(
-    const Scans& scans, const SearchWindow& window, std::vector<Candidate> candidates, int level,
+    const Scans& scans, const SearchWindow& window, const Candidate* begin, const Candidate* end, int level,
     double min_score) const {
-  if (level == 0) return candidates.empty() ? Candidate{0, 0, 0, min_score} : candidates.front();
+  if (level == 0) return begin == end ? Candidate{0, 0, 0, min_score} : *begin;
   Candidate best{0, 0, 0, min_score};
   const int half = 1 << (level - 1);
-  for (const auto& candidate : candidates) {
-    if (candidate.score <= best.score) break;
-    std::vector<Candidate> children;
+  for (const Candidate* candidate = begin; candidate != end; ++candidate) {
+    if (candidate->score <= best.score) break;
+    std::array<Candidate, 4> children;
+    int num_children = 0;
     for (int dx : {0, half}) {
-      if (candidate.x_offset + dx > window.linear_bound) break;
+      if (candidate->x_offset + dx > window.linear_bound) break;
       for (int dy : {0, half}) {
-        if (candidate.y_offset + dy > window.linear_bound) break;
-        children.push_back({candidate.scan_index, candidate.x_offset + dx, candidate.y_offset + dy, 0.0});
+        if (candidate->y_offset + dy > window.linear_bound) break;
+        children[num_children++] = {candidate->scan_index, candidate->x_offset + dx, candidate->y_offset + dy, 0.0};
       }
     }
-    score(scans, level - 1, &children);
-    const Candidate child = branchAndBound(scans, window, std::move(children), level - 1, best.score);
+    score(scans, level - 1, best.score, children.data(), children.data() + num_children);
+    const Candidate child =
+        branchAndBound(scans, window, children.data(), children.data() + num_children, level - 1, best.score);
     if (child.score > best.score) best = child;
   }
   return best;
@@ -63,6 +74,10 @@ ScanMatchResult FastCorrelativeScanMatcher::match(const Pose2& initial_T_grid_no
     }
     scans.lo.push_back(lo);
     scans.hi.push_back(hi);
+    std::vector<int32_t> flat;
+    flat.reserve(scan.size());
+    for (const auto& cell : scan) flat.push_back(cell.y() * stack_.stride() + cell.x());
+    scans.flat.push_back(std::move(flat));
   }
   const int top = stack_.depth() - 1;
   const int step = 1 << top;
@@ -72,8 +87,9 @@ ScanMatchResult FastCorrelativeScanMatcher::match(const Pose2& initial_T_grid_no
       for (int y = -window.linear_bound; y <= window.linear_bound; y += step) candidates.push_back({k, x, y, 0.0});
     }
   }
-  score(scans, top, &candidates);
-  const Candidate best = branchAndBound(scans, window, std::move(candidates), top, min_score);
+  score(scans, top, min_score, candidates.data(), candidates.data() + candidates.size());
+  const Candidate best =
+      branchAndBound(scans, window, candidates.data(), candidates.data() + candidates.size(), top, min_score);
   if (best.score <= min_score) return result;
   result.found = true;
   result.score = best.score;

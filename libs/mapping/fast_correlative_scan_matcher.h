@@ -36,12 +36,15 @@ class FastCorrelativeScanMatcher {
   };
   struct Scans {
     std::vector<DiscreteScan> cells;
-    std::vector<Eigen::Array2i> lo;  // bounding box of each scan's cells
+    std::vector<std::vector<int32_t>> flat;  // the cells as offsets into the grids' flat arrays
+    std::vector<Eigen::Array2i> lo;          // bounding box of each scan's cells
     std::vector<Eigen::Array2i> hi;
   };
-  void score(const Scans& scans, int level, std::vector<Candidate>* candidates) const;
-  Candidate branchAndBound(const Scans& scans, const SearchWindow& window, std::vector<Candidate> candidates, int level,
-                           double min_score) const;
+  // Scores and sorts candidates (best first). One that cannot score above `prune_at` may get
+  // any score up to prune_at instead of its own: branch and bound drops it either way.
+  void score(const Scans& scans, int level, double prune_at, Candidate* begin, Candidate* end) const;
+  Candidate branchAndBound(const Scans& scans, const SearchWindow& window, const Candidate* begin,
+                           const Candidate* end, int level, double min_score) const;
 
   const ProbabilityGrid& grid_;
   FastCorrelativeScanMatcherOptions options_;

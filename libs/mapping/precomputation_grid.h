@@ -9,10 +9,11 @@ namespace cairn::mapping {
 
 // For branch and bound: cell (x, y) holds the maximum probability over the original cells
 // [x, x + width) x [y, y + width), as 0..255 between min and max probability (unknown is 0).
-// Indices from -(width - 1) are valid, so every candidate offset of a window has a bound.
+// Indices from -padding (at least width - 1) are stored, so every candidate offset of a
+// window has a bound; grids of one stack share padding and stride, hence flat offsets.
 class PrecomputationGrid {
  public:
-  PrecomputationGrid(const ProbabilityGrid& grid, int width);
+  PrecomputationGrid(const ProbabilityGrid& grid, int width, int padding = -1);
 
   // The bound at original cell index (x, y); 0 outside.
   int value(int x, int y) const {
@@ -24,6 +25,14 @@ class PrecomputationGrid {
   // Sums values at cells + (x_offset, y_offset), given the cells' bounding box [lo, hi].
   int64_t sum(const std::vector<Eigen::Array2i>& cells, const Eigen::Array2i& lo, const Eigen::Array2i& hi,
               int x_offset, int y_offset) const;
+  // The same with the cells also given as flat offsets (y * stride() + x). Stops early, with
+  // a result of at most `give_up_at`, once the sum can no longer exceed give_up_at.
+  int64_t sum(const std::vector<Eigen::Array2i>& cells, const std::vector<int32_t>& flat, const Eigen::Array2i& lo,
+              const Eigen::Array2i& hi, int x_offset, int y_offset, int64_t give_up_at) const;
+  int stride() const { return stride_; }
+  // The smallest sum over n points whose score exceeds `score` (for sum()'s give_up_at: a
+  // sum at or below this minus one scores at most `score`).
+  int64_t sumAbove(double score, size_t n) const;
   // Turns a sum of values over n points into a mean probability.
   double toScore(int64_t sum, size_t n) const {
     return min_probability_ + (max_probability_ - min_probability_) * static_cast<double>(sum) / (255.0 * n);
@@ -38,12 +47,13 @@ class PrecomputationGrid {
   std::vector<uint8_t> cells_;
 };
 
-// Grids of width 1, 2, 4, ..., 2^(depth - 1).
+// Grids of width 1, 2, 4, ..., 2^(depth - 1), with one padding and stride.
 class PrecomputationGridStack {
  public:
   PrecomputationGridStack(const ProbabilityGrid& grid, int depth);
   const PrecomputationGrid& at(int level) const { return grids_[level]; }
   int depth() const { return static_cast<int>(grids_.size()); }
+  int stride() const { return grids_.front().stride(); }
 
  private:
   std::vector<PrecomputationGrid> grids_;
