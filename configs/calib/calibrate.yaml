@@ -23,8 +23,9 @@ calibration:
     train_fraction: 0.5
     bic_margin: 10.0
     min_heldout_improvement: 0.05
+    max_heldout_worsening: 0.02   # and neither held-out odometry error (translation, heading RMSE) worse by more
     slip_cell_m: 2.0          # region_slip: the box is grown from grid cells this size
-    slip_min_z: 4.0           # whose forward residual per metre is this many standard errors off
+    slip_min_z: 4.0           # whose fitted slip is this many standard errors from none
   scan_residuals:             # per-beam scan-to-map residuals (report, and the range bias fit)
     neighbour_radius_m: 0.15
     min_neighbours: 3

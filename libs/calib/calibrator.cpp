@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
+#include <cstdio>
 #include <limits>
+#include <set>
 
 #include "calib/wheel_effects.h"
 #include "core/angles.h"
@@ -68,6 +69,56 @@ EffectEstimate describe(const Effect& effect, const std::vector<double>& p, cons
 
 }  // namespace
 
+void judgeCandidate(CandidateScore* s, const SelectionOptions& options) {
+  s->accepted = false;
+  char text[160];
+  if (!(s->delta_bic < -options.bic_margin)) {
+    std::snprintf(text, sizeof(text), "rejected: BIC not lower by %.0f", options.bic_margin);
+  } else if (!(s->heldout_improvement > options.min_heldout_improvement)) {
+    std::snprintf(text, sizeof(text), "rejected: held-out residual squares %+.1f%% (needs %+.1f%%)",
+                  -100.0 * s->heldout_improvement, -100.0 * options.min_heldout_improvement);
+  } else {
+    s->accepted = true;
+    std::snprintf(text, sizeof(text), "significant");
+  }
+  s->verdict = text;
+}
+
+std::optional<DroppedEffect> effectToDrop(const ModelState& model, const Predictor& predictor,
+                                          const std::vector<Window>& train, const std::vector<Window>& eval_test,
+                                          const SelectionOptions& options) {
+  const ErrorFigures with = errorFigures(model, predictor, eval_test);
+  if (with.windows == 0) return std::nullopt;
+  std::optional<DroppedEffect> worst;
+  double worst_change = options.max_heldout_worsening;
+  for (size_t k = 0; k < model.effects.size(); ++k) {
+    ModelState reduced;
+    for (size_t j = 0; j < model.effects.size(); ++j) {
+      if (j == k) continue;
+      reduced.effects.push_back(model.effects[j]);
+      reduced.parameters.push_back(model.effects[j]->identity());
+    }
+    const ModelState refit = reduced.effects.empty() ? reduced : fitModel(reduced, predictor, train).model;
+    const ErrorFigures without = errorFigures(refit, predictor, eval_test);
+    if (without.translation_rmse_m <= 0 || without.heading_rmse_deg <= 0) continue;
+    DroppedEffect d;
+    d.name = model.effects[k]->name();
+    d.translation_change = with.translation_rmse_m / without.translation_rmse_m - 1.0;
+    d.heading_change = with.heading_rmse_deg / without.heading_rmse_deg - 1.0;
+    const double change = std::max(d.translation_change, d.heading_change);
+    if (change <= worst_change) continue;
+    char text[200];
+    std::snprintf(text, sizeof(text),
+                  "dropped: with it the held-out translation RMSE is %+.1f%% and the heading RMSE %+.1f%% against the "
+                  "model without it",
+                  100.0 * d.translation_change, 100.0 * d.heading_change);
+    d.verdict = text;
+    worst = d;
+    worst_change = change;
+  }
+  return worst;
+}
+
 std::map<std::string, double> ErrorFigures::asMap() const {
   return {{"windows", windows},
           {"odometry_translation_rmse_m", translation_rmse_m},
@@ -112,44 +163,64 @@ ErrorFigures errorFigures(const ModelState& model, const Predictor& predictor, c
   return f;
 }
 
+namespace {
+
+// A window's motion and residual in wheel-travel units: x, y and the heading change times
+// half the track width (what each wheel rolled for it).
+Eigen::Vector3d wheelUnits(const Pose2& T, double half_track_m) { return {T.x(), T.y(), T.yaw() * half_track_m}; }
+Eigen::Vector3d wheelUnits(const Eigen::Vector3d& r, double half_track_m) { return {r.x(), r.y(), r.z() * half_track_m}; }
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
 std::optional<Eigen::Vector4d> proposeSlipRegion(const ModelState& model, const Predictor& predictor,
                                                  const std::vector<Window>& windows, const SelectionOptions& options) {
-  // Forward residual per metre of reference path, at the window's middle.
-  std::vector<double> ratio;
-  std::vector<Eigen::Vector2d> where;
+  // Inside a slip region SLAM sees (1 - s) of the predicted motion, turns included: per
+  // window, the residual against the prediction in wheel-travel units gives s by least
+  // squares (s = -<r, P> / |P|^2 with information |P|^2 / sigma^2).
+  const double half_track = 0.5 * predictor.declaredTrackWidth();
   const std::vector<WindowResidual> residuals = computeResiduals(model, predictor, windows);
+  const auto p = model.pointers();
+  struct Sample {
+    Eigen::Vector2d where;
+    double r_dot_p, p_dot_p;
+  };
+  std::vector<Sample> samples;
+  std::vector<double> components;
   for (size_t i = 0; i < windows.size(); ++i) {
-    if (windows[i].path_m < 0.2) continue;
-    ratio.push_back(residuals[i].odometry.x() / windows[i].path_m);
-    where.push_back(windows[i].T_map_base0 * (0.5 * windows[i].reference.translation()));
+    const Eigen::Vector3d P = wheelUnits(predictor.slamIncrement(model.effects, p, windows[i].t0_s, windows[i].t1_s), half_track);
+    const Eigen::Vector3d r = wheelUnits(residuals[i].odometry, half_track);
+    for (int c = 0; c < 3; ++c) components.push_back(std::abs(r[c]));
+    if (P.norm() < 0.1) continue;  // too little motion to say anything
+    samples.push_back({windows[i].T_map_base0 * (0.5 * windows[i].reference.translation()), r.dot(P), P.squaredNorm()});
   }
-  if (ratio.size() < 20) return std::nullopt;
-  std::vector<double> sorted = ratio;
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
-  const double median = sorted[sorted.size() / 2];
-  std::vector<double> deviation(ratio.size());
-  for (size_t i = 0; i < ratio.size(); ++i) deviation[i] = std::abs(ratio[i] - median);
-  sorted = deviation;
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
-  const double sigma = std::max(1.4826 * sorted[sorted.size() / 2], 1e-6);  // robust spread
+  if (samples.size() < 20) return std::nullopt;
+  const double sigma = std::max(1.4826 * median(components), 1e-4);  // robust residual scale per component
   struct Cell {
-    double sum = 0.0;
+    double r_dot_p = 0.0, p_dot_p = 0.0;
     int n = 0;
-    double z() const { return n > 0 ? sum / n / (1.0 / std::sqrt(n)) : 0.0; }
+    double z() const { return p_dot_p > 0 ? -r_dot_p / std::sqrt(p_dot_p) : 0.0; }  // slip estimate / its stddev * sigma
   };
   std::map<std::pair<long, long>, Cell> cells;
   const double size = options.slip_cell_m;
-  for (size_t i = 0; i < ratio.size(); ++i) {
-    Cell& c = cells[{std::lround(std::floor(where[i].x() / size)), std::lround(std::floor(where[i].y() / size))}];
-    c.sum += (ratio[i] - median) / sigma;
+  for (const Sample& s : samples) {
+    Cell& c = cells[{std::lround(std::floor(s.where.x() / size)), std::lround(std::floor(s.where.y() / size))}];
+    c.r_dot_p += s.r_dot_p;
+    c.p_dot_p += s.p_dot_p;
     ++c.n;
   }
+  auto z = [&](const Cell& c) { return c.z() / sigma; };
   auto seed = cells.end();
   for (auto it = cells.begin(); it != cells.end(); ++it) {
-    if (it->second.n >= 3 && (seed == cells.end() || std::abs(it->second.z()) > std::abs(seed->second.z()))) seed = it;
+    if (it->second.n >= 2 && (seed == cells.end() || std::abs(z(it->second)) > std::abs(z(seed->second)))) seed = it;
   }
-  if (seed == cells.end() || std::abs(seed->second.z()) < options.slip_min_z) return std::nullopt;
-  const double sign = seed->second.z() > 0 ? 1.0 : -1.0;
+  if (seed == cells.end() || std::abs(z(seed->second)) < options.slip_min_z) return std::nullopt;
+  const double sign = z(seed->second) > 0 ? 1.0 : -1.0;
   std::set<std::pair<long, long>> region{seed->first};
   std::vector<std::pair<long, long>> frontier{seed->first};
   while (!frontier.empty()) {
@@ -159,8 +230,8 @@ std::optional<Eigen::Vector4d> proposeSlipRegion(const ModelState& model, const 
       for (long dy = -1; dy <= 1; ++dy) {
         const std::pair<long, long> k{c.first + dx, c.second + dy};
         const auto it = cells.find(k);
-        if (it == cells.end() || region.count(k) || it->second.n < 2) continue;
-        if (sign * it->second.z() < 0.5 * options.slip_min_z) continue;
+        if (it == cells.end() || region.count(k)) continue;
+        if (sign * z(it->second) < 0.5 * options.slip_min_z) continue;
         region.insert(k);
         frontier.push_back(k);
       }
@@ -168,10 +239,41 @@ std::optional<Eigen::Vector4d> proposeSlipRegion(const ModelState& model, const 
   }
   Eigen::Vector4d box(1e18, 1e18, -1e18, -1e18);
   for (const auto& [ix, iy] : region) {
-    box[0] = std::min(box[0], ix * size);
-    box[1] = std::min(box[1], iy * size);
-    box[2] = std::max(box[2], (ix + 1) * size);
-    box[3] = std::max(box[3], (iy + 1) * size);
+    box[0] = std::min(box[0], static_cast<double>(ix) * size);
+    box[1] = std::min(box[1], static_cast<double>(iy) * size);
+    box[2] = std::max(box[2], static_cast<double>(ix + 1) * size);
+    box[3] = std::max(box[3], static_cast<double>(iy + 1) * size);
+  }
+  // The cells give the box to a cell; each edge then moves (in eighths of a cell, up to
+  // a cell either way) to where the fitted slip explains the windows best.
+  const DeclaredModel declared;  // the slip effect reads nothing declared
+  auto cost = [&](const Eigen::Vector4d& b) {
+    if (b[2] - b[0] < 0.5 * size || b[3] - b[1] < 0.5 * size) return std::numeric_limits<double>::infinity();
+    ModelState candidate = model;
+    candidate.add(std::make_shared<RegionSlipEffect>(declared, b));
+    const FitResult fit = fitModel(candidate, predictor, windows);
+    return -2.0 * profileLogLikelihood(summarize(computeResiduals(fit.model, predictor, windows)));
+  };
+  double best = cost(box);
+  for (int sweep = 0; sweep < 2; ++sweep) {
+    bool moved = false;
+    for (int edge = 0; edge < 4; ++edge) {
+      const double start = box[edge];
+      double best_value = start;
+      for (int step = -8; step <= 8; ++step) {
+        if (step == 0) continue;
+        Eigen::Vector4d trial = box;
+        trial[edge] = start + step * size / 8.0;
+        const double c = cost(trial);
+        if (c < best - 1e-9) {
+          best = c;
+          best_value = trial[edge];
+        }
+      }
+      moved = moved || best_value != start;
+      box[edge] = best_value;
+    }
+    if (!moved) break;
   }
   return box;
 }
@@ -212,6 +314,7 @@ CalibrationResult calibrate(const PreparedData& data, const DeclaredModel& decla
     const double base_test = weightedSquares(summarize(computeResiduals(current.model, predictor, test)), current.sigma);
     double best_bic = 0.0;
     FitResult best_fit;
+    const ErrorFigures base_figures = errorFigures(current.model, predictor, eval_test);
     for (const std::string& name : options.selection.candidates) {
       if (current.model.has(name)) continue;
       ModelState candidate = current.model;
@@ -224,12 +327,18 @@ CalibrationResult calibrate(const PreparedData& data, const DeclaredModel& decla
       if (candidate.effects.back()->scanOnly()) continue;
       if (name == "lidar_time_offset" && result.lag.valid) candidate.parameters.back()[0] = result.lag.lag_s;
       FitResult fit = fitModel(candidate, predictor, train);
-      CandidateScore score{name, bic(fit.model, predictor, train) - base_bic, 0.0, false};
+      CandidateScore score;
+      score.name = name;
+      score.delta_bic = bic(fit.model, predictor, train) - base_bic;
       const double test_squares =
           weightedSquares(summarize(computeResiduals(fit.model, predictor, test)), current.sigma);
       score.heldout_improvement = base_test > 0 ? 1.0 - test_squares / base_test : 0.0;
-      score.accepted = score.delta_bic < -options.selection.bic_margin &&
-                       score.heldout_improvement > options.selection.min_heldout_improvement;
+      const ErrorFigures figures = errorFigures(fit.model, predictor, eval_test);
+      if (figures.windows > 0 && base_figures.translation_rmse_m > 0 && base_figures.heading_rmse_deg > 0) {
+        score.heldout_translation_change = figures.translation_rmse_m / base_figures.translation_rmse_m - 1.0;
+        score.heldout_heading_change = figures.heading_rmse_deg / base_figures.heading_rmse_deg - 1.0;
+      }
+      judgeCandidate(&score, options.selection);
       // Forward selection by BIC: of two explanations of one signal (a common wheel scale
       // and a range scale) the one with fewer parameters wins.
       if (score.accepted && (round.chosen.empty() || score.delta_bic < best_bic)) {
@@ -242,6 +351,19 @@ CalibrationResult calibrate(const PreparedData& data, const DeclaredModel& decla
     result.rounds.push_back(round);
     if (round.chosen.empty()) break;
     current = best_fit;
+  }
+
+  // Backward: an effect that makes a held-out error figure worse (in the company of the
+  // others) is dropped, the rest refitted, until every effect earns its place.
+  while (auto drop = effectToDrop(current.model, predictor, train, eval_test, options.selection)) {
+    ModelState reduced;
+    for (size_t k = 0; k < current.model.effects.size(); ++k) {
+      if (current.model.effects[k]->name() == drop->name) continue;
+      reduced.effects.push_back(current.model.effects[k]);
+      reduced.parameters.push_back(current.model.effects[k]->identity());
+    }
+    current = fitOrKeep(reduced, predictor, train);
+    result.dropped.push_back(*drop);
   }
 
   result.before = errorFigures(declared_model, predictor, eval_test);
@@ -262,9 +384,11 @@ CalibrationResult calibrate(const PreparedData& data, const DeclaredModel& decla
                                      declared.T_base_laser, split, options.scan_residuals);
     const RangeBiasFit& fit = result.range_bias;
     if (fit.valid) {
-      CandidateScore score{"range_bias", fit.delta_bic, fit.heldout_improvement, false};
-      score.accepted = fit.delta_bic < -options.selection.bic_margin &&
-                       fit.heldout_improvement > options.selection.min_heldout_improvement;
+      CandidateScore score;
+      score.name = "range_bias";
+      score.delta_bic = fit.delta_bic;
+      score.heldout_improvement = fit.heldout_improvement;
+      judgeCandidate(&score, options.selection);
       SelectionRound round;
       round.model = current.model.names();
       round.scores.push_back(score);

@@ -4,6 +4,7 @@
 // diagnosis, forward selection of effects (BIC on the fitting part, error on the held-out
 // part), a joint fit of the chosen effects, and the before/after errors.
 
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -21,9 +22,14 @@ struct SelectionOptions {
   double train_fraction = 0.5;            // the first part of the log fits, the rest scores
   double bic_margin = 10.0;               // an effect must lower BIC by more than this
   double min_heldout_improvement = 0.05;  // and the held-out weighted squares by this fraction
-  // region_slip: the box is proposed from where the forward residual per metre departs
-  // from its median: grid cells of this size, a seed cell this many standard errors off,
-  // grown by neighbours at least half as far off on the same side.
+  // After the forward selection, an effect of the model that makes a held-out odometry
+  // error figure (translation or heading RMSE over the evaluation windows, as reported in
+  // `after`) worse than the model without it by more than this fraction is dropped.
+  double max_heldout_worsening = 0.02;
+  // region_slip: the box is proposed from where SLAM saw a fraction of the predicted
+  // motion (turns included): the slip fitted per grid cell of this size, a seed cell this
+  // many standard errors from none, grown by neighbours at least half as far on the same
+  // side; each edge of the cells' box then moves to where the fitted slip explains best.
   double slip_cell_m = 2.0;
   double slip_min_z = 4.0;
   template <class V> void visit(V& v) {
@@ -33,6 +39,7 @@ struct SelectionOptions {
     v("train_fraction", train_fraction, options::Range(0.1, 0.9));
     v("bic_margin", bic_margin, options::Range(-1e6, 1e6));
     v("min_heldout_improvement", min_heldout_improvement, options::Range(-10.0, 1.0));
+    v("max_heldout_worsening", max_heldout_worsening, options::Range(0.0, 10.0));
   }
 };
 
@@ -51,8 +58,33 @@ struct CandidateScore {
   std::string name;
   double delta_bic = 0.0;            // BIC(with) - BIC(without) on the fitting part
   double heldout_improvement = 0.0;  // 1 - held-out weighted squares with / without
+  // Held-out translation and heading RMSE over the evaluation windows, with / without - 1
+  // (NaN when there are none, or for scan-only effects).
+  double heldout_translation_change = std::numeric_limits<double>::quiet_NaN();
+  double heldout_heading_change = std::numeric_limits<double>::quiet_NaN();
   bool accepted = false;
+  std::string verdict;  // why it was accepted or rejected
 };
+
+// Sets accepted and verdict: an effect enters the model when it lowers BIC on the fitting
+// part by more than bic_margin and the held-out weighted squares by more than
+// min_heldout_improvement.
+void judgeCandidate(CandidateScore* score, const SelectionOptions& options);
+
+// An effect the forward selection took that the held-out error figures do not support:
+// with it (and the rest of the model) a figure is worse than without it.
+struct DroppedEffect {
+  std::string name;
+  double translation_change = 0.0;  // held-out translation RMSE with / without - 1
+  double heading_change = 0.0;      // held-out heading RMSE with / without - 1
+  std::string verdict;
+};
+// The effect to drop from `model` (fitted on `train`), if any: the one whose removal
+// (and a refit of the rest) lowers a held-out error figure over `eval_test` the most,
+// when that is by more than max_heldout_worsening.
+std::optional<DroppedEffect> effectToDrop(const ModelState& model, const Predictor& predictor,
+                                          const std::vector<Window>& train, const std::vector<Window>& eval_test,
+                                          const SelectionOptions& options);
 
 struct SelectionRound {
   std::vector<std::string> model;  // effects before this round
@@ -85,6 +117,7 @@ struct CalibrationResult {
   int num_fit_windows = 0, num_test_windows = 0;
   LagEstimate lag;
   std::vector<SelectionRound> rounds;
+  std::vector<DroppedEffect> dropped;  // taken by the forward selection, dropped on the held-out figures
   ModelState final_model;  // chosen effects, fitted on all windows
   std::vector<EffectEstimate> effects;
   std::string fit_summary;
@@ -112,8 +145,8 @@ PreparedData prepare(const CalibData& data, double scan_time_shift_s, const std:
 CalibrationResult calibrate(const PreparedData& data, const DeclaredModel& declared,
                             const CalibrationOptions& options);
 
-// The box (x_min, y_min, x_max, y_max) where the wheels slip, if the forward residuals of
-// `model` per metre of path point to one.
+// The box (x_min, y_min, x_max, y_max) where the wheels slip, if the residuals of `model`
+// point to one.
 std::optional<Eigen::Vector4d> proposeSlipRegion(const ModelState& model, const Predictor& predictor,
                                                  const std::vector<Window>& windows, const SelectionOptions& options);
 

@@ -89,5 +89,69 @@ TEST_CASE("gyro bias and scale are found against the SLAM heading") {
   CHECK(gyro->reported_stddev[0] < 0.001);
 }
 
+// The wheels read 4 % short in the first half only: a wheel fit on the first half carries
+// that scale into the second, where it makes the error worse.
+TEST_CASE("an effect that fits the first half but makes the held-out error worse is dropped, and says why") {
+  testing::TrueModel truth;
+  truth.early_common_scale = 1.04;
+  const CalibrationResult r = run(truth);
+  std::string names;
+  for (const auto& e : r.effects) names += e.name + " ";
+  INFO("effects: " << names);
+  CHECK(r.after.translation_rmse_m <= 1.02 * r.before.translation_rmse_m);
+  CHECK(r.after.heading_rmse_deg <= 1.02 * r.before.heading_rmse_deg);
+  CHECK(find(r, "wheel_radii") == nullptr);
+  bool dropped = false;
+  for (const auto& round : r.rounds) {
+    for (const auto& s : round.scores) {
+      if (s.name == "wheel_radii" && s.delta_bic < -10.0) {
+        CHECK_FALSE(s.accepted);
+        CHECK(s.verdict.rfind("rejected: held-out", 0) == 0);
+        dropped = true;
+      }
+    }
+  }
+  CHECK(dropped);
+}
+
+TEST_CASE("a candidate is accepted only when both BIC and the held-out squares say so") {
+  SelectionOptions options;
+  CandidateScore s;
+  s.name = "wheel_radii";
+  s.delta_bic = -50.0;
+  s.heldout_improvement = 0.3;
+  judgeCandidate(&s, options);
+  CHECK(s.accepted);
+  CHECK(s.verdict == "significant");
+  s.heldout_improvement = 0.01;
+  judgeCandidate(&s, options);
+  CHECK_FALSE(s.accepted);
+  CHECK(s.verdict.rfind("rejected: held-out residual squares", 0) == 0);
+  s.delta_bic = -5.0;
+  s.heldout_improvement = 0.3;
+  judgeCandidate(&s, options);
+  CHECK_FALSE(s.accepted);
+  CHECK(s.verdict.rfind("rejected: BIC", 0) == 0);
+}
+
+// A wheel scale fitted where the wheels read 3 % short, on a drive where they do not:
+// with it the held-out translation is worse than without, so it goes.
+TEST_CASE("an effect of the model that makes a held-out error figure worse is the one to drop") {
+  const PreparedData data = prepare(testing::syntheticDrive({}), 0.0);
+  const Predictor predictor(data.wheels, positionsAt(data.reference, data.wheels), 0.33, &data.gyro);
+  const auto windows = makeWindows(data.reference, data.wheels, &data.gyro, WindowOptions{}, WindowKind::kDuration);
+  const auto eval = makeWindows(data.reference, data.wheels, &data.gyro, WindowOptions{}, WindowKind::kPathLength);
+  ModelState model;
+  model.add(makeEffect("wheel_radii", testing::declaredModel()));
+  model.parameters.back() = {1.03, 1.03};
+  const auto drop = effectToDrop(model, predictor, windows, eval, SelectionOptions{});
+  REQUIRE(drop);
+  CHECK(drop->name == "wheel_radii");
+  CHECK(drop->translation_change > 0.5);
+  CHECK(drop->verdict.rfind("dropped: with it the held-out translation RMSE is +", 0) == 0);
+  model.parameters.back() = {1.0, 1.0};  // the declared values: nothing to gain by dropping it
+  CHECK_FALSE(effectToDrop(model, predictor, windows, eval, SelectionOptions{}));
+}
+
 }  // namespace
 }  // namespace cairn::calib

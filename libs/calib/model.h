@@ -43,6 +43,7 @@ class Predictor {
   static double gyroIntegral(const std::vector<std::shared_ptr<const Effect>>& effects,
                              const std::vector<const double*>& p, double dyaw_rad, double duration_s);
   const WheelTrack& wheels() const { return wheels_; }
+  double declaredTrackWidth() const { return track_width_m_; }
 
  private:
   const WheelTrack& wheels_;

@@ -29,9 +29,25 @@ nlohmann::json toJson(const SelectionRound& round) {
     scores.push_back({{"effect", s.name},
                       {"delta_bic", s.delta_bic},
                       {"heldout_improvement", s.heldout_improvement},
-                      {"accepted", s.accepted}});
+                      {"heldout_translation_change",
+                       std::isfinite(s.heldout_translation_change) ? nlohmann::json(s.heldout_translation_change) : nlohmann::json(nullptr)},
+                      {"heldout_heading_change",
+                       std::isfinite(s.heldout_heading_change) ? nlohmann::json(s.heldout_heading_change) : nlohmann::json(nullptr)},
+                      {"accepted", s.accepted},
+                      {"verdict", s.verdict}});
   }
   return {{"model", round.model}, {"candidates", scores}, {"chosen", round.chosen}};
+}
+
+nlohmann::json droppedJson(const std::vector<DroppedEffect>& dropped) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& d : dropped) {
+    out.push_back({{"name", d.name},
+                   {"heldout_translation_change", d.translation_change},
+                   {"heldout_heading_change", d.heading_change},
+                   {"reason", d.verdict}});
+  }
+  return out;
 }
 
 nlohmann::json relationsJson(const std::vector<CauseRelation>& relations) {
@@ -163,6 +179,7 @@ nlohmann::json toJson(const LoopReport& report) {
             {"lidar_mount_xyyaw", {report.declared.T_base_laser.x(), report.declared.T_base_laser.y(),
                                    report.declared.T_base_laser.yaw()}}}},
           {"effects", effects},
+          {"dropped_effects", droppedJson(r.dropped)},
           {"significant_effects_remaining", !report.converged},
           {"reference_given", report.reference_given},
           {"loop_stopped", report.stop_reason},
@@ -222,6 +239,10 @@ std::string toMarkdown(const LoopReport& report) {
     }
     md << "\n";
   }
+  for (const auto& d : r.dropped) {
+    md << "- ~~" << d.name << "~~: significant on the fitting part, but " << d.verdict.substr(9)
+       << "; not in the model or the patch.\n";
+  }
   if (report.reference_given) {
     md << "\nOne pass against the given reference trajectory (`--reference`): SLAM was not rerun with the fitted "
           "model, so the loop has not confirmed the effects.\n";
@@ -263,7 +284,9 @@ std::string toMarkdown(const LoopReport& report) {
       md << "}:";
       for (const auto& s : round.scores) {
         md << " " << s.name << " ΔBIC " << fmt("%.1f", s.delta_bic) << " held-out "
-           << fmt("%+.1f%%", 100.0 * s.heldout_improvement) << (s.accepted ? " ✓" : "") << ";";
+           << fmt("%+.1f%%", 100.0 * s.heldout_improvement) << (s.accepted ? " ✓" : "");
+        if (!s.accepted && s.delta_bic < 0) md << " (" << s.verdict << ")";
+        md << ";";
       }
       md << " → " << (round.chosen.empty() ? std::string("nothing significant") : "add " + round.chosen);
     }

@@ -16,6 +16,7 @@ struct TrueModel {
   double gyro_bias = 0.0, gyro_scale = 1.0;
   Pose2 mount_offset;        // true mount = declared * offset
   double time_offset_s = 0.0;  // scan stamps late by this much
+  double early_common_scale = 1.0;  // both wheel radii scaled by this in the first half only
   double reference_noise_m = 0.01, reference_noise_rad = 0.003, gyro_noise = 0.002;
 };
 
@@ -55,8 +56,9 @@ inline CalibData syntheticDrive(const TrueModel& truth, double duration_s = 120.
       data.ground_truth.push_back({t0 + secondsToUtime(t), T});
     }
     // Declared wheel travel: the true travel over the true radius scale.
-    left += (v - 0.5 * w * b_true) * dt / truth.scale_left;
-    right += (v + 0.5 * w * b_true) * dt / truth.scale_right;
+    const double common = t < 0.5 * duration_s ? truth.early_common_scale : 1.0;
+    left += (v - 0.5 * w * b_true) * dt / (common * truth.scale_left);
+    right += (v + 0.5 * w * b_true) * dt / (common * truth.scale_right);
     T = T * Pose2::exp(Eigen::Vector3d(v * dt, 0.0, w * dt));
   }
   return data;

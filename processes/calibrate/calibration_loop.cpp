@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "calib/sensor_effects.h"
+#include "calib/wheel_effects.h"
 #include "io/tum.h"
 #include "log_input.h"
 #include "log_rewrite.h"
@@ -36,6 +37,11 @@ std::vector<std::string> sortedNames(const calib::ModelState& model) {
 // within its standard deviation (or 1e-4) of the value that pass used.
 bool settled(const calib::ModelState& previous, const calib::CalibrationResult& result) {
   if (sortedNames(previous) != sortedNames(result.final_model)) return false;
+  // A slip region must also keep its box (each edge within 0.1 m).
+  size_t a = 0, b = 0;
+  const auto* slip_before = findEffect<calib::RegionSlipEffect>(previous, &a);
+  const auto* slip_now = findEffect<calib::RegionSlipEffect>(result.final_model, &b);
+  if (slip_before && slip_now && (slip_before->box() - slip_now->box()).cwiseAbs().maxCoeff() > 0.1) return false;
   for (const auto& e : result.effects) {
     for (size_t k = 0; k < previous.effects.size(); ++k) {
       if (previous.effects[k]->name() != e.name) continue;
@@ -166,6 +172,10 @@ calib::LoopReport runLoop(const LoopRequest& request) {
       T_base_laser_used = mount->trueMount(model.parameters[k].data());
     }
     const double time_offset_s = findEffect<calib::TimeOffsetEffect>(model, &k) ? model.parameters[k][0] : 0.0;
+    // The range calibration found so far goes into the scans SLAM sees; its world is then
+    // the true one, and the reference is scaled back to the declared ranges' world below.
+    const double range_scale = findEffect<calib::RangeScaleEffect>(model, &k) ? model.parameters[k][0] : 1.0;
+    const double range_bias_m = findEffect<calib::RangeBiasEffect>(model, &k) ? model.parameters[k][0] : 0.0;
 
     const std::string prefix = (fs::path(request.work_dir) / ("pass" + std::to_string(pass))).string();
     // Scans restamped at the odometry time of their mid-sweep: the mapper takes its
@@ -184,6 +194,8 @@ calib::LoopReport runLoop(const LoopRequest& request) {
       rewrite.T_base_laser = T_base_laser_used;
       rewrite.deskewed_scans = &deskewed;
     }
+    rewrite.range_scale = range_scale;
+    rewrite.range_bias_m = range_bias_m;
     rewriteLog(rewrite);
     if (rewrite.deskew_failures > 0) {
       spdlog::info("calibrate: pass {}: {} scans outside the odometry left as recorded", pass, rewrite.deskew_failures);
@@ -195,10 +207,14 @@ calib::LoopReport runLoop(const LoopRequest& request) {
     if (!request.keep_work) fs::remove(rewrite.output);
 
     // The reference in the declared base frame and at the original scan stamps, so that
-    // every pass measures the effects against the declared model.
+    // every pass measures the effects against the declared model (and in the world the
+    // declared ranges make).
     const Pose2 T_used_declared = T_base_laser_used * declared.T_base_laser.inverse();
     io::Trajectory reference;
-    for (const auto& p : slam) reference.push_back({p.utime - secondsToUtime(scan_shift_s), p.pose * T_used_declared});
+    for (const auto& p : slam) {
+      const Pose2 T = p.pose * T_used_declared;
+      reference.push_back({p.utime - secondsToUtime(scan_shift_s), Pose2(range_scale * T.x(), range_scale * T.y(), T.yaw())});
+    }
     calib::CalibrationResult result = analyse(pass, slam, reference, config.deskew_scans ? deskewed : input.data.scans);
 
     report.converged = settled(model, result);

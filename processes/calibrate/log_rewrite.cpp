@@ -1,6 +1,7 @@
 #include "log_rewrite.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "bus/log_file.h"
 #include "bus/msg_conversion.h"
@@ -44,27 +45,39 @@ int64_t rewriteLog(RewriteRequest& request) {
   if (request.deskew) {
     for (const auto& p : request.odometry) odometry.add(p.utime, p.pose);
   }
+  const bool correct_ranges = request.range_scale != 1.0 || request.range_bias_m != 0.0;
+  auto correct = [&](LaserScan* scan, bool undo) {
+    for (size_t i = 0; i < scan->size(); ++i) {
+      float& r = scan->ranges_m[i];
+      if (!std::isfinite(r)) continue;
+      r = static_cast<float>(undo ? r * request.range_scale + request.range_bias_m
+                                  : (r - request.range_bias_m) / request.range_scale);
+    }
+  };
   while (auto event = reader.next()) {
     if (event->channel == request.odometry_channel) continue;
-    if (event->channel == request.scan_channel && (shift != 0 || request.deskew)) {
+    if (event->channel == request.scan_channel && (shift != 0 || request.deskew || correct_ranges)) {
       cairn::laser_scan_t msg{};
       if (msg.decode(event->data.data(), 0, static_cast<int>(event->data.size())) !=
           static_cast<int>(event->data.size())) {
         continue;  // the mapper would drop it too
       }
       LaserScan scan;
-      if (request.deskew && bus::fromMsg(msg, &scan)) {
+      if ((request.deskew || correct_ranges) && bus::fromMsg(msg, &scan)) {
         const Utime stamp = scan.utime;
-        if (calib::deskewToMidSweep(&scan, odometry, request.T_base_laser, request.mid_sweep_s,
-                                    request.mid_sweep_s - request.scan_shift_s)) {
-          msg = bus::toMsg(scan, msg.frame_id);
-          if (request.deskewed_scans) {
-            request.deskewed_scans->push_back(scan);
-            request.deskewed_scans->back().utime = stamp;
-          }
-        } else {
-          ++request.deskew_failures;
-          msg.utime += shift;
+        if (correct_ranges) correct(&scan, false);
+        const bool deskewed = request.deskew && calib::deskewToMidSweep(&scan, odometry, request.T_base_laser,
+                                                                        request.mid_sweep_s,
+                                                                        request.mid_sweep_s - request.scan_shift_s);
+        if (!deskewed) {
+          scan.utime += shift;
+          if (request.deskew) ++request.deskew_failures;
+        }
+        msg = bus::toMsg(scan, msg.frame_id);
+        if (deskewed && request.deskewed_scans) {
+          request.deskewed_scans->push_back(std::move(scan));
+          request.deskewed_scans->back().utime = stamp;
+          if (correct_ranges) correct(&request.deskewed_scans->back(), true);
         }
       } else {
         msg.utime += shift;

@@ -25,7 +25,11 @@ struct RewriteRequest {
   bool deskew = false;
   double mid_sweep_s = 0.0;
   Pose2 T_base_laser;
-  // When not null: every de-skewed scan, stamped back at its original stamp t.
+  // Range calibration for the mapper: every return r becomes (r - range_bias_m) / range_scale.
+  double range_scale = 1.0;
+  double range_bias_m = 0.0;
+  // When not null: every de-skewed scan, stamped back at its original stamp t, with its
+  // ranges as recorded (the range calibration undone).
   std::vector<LaserScan>* deskewed_scans = nullptr;
   int deskew_failures = 0;   // scans the odometry does not cover (passed on as they were)
 };
