@@ -7,6 +7,10 @@
 #
 #   bench/mapping/run.sh [BUILD_DIR] [DATASET ...]   (BUILD_DIR default: $BUILD_DIR or build)
 #
+# An imported log already at BUILD_DIR/bench/mapping/<name>.lcmlog (or a symlink to one, e.g.
+# to build/bench/baseline/<name>.lcmlog) is not imported again. BENCH_REUSE=1 keeps a
+# dataset's existing mapper run (its .time.txt, .mapper.txt and .tum) and only scores it, so
+# the table of several datasets can be put together from runs made one at a time.
 # Exits 77 (skip) when ../shared/data is absent.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -24,8 +28,12 @@ out=$build/bench/mapping
 mkdir -p "$out"
 for name in "${datasets[@]}"; do
   [[ -s "$out/$name.lcmlog" ]] || "$bin/cairn-import" "$data/slameval-rosbags/$name.sort.bag" -o "$out/$name.lcmlog" > "$out/$name.import.txt"
-  /usr/bin/time -v -o "$out/$name.time.txt" "$bin/cairn-mapper" --config "configs/mapper/$name.yaml" --offline "$out/$name.lcmlog" \
-    -o "$out/$name.out.lcmlog" --trajectory-out "$out/$name.tum" --map-out "$out/$name.map.yaml" > "$out/$name.mapper.txt" 2>&1
+  if [[ "${BENCH_REUSE:-0}" == 1 && -s "$out/$name.time.txt" && -s "$out/$name.tum" && -s "$out/$name.mapper.txt" ]]; then
+    echo "$name: reusing the mapper run in $out"
+  else
+    /usr/bin/time -v -o "$out/$name.time.txt" "$bin/cairn-mapper" --config "configs/mapper/$name.yaml" --offline "$out/$name.lcmlog" \
+      -o "$out/$name.out.lcmlog" --trajectory-out "$out/$name.tum" --map-out "$out/$name.map.yaml" > "$out/$name.mapper.txt" 2>&1
+  fi
   "$bin/cairn-eval" relations --trajectory "$out/$name.tum" --relations "$data/slameval-relations/$name.relations" \
     --lookup nearest --tolerance 0.001 --json > "$out/$name.eval.json"
 done
@@ -39,12 +47,13 @@ gmapping = {"intel": (0.070, 0.083), "fr079": (0.061, 0.044), "mit-csail": (0.04
 log_span_s = {"intel": 2691.3, "fr079": 1061.7, "mit-csail": 424.0}
 rows = {}
 print(f"{'dataset':10} {'relations':>9} {'cairn transl. (m)':>19} {'rot (deg)':>10} {'Cartographer':>22} {'GMapping':>15} "
-      f"{'wall (s)':>8} {'x real time':>11} {'peak MB':>8} {'local SLAM median/p99 (ms)':>27} {'loop closures':>13}")
+      f"{'user CPU (s)':>12} {'wall (s)':>8} {'x real time':>11} {'peak MB':>8} {'local SLAM median/p99 (ms)':>27} {'loop closures':>13}")
 for name in names:
     r = json.load(open(f"{out}/{name}.eval.json"))
     timing = open(f"{out}/{name}.time.txt").read()
     wall = re.search(r"Elapsed \(wall clock\) time.*: (?:(\d+):)?(\d+):([\d.]+)", timing)
     wall_s = (int(wall.group(1) or 0) * 3600 + int(wall.group(2)) * 60 + float(wall.group(3)))
+    user_s = float(re.search(r"User time \(seconds\): ([\d.]+)", timing).group(1))
     peak_mb = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", timing).group(1)) / 1024
     summary = open(f"{out}/{name}.mapper.txt").read()
     m = re.search(r"(\d+) loop closures; local SLAM per scan median ([\d.]+) ms, p99 ([\d.]+) ms", summary)
@@ -53,12 +62,12 @@ for name in names:
     c, g = cartographer[name], gmapping[name]
     rows[name] = {"relations_used": r["used"], "relations_missing": r["missing"], "translation_m": t, "rotation_deg": rot,
                   "translation_sq_m2": r["translation_sq_m2"], "rotation_sq_deg2": r["rotation_sq_deg2"],
-                  "wall_s": wall_s, "real_time_factor": log_span_s[name] / wall_s, "peak_rss_mb": peak_mb,
+                  "user_cpu_s": user_s, "wall_s": wall_s, "real_time_factor": log_span_s[name] / wall_s, "peak_rss_mb": peak_mb,
                   "local_slam_median_ms": median_ms, "local_slam_p99_ms": p99_ms, "loop_closures": closures,
                   "cartographer_2016": {"translation_mean_m": c[0], "translation_std_m": c[1], "rotation_mean_deg": c[2]},
                   "gmapping_2009": {"translation_mean_m": g[0], "translation_std_m": g[1]}}
     print(f"{name:10} {r['used']:9d} {t['mean']:8.4f} ± {t['std']:7.4f} {rot['mean']:10.3f} "
-          f"{c[0]:8.4f} ± {c[1]:.4f} / {c[2]:.3f} {g[0]:7.3f} ± {g[1]:.3f} {wall_s:8.1f} {log_span_s[name] / wall_s:11.1f} "
+          f"{c[0]:8.4f} ± {c[1]:.4f} / {c[2]:.3f} {g[0]:7.3f} ± {g[1]:.3f} {user_s:12.1f} {wall_s:8.1f} {log_span_s[name] / wall_s:11.1f} "
           f"{peak_mb:8.0f} {median_ms:13.2f} / {p99_ms:8.2f}   {closures:13d}")
 json.dump({"method": "cairn-mapper offline at every /scan; relations by nearest stamp within 0.001 s; population std",
            "datasets": rows}, open(json_path, "w"), indent=2)
