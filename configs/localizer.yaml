@@ -23,13 +23,16 @@ amcl:
   tracking_std_m: 0.3
   lost_min_score: 0.3
   seed: 1
-  motion:
-    model: differential
-    alpha1: 0.2
-    alpha2: 0.2
-    alpha3: 0.2
-    alpha4: 0.2
-    alpha5: 0.1
+  motion:                              # core/odometry_motion_model.h (GMapping's form; cairn-mapper's rbpf uses it too)
+    model: differential                # or tracked (skid-steer slip shrinks the step)
+    translation_per_translation: 0.3   # 2/3 of what nav2's alpha 0.2 spreads at this update gate
+    translation_per_rotation: 0.2
+    rotation_per_translation: 0.4
+    rotation_per_rotation: 0.3
+    slip_base: 0.0
+    slip_per_yaw_rate: 0.0
+  # The scan decides whether the odometry reported a back-up as forward motion (Freiburg 079).
+  reversed_odometry: {enabled: true, min_score_gain: 0.02, particles_scored: 100}
   sensor:
     model: likelihood_field
     likelihood_field: {sigma_hit_m: 0.2, z_hit: 0.95, z_rand: 0.05, max_distance_m: 2.0, random_range_m: 12.0}

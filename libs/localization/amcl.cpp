@@ -9,6 +9,12 @@
 #include "core/angles.h"
 
 namespace cairn::localization {
+namespace {
+
+// The reversed step must find the robot about as well as the last update did.
+constexpr double kGoodMatchFraction = 0.7;
+
+}  // namespace
 
 Amcl::Amcl(const AmclOptions& options, LocalizationMap map, UpdateGate gate)
     : options_(options),
@@ -119,9 +125,12 @@ bool Amcl::addScan(Utime utime, const Pose2& T_odom_base, const ScanBeams& scan)
   if (!admitScan(scan, &status_, &estimate_)) return false;
   if (have_odom_ && !gate_.due(T_odom_last_update_, T_odom_base)) return false;
   if (have_odom_) {
-    for (auto& p : particles_) p.pose = motion_.sample(p.pose, T_odom_last_update_, T_odom_base, rng_);
+    const Pose2 increment = checkReversedOdometry(T_odom_last_update_.between(T_odom_base), scan);
+    const double dt_s = utimeToSeconds(utime - last_update_utime_);
+    for (auto& p : particles_) p.pose = motion_.sample(p.pose, increment, dt_s, rng_);
   }
   T_odom_last_update_ = T_odom_base;
+  last_update_utime_ = utime;
   have_odom_ = true;
   const double w_avg = weigh(scan);
   w_slow_ = w_slow_ == 0.0 ? w_avg : w_slow_ + options_.recovery_alpha_slow * (w_avg - w_slow_);
@@ -134,6 +143,30 @@ bool Amcl::addScan(Utime utime, const Pose2& T_odom_base, const ScanBeams& scan)
   if (++updates_since_resample_ >= options_.resample_interval) resample();
   estimate_.stale = false;
   return true;
+}
+
+Pose2 Amcl::checkReversedOdometry(const Pose2& increment, const ScanBeams& scan) {
+  const ReversedOdometryCheck& check = options_.reversed_odometry;
+  if (!check.enabled || status_.state != LocalizerState::kTracking || particles_.empty()) return increment;
+  // Reversing moves the robot by twice the step: worth checking only beyond the noise.
+  if (2.0 * std::hypot(increment.x(), increment.y()) <= motion_.clearlyOffM(increment, map_.resolution_m)) {
+    return increment;
+  }
+  const Pose2 reversed = OdometryMotionModel::reversed(increment);
+  const double terms = std::max(1, sensor_->numTerms(scan));
+  const size_t n = particles_.size();
+  const size_t k = std::min(n, static_cast<size_t>(check.particles_scored));
+  double best_measured = 0.0, best_reversed = 0.0;
+  for (size_t j = 0; j < k; ++j) {
+    const Pose2& pose = particles_[j * n / k].pose;
+    best_measured = std::max(best_measured, std::exp(sensor_->logLikelihood(pose * increment, scan) / terms));
+    best_reversed = std::max(best_reversed, std::exp(sensor_->logLikelihood(pose * reversed, scan) / terms));
+  }
+  if (best_reversed > best_measured + check.min_score_gain && best_reversed >= kGoodMatchFraction * best_per_beam_) {
+    ++num_reversed_odometry_;
+    return reversed;
+  }
+  return increment;
 }
 
 void Amcl::updateEstimate(Utime utime, const Pose2& T_odom_base) {

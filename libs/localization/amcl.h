@@ -4,13 +4,47 @@
 #include <random>
 #include <vector>
 
+#include "core/odometry_motion_model.h"
 #include "localization/localization_map.h"
 #include "localization/localizer.h"
-#include "localization/motion_model.h"
 #include "localization/particle_set.h"
 #include "localization/sensor_model.h"
 
 namespace cairn::localization {
+
+// AMCL's odometry noise in the shared model's four terms (core/odometry_motion_model.h).
+// nav2's defaults (alpha1..4 = 0.2 in Thrun's rotate-translate-rotate form) spread about
+// as much as (0.45, 0.3, 0.6, 0.45) here at AMCL's 0.2 m / 0.2 rad update gate (0.09 m and
+// 0.13 rad for 0.2 m straight on); two thirds of that tracked the benchmark logs better
+// (bench/localization/README.md). More than GMapping's defaults: AMCL's particles are not
+// matched to the scan.
+inline OdometryMotionModelOptions amclMotionDefaults() {
+  OdometryMotionModelOptions o;
+  o.translation_per_translation = 0.3;
+  o.translation_per_rotation = 0.2;
+  o.rotation_per_translation = 0.4;
+  o.rotation_per_rotation = 0.3;
+  return o;
+}
+
+// Odometry that reports backing up as forward motion (Freiburg 079): before the motion
+// update, the scan is scored for the best particles moved by the measured step and by the
+// step with its translation reversed, without noise (particles_scored of them, evenly
+// spread through the set); the reversed step moves every particle when its best per-beam
+// likelihood beats the measured step's by min_score_gain
+// and is at least 0.7 of the last update's (the robot must be found, not two bad guesses).
+// Only while tracking, and only for steps whose reversal moves the robot clearly beyond
+// the motion noise (OdometryMotionModel::clearlyOffM, a map cell at least).
+struct ReversedOdometryCheck {
+  bool enabled = true;
+  double min_score_gain = 0.02;
+  int particles_scored = 100;
+  template <class V> void visit(V& v) {
+    v("enabled", enabled);
+    v("min_score_gain", min_score_gain, options::Range(0.0, 1.0));
+    v("particles_scored", particles_scored, options::Range(1, 100000));
+  }
+};
 
 // nav2_amcl's defaults where it has them.
 struct AmclOptions {
@@ -29,7 +63,8 @@ struct AmclOptions {
   double tracking_std_m = 0.3;      // a global search counts as converged below this spread
   double lost_min_score = 0.3;      // lost when the best particle's per-beam likelihood falls below this
   int seed = 1;
-  MotionModelOptions motion;
+  OdometryMotionModelOptions motion = amclMotionDefaults();
+  ReversedOdometryCheck reversed_odometry;
   SensorModelOptions sensor;
   template <class V> void visit(V& v) {
     v("min_particles", min_particles, options::Range(1, 10000000));
@@ -48,6 +83,7 @@ struct AmclOptions {
     v("lost_min_score", lost_min_score, options::Range(0.0, 1.0));
     v("seed", seed, options::AtLeast(0));
     v("motion", motion);
+    v("reversed_odometry", reversed_odometry);
     v("sensor", sensor);
   }
   bool isValid(std::string* error) const {
@@ -74,6 +110,8 @@ class Amcl : public Localizer {
   LocalizationEstimate estimate() const override;
   LocalizerStatus status() const override { return status_; }
   const char* algorithm() const override { return "amcl"; }
+  // Updates whose odometry step was taken reversed (options.reversed_odometry).
+  int numReversedOdometry() const { return num_reversed_odometry_; }
 
   const std::vector<Particle>& particles() const { return particles_; }
   const LocalizationMap& map() const { return map_; }
@@ -87,11 +125,14 @@ class Amcl : public Localizer {
   void resample();
   void updateEstimate(Utime utime, const Pose2& T_odom_base);
   void updateState(double best_per_beam);
+  // The odometry step since the last update, reversed when the scan says the odometry
+  // reported a back-up as forward motion (options_.reversed_odometry).
+  Pose2 checkReversedOdometry(const Pose2& increment, const ScanBeams& scan);
 
   AmclOptions options_;
   LocalizationMap map_;  // before the sensor model, which refers to it
   std::unique_ptr<SensorModel> sensor_;
-  MotionModel motion_;
+  OdometryMotionModel motion_;
   UpdateGate gate_;
   HistogramBins bins_;
   std::mt19937_64 rng_;
@@ -100,6 +141,7 @@ class Amcl : public Localizer {
   std::vector<double> log_weights_;
   bool have_odom_ = false;
   Pose2 T_odom_last_update_;
+  Utime last_update_utime_ = 0;
   Pose2 T_odom_latest_;
   Utime latest_utime_ = 0;
   double w_slow_ = 0.0;
@@ -107,6 +149,7 @@ class Amcl : public Localizer {
   int updates_since_resample_ = 0;
   double spread_std_m_ = 0.0;
   double best_per_beam_ = 0.0;
+  int num_reversed_odometry_ = 0;
   LocalizationEstimate estimate_;
   LocalizerStatus status_;
 };

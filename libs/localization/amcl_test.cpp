@@ -1,5 +1,6 @@
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "core/angles.h"
 #include "localization/amcl.h"
@@ -121,6 +122,67 @@ TEST_CASE("AMCL recovers after a kidnap: random particles come in and the pose i
   CHECK(went_lost);
   CHECK(recovered_at > 0);
   CHECK_FALSE(amcl.status().lost);
+}
+
+// Forward along the route's first straight, then back to the start with the same heading,
+// a scan every 0.1 m; the odometry reports the back-up as forward motion (speed without
+// its sign, as Freiburg 079's). Returns the largest position error on the way back.
+double backUpWithUnsignedOdometry(Amcl& amcl) {
+  const LocalizationMap& room = amcl.map();
+  const auto route = testing::loopRoute(0.1, 1);
+  size_t straight = 1;
+  while (straight + 1 < route.size() && std::abs(angleDiff(route[straight + 1].yaw(), route[0].yaw())) < 1e-6) ++straight;
+  std::vector<Pose2> path(route.begin(), route.begin() + static_cast<long>(straight) + 1);
+  for (size_t i = straight; i-- > 0;) path.push_back(route[i]);
+  REQUIRE(straight >= 20);  // at least 2 m forward and back
+  REQUIRE(amcl.setInitialPose(path[0], Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal()));
+  std::mt19937_64 rng(5);
+  Pose2 T_odom_base;
+  double worst_back = 0.0;
+  for (size_t i = 0; i < path.size(); ++i) {
+    if (i > 0) {
+      const Pose2 delta = path[i - 1].between(path[i]);
+      T_odom_base = T_odom_base * Pose2(std::abs(delta.x()), delta.y(), delta.yaw());
+    }
+    const LaserScan scan = testing::simulateScan(room, path[i], kLaserMount, 0.02, rng);
+    const bool updated =
+        amcl.addScan(static_cast<Utime>(i) * 100000, T_odom_base, selectBeams(scan, kLaserMount, BeamSelectionOptions{}));
+    // Between updates the estimate follows the odometry, forward: only updates are scored.
+    const double error = (amcl.estimate().T_map_base.translation() - path[i].translation()).norm();
+    if (updated && i > straight) worst_back = std::max(worst_back, error);
+    UNSCOPED_INFO("step " << i << (updated ? " update" : "") << " error " << error);
+  }
+  return worst_back;
+}
+
+TEST_CASE("AMCL takes the odometry step reversed when the scan says the robot backed up") {
+  const LocalizationMap room = testing::makeRoom();
+  AmclOptions o = smallFilter();
+  o.reversed_odometry.enabled = false;
+  Amcl unchecked(o, room, UpdateGate{0.2, 0.2});
+  const double unchecked_error = backUpWithUnsignedOdometry(unchecked);
+  o.reversed_odometry.enabled = true;
+  Amcl checked(o, room, UpdateGate{0.2, 0.2});
+  const double checked_error = backUpWithUnsignedOdometry(checked);
+  CHECK(unchecked_error > 0.5);
+  CHECK(checked_error < 0.2);
+  CHECK(checked.numReversedOdometry() >= 8);  // at least 2 m back at the 0.2 m gate: 10 updates
+  CHECK(unchecked.numReversedOdometry() == 0);
+}
+
+TEST_CASE("AMCL's reversed-odometry check leaves odometry that is right alone") {
+  const LocalizationMap room = testing::makeRoom();
+  AmclOptions o = smallFilter();
+  o.reversed_odometry.enabled = true;
+  Amcl amcl(o, room, UpdateGate{0.2, 0.2});
+  const auto route = testing::loopRoute(0.1, 1);
+  REQUIRE(amcl.setInitialPose(route[0], Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal()));
+  Drive drive(room, amcl);
+  double worst = 0.0;
+  for (const Pose2& truth : route) worst = std::max(worst, drive.step(truth));
+  CHECK(worst < 0.2);
+  CHECK(amcl.status().num_updates > 50);
+  CHECK(amcl.numReversedOdometry() == 0);
 }
 
 TEST_CASE("AMCL rejects bad initial poses and empty scans, keeping the last good pose as stale") {
