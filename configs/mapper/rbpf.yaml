@@ -41,6 +41,7 @@ rbpf:
   extra_predictions:             # not in GMapping: odometry increments tried besides the measured one
     reversed_odometry: {enabled: true, min_score_gain: 0.02}   # translation reversed (speed without sign)
     constant_velocity: {enabled: false, min_score_gain: 0.1}   # the previous increment continued (on: MIT CSAIL 1.86 m)
+    max_acceleration_mps2: 0.0   # 0: off (the study's setting); graph SLAM's 8 vetoes MIT CSAIL's false reversals
 process:
   scan_channel: LIDAR_SCAN
   odometry_channel: ODOM_WHEEL

@@ -44,7 +44,9 @@ Pose2 RbpfMapper::chooseIncrement(Utime utime, const Pose2& measured, const Matc
   const bool match_between = options_.update.match_between_steps;
   if (scan.empty() || !filter_.initialized() || scans_.empty()) return measured;
   const bool moved = std::hypot(measured.x(), measured.y()) > 0.5 * options_.filter.resolution_m;
-  const bool try_reversed = extra.reversed_odometry.enabled && moved;
+  const double dt_s = utimeToSeconds(utime - scans_.back().utime);
+  const bool try_reversed = extra.reversed_odometry.enabled && moved &&
+                            plausibleVelocityChange(OdometryMotionModel::reversed(measured), dt_s);
   const bool try_constant_velocity = extra.constant_velocity.enabled && last_increment_dt_s_ > 0.0;
   if (!match_between && !try_reversed && !try_constant_velocity) return measured;
   const auto from = poseAt(scans_.back().utime);
@@ -108,6 +110,16 @@ Pose2 RbpfMapper::chooseIncrement(Utime utime, const Pose2& measured, const Matc
   if (guesses[chosen].counter != nullptr) ++*guesses[chosen].counter;
   if (best_score * static_cast<double>(scan.ends.size()) > options_.filter.minimum_score) *match = best_match;
   return guesses[chosen].increment;
+}
+
+bool RbpfMapper::plausibleVelocityChange(const Pose2& increment, double dt_s) const {
+  const double max_acceleration = options_.extra_predictions.max_acceleration_mps2;
+  if (max_acceleration <= 0.0 || dt_s <= 0.0 || last_increment_dt_s_ <= 0.0) return true;
+  // Both velocities in the frame of the last scan.
+  const Eigen::Vector2d v_previous =
+      Pose2(0.0, 0.0, -last_increment_.yaw()) * (last_increment_.translation() / last_increment_dt_s_);
+  const Eigen::Vector2d v = increment.translation() / dt_s;
+  return (v - v_previous).norm() <= max_acceleration * dt_s;
 }
 
 mapping::ScanResult RbpfMapper::addScan(Utime utime, const mapping::RangeData& scan_base) {

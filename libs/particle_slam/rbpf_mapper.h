@@ -35,12 +35,18 @@ struct UpdateGateOptions {
 // guess is matched against the best particle's map from the previous scan's pose; one whose
 // score per beam beats the measured increment's by min_score_gain replaces it for every
 // particle (their motion-model draws and the step's increment).
+// max_acceleration_mps2 (0: off): a guess whose velocity differs from the previous scan's
+// increment by more than this times the scan period is not tried, as in graph SLAM. MIT
+// CSAIL's corridors let the match slide 0.2-0.4 m back at 1.3 m/s, which reads as a
+// reversal (13 m/s^2); Freiburg 079 backs up slowly.
 struct RbpfExtraPredictionOptions {
   mapping::ExtraPrediction reversed_odometry{true, 0.02};   // the increment with its translation reversed
   mapping::ExtraPrediction constant_velocity{false, 0.1};   // the previous scan's increment continued
+  double max_acceleration_mps2 = 0.0;
   template <class V> void visit(V& v) {
     v("reversed_odometry", reversed_odometry);
     v("constant_velocity", constant_velocity);
+    v("max_acceleration_mps2", max_acceleration_mps2, options::Range(0.0, 1000.0));
   }
 };
 
@@ -105,6 +111,9 @@ class RbpfMapper : public mapping::Mapper {
   // The increment since the last scan after extra_predictions; writes the match of the
   // chosen guess against the best particle's map, when one was run.
   Pose2 chooseIncrement(Utime utime, const Pose2& measured, const MatchScan& scan, std::optional<Pose2>* match);
+  // Whether an increment over dt_s changes the previous scan's velocity by at most
+  // extra_predictions.max_acceleration_mps2 (always, when that is 0).
+  bool plausibleVelocityChange(const Pose2& increment, double dt_s) const;
   // The best particle's pose at every step (cached until the next step).
   const std::vector<Pose2>& bestPath() const;
 

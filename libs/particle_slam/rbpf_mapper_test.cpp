@@ -67,8 +67,9 @@ namespace {
 
 // The robot drives 4 m along the loop world's first corridor, backs up 2 m and drives on;
 // the odometry reports the back-up as forward motion (speed without its sign, as Freiburg
-// 079's). Returns the largest position error of the mapper against the truth.
-double reversedOdometryError(bool handle_reversal, int* num_reversed) {
+// 079's); the turn-around changes the velocity by 1 m/s within one 0.2 s scan period
+// (5 m/s^2). Returns the largest position error of the mapper against the truth.
+double reversedOdometryError(bool handle_reversal, int* num_reversed, double max_acceleration_mps2 = 0.0) {
   const mapping::testing::World world = mapping::testing::makeLoopWorld();
   const mapping::testing::LidarModel lidar{180, 20.0};
   const std::vector<Pose2> loop = mapping::testing::loopTrajectory(0.1, 0.0);
@@ -78,6 +79,7 @@ double reversedOdometryError(bool handle_reversal, int* num_reversed) {
   RbpfOptions options;
   options.filter.num_particles = 5;
   options.extra_predictions.reversed_odometry.enabled = handle_reversal;
+  options.extra_predictions.max_acceleration_mps2 = max_acceleration_mps2;
   RbpfMapper mapper(options);
   Pose2 odometry = truth.front();
   for (size_t i = 0; i < truth.size(); ++i) {
@@ -112,6 +114,18 @@ TEST_CASE("rbpf mapper: odometry that reports a back-up as forward motion is tak
   CHECK(reversed_on >= 15);  // the 20 back-up scans, less those matched the same either way
   CHECK(reversed_on <= 25);
   CHECK(error_on < 0.1);
+}
+
+TEST_CASE("rbpf mapper: a reversal that needs more than max_acceleration_mps2 is not tried") {
+  int reversed_fast = 0, reversed_slow = 0;
+  const double error_fast = reversedOdometryError(true, &reversed_fast, 8.0);  // 5 m/s^2 needed: allowed
+  const double error_slow = reversedOdometryError(true, &reversed_slow, 2.0);  // not allowed
+  INFO("max error at 8 m/s^2 " << error_fast << " m (" << reversed_fast << " reversed), at 2 m/s^2 " << error_slow
+                               << " m (" << reversed_slow << ")");
+  CHECK(reversed_fast >= 15);
+  CHECK(error_fast < 0.1);
+  CHECK(reversed_slow == 0);
+  CHECK(error_slow > 0.5);
 }
 
 TEST_CASE("rbpf mapper: scans before the first odometry message count as standing still") {
