@@ -53,6 +53,8 @@ pose_graph:
   local_slam_pose_rotation_weight: 100000.0
   max_num_final_iterations: 200
   loop_closure_threads: 2          # searches of one node run in parallel; results keep a fixed order
+  max_loop_closure_residual_m: 0.5 # loop closures the optimised graph is further than this from are
+                                   # dropped and the graph solved again without them (0: keep all)
   constraint_builder:
     sampling_ratio: 0.3
     max_constraint_distance_m: 15.0
@@ -61,6 +63,7 @@ pose_graph:
     loop_closure_rotation_weight: 100000.0
     max_searches_per_node: 2              # of the sampled ones (0: all, as Cartographer): keeps
     max_searches_per_finished_submap: 40  # a log that revisits a place from growing quadratically
+    angular_step_range_m: 0.0           # rotations one cell apart at this range (0: at the farthest point)
     fast_correlative_scan_matcher:
       linear_search_window_m: 7.0
       angular_search_window_deg: 30.0

@@ -179,6 +179,7 @@ MapperStatus GraphSlam::status() const {
   status.num_submaps = static_cast<int>(submaps_.size());
   status.num_constraints = snapshot->num_constraints;
   status.num_loop_closures = snapshot->num_loop_closures;
+  status.num_loop_closures_dropped = snapshot->num_loop_closures_dropped;
   status.num_optimizations = snapshot->num_optimizations;
   status.last_optimization_s = snapshot->last_optimization_s;
   return status;

@@ -23,6 +23,7 @@ namespace {
 //                         (weights as the optimiser applies them from the options; stored for tools)
 //   samplers              [submap, num_pulses, num_samples]
 //   T_global_local, nodes_since_optimization, num_optimizations, num_loop_closure_searches,
+//   num_loop_closures_dropped,
 //   last_optimization_s, active_submaps [ids], motion_filter [has_last, last_utime, last_pose,
 //   num_passed, num_total], odometry [[utime, pose]], scans [[utime, T_local_base, nearest_node]],
 //   num_dropped_scans, num_scans_without_odometry, last_odometry_at_scan (nil or pose)
@@ -80,7 +81,7 @@ std::string encodeMapState(const MapState& state) {
   p.pack_array(3);
   p.pack(kMapStateMagic);
   p.pack(kMapStateVersion);
-  p.pack_map(17);  // the keys below
+  p.pack_map(18);  // the keys below
   p.pack("options_yaml");
   p.pack(options::toYaml(state.options));
   const PoseGraphState& graph = state.pose_graph;
@@ -110,6 +111,8 @@ std::string encodeMapState(const MapState& state) {
   p.pack(graph.num_optimizations);
   p.pack("num_loop_closure_searches");
   p.pack(graph.num_loop_closure_searches);
+  p.pack("num_loop_closures_dropped");
+  p.pack(graph.num_loop_closures_dropped);
   p.pack("last_optimization_s");
   p.pack_double(graph.last_optimization_s);
   p.pack("active_submaps");

@@ -28,9 +28,10 @@
 namespace cairn::mapping {
 
 constexpr char kMapStateMagic[] = "CAIRN_MAP_STATE";
-// 2: num_scans_without_odometry. Other versions are refused (the options are strict YAML, so
+// 2: num_scans_without_odometry. 3: num_loop_closures_dropped (and the option
+// pose_graph.max_loop_closure_residual_m in options_yaml). Other versions are refused (the options are strict YAML, so
 // a state from another build's options would not load cleanly anyway): map the log again.
-constexpr int kMapStateVersion = 2;
+constexpr int kMapStateVersion = 3;
 
 class MapStateError : public std::runtime_error {
  public:
@@ -66,6 +67,7 @@ struct PoseGraphState {
   int nodes_since_optimization = 0;
   int num_optimizations = 0;
   int num_loop_closure_searches = 0;
+  int num_loop_closures_dropped = 0;
   double last_optimization_s = 0.0;
 };
 

@@ -200,6 +200,7 @@ void readGraph(const Reader& r, const msgpack::object& body, MapState* state) {
   graph.nodes_since_optimization = r.count(r.key(body, "nodes_since_optimization"), "nodes_since_optimization");
   graph.num_optimizations = r.count(r.key(body, "num_optimizations"), "num_optimizations");
   graph.num_loop_closure_searches = r.count(r.key(body, "num_loop_closure_searches"), "num_loop_closure_searches");
+  graph.num_loop_closures_dropped = r.count(r.key(body, "num_loop_closures_dropped"), "num_loop_closures_dropped");
   graph.last_optimization_s = r.number(r.key(body, "last_optimization_s"), "last_optimization_s");
 }
 

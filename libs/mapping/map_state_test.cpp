@@ -155,6 +155,9 @@ TEST_CASE("mapping continued from a saved state matches mapping without the brea
   CHECK(first.status().num_scans_without_odometry > 0);
   CHECK(saved.num_scans_without_odometry == first.status().num_scans_without_odometry);
   CHECK(continued.status().num_scans_without_odometry == whole.status().num_scans_without_odometry);
+  CHECK(saved.pose_graph.num_loop_closures_dropped == first.status().num_loop_closures_dropped);
+  CHECK(continued.status().num_loop_closures_dropped == whole.status().num_loop_closures_dropped);
+  CHECK(continued.status().num_loop_closures == whole.status().num_loop_closures);
   // Node ids went on from the saved ones, and new nodes closed loops with saved submaps.
   const MapState end = continued.captureState();
   REQUIRE(static_cast<int>(end.pose_graph.nodes.size()) > saved_nodes);
@@ -248,11 +251,11 @@ TEST_CASE("a map state of another format version or no magic is refused") {
   const size_t version_at = 1 + 1 + 15;  // fixarray, fixstr header, "CAIRN_MAP_STATE"
   REQUIRE(bytes[version_at] == static_cast<char>(kMapStateVersion));
   bytes[version_at] = 7;
-  CHECK_THROWS_WITH(decodeMapState(bytes, "v7.state"), Catch::Contains("v7.state: format version 7, this build reads version 2"));
-  // Version 1 (before num_scans_without_odometry) is refused too, saying what to do.
-  bytes[version_at] = 1;
-  CHECK_THROWS_WITH(decodeMapState(bytes, "v1.state"),
-                    Catch::Contains("v1.state: format version 1, this build reads version 2 (map the log again"));
+  CHECK_THROWS_WITH(decodeMapState(bytes, "v7.state"), Catch::Contains("v7.state: format version 7, this build reads version 3"));
+  // Version 2 (before num_loop_closures_dropped) is refused too, saying what to do.
+  bytes[version_at] = 2;
+  CHECK_THROWS_WITH(decodeMapState(bytes, "v2.state"),
+                    Catch::Contains("v2.state: format version 2, this build reads version 3 (map the log again"));
   CHECK_THROWS_WITH(decodeMapState(std::string("\x93\xa3" "abc\x01\x80", 7), "x.state"), Catch::Contains("no CAIRN_MAP_STATE magic"));
   const std::string yaml = tempPath("map.yaml");
   std::ofstream(yaml) << "image: map.pgm\n";

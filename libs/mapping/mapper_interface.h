@@ -38,6 +38,7 @@ struct MapperStatus {
   int num_submaps = 0;
   int num_constraints = 0;
   int num_loop_closures = 0;
+  int num_loop_closures_dropped = 0;  // accepted, then dropped by the optimised graph (not counted above)
   int num_optimizations = 0;
   double last_optimization_s = 0.0;
   int num_scans_without_odometry = 0;  // predicted without odometry at the scan's stamp

@@ -193,6 +193,15 @@ void PoseGraph::optimize(int max_num_iterations) {
   nodes_since_optimization_ = 0;
   if (nodes_.empty()) return;
   const auto start = std::chrono::steady_clock::now();
+  last_summary_ = solve(max_num_iterations);
+  // The robust loss only weakens a wrong closure: the poses still lean towards it. Solved
+  // once more without the dropped ones (the second solve's residuals are not checked again).
+  if (last_summary_.usable && dropLoopClosures() > 0) last_summary_ = solve(max_num_iterations);
+  ++num_optimizations_;
+  last_optimization_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+SpaSummary PoseGraph::solve(int max_num_iterations) {
   const int num_submaps = static_cast<int>(submaps_.size());
   std::vector<Pose2> poses;
   poses.reserve(submaps_.size() + nodes_.size());
@@ -215,15 +224,30 @@ void PoseGraph::optimize(int max_num_iterations) {
   }
   SpaOptions spa = options_.optimization;
   spa.max_num_iterations = max_num_iterations;
-  last_summary_ = solveSpa(spa, constraints, {0}, &poses);
-  if (last_summary_.usable) {
+  const SpaSummary summary = solveSpa(spa, constraints, {0}, &poses);
+  if (summary.usable) {
     for (int s = 0; s < num_submaps; ++s) submaps_[s].T_global_submap = poses[s];
     for (size_t n = 0; n < nodes_.size(); ++n) nodes_[n].T_global_node = poses[num_submaps + n];
     const SubmapState& newest = submaps_.back();
     T_global_local_ = newest.T_global_submap * newest.submap->T_local_submap().inverse();
   }
-  ++num_optimizations_;
-  last_optimization_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
+}
+
+int PoseGraph::dropLoopClosures() {
+  const double max_residual_m = options_.max_loop_closure_residual_m;
+  if (max_residual_m <= 0.0) return 0;
+  const auto wrong = [&](const Constraint& c) {
+    if (!c.loop_closure) return false;
+    const Pose2 optimized = submaps_[static_cast<size_t>(c.submap)].T_global_submap.between(
+        nodes_[static_cast<size_t>(c.node)].T_global_node);
+    return c.T_submap_node.between(optimized).translation().norm() > max_residual_m;
+  };
+  const size_t before = constraints_.size();
+  constraints_.erase(std::remove_if(constraints_.begin(), constraints_.end(), wrong), constraints_.end());
+  const int dropped = static_cast<int>(before - constraints_.size());
+  num_loop_closures_dropped_ += dropped;
+  return dropped;
 }
 
 void PoseGraph::publish() {
@@ -238,6 +262,7 @@ void PoseGraph::publish() {
   snapshot->num_nodes = static_cast<int>(nodes_.size());
   snapshot->num_constraints = static_cast<int>(constraints_.size());
   for (const auto& c : constraints_) snapshot->num_loop_closures += c.loop_closure ? 1 : 0;
+  snapshot->num_loop_closures_dropped = num_loop_closures_dropped_;
   snapshot->num_loop_closure_searches = constraint_builder_.numSearches();
   snapshot->num_optimizations = num_optimizations_;
   snapshot->last_optimization_s = last_optimization_s_;

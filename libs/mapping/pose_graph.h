@@ -28,6 +28,12 @@ struct PoseGraphOptions {
   double local_slam_pose_rotation_weight = 1e5;
   int max_num_final_iterations = 200;
   int loop_closure_threads = 2;  // searches of one node insertion run on this many threads
+  // After each optimisation, loop closures whose optimised residual (the translation between
+  // the closure's T_submap_node and the optimised T_global_submap^-1 T_global_node) exceeds
+  // this are dropped for good and the graph is optimised once more without them: a wrong
+  // closure the robust loss overruled keeps a residual of metres, right ones centimetres
+  // (bench/mapping_sim). 0: keep every closure.
+  double max_loop_closure_residual_m = 0.5;
   ConstraintBuilderOptions constraint_builder;
   SpaOptions optimization;
   template <class V> void visit(V& v) {
@@ -40,6 +46,7 @@ struct PoseGraphOptions {
     v("local_slam_pose_rotation_weight", local_slam_pose_rotation_weight, options::AtLeast(0.0));
     v("max_num_final_iterations", max_num_final_iterations, options::AtLeast(1));
     v("loop_closure_threads", loop_closure_threads, options::Range(1, 64));
+    v("max_loop_closure_residual_m", max_loop_closure_residual_m, options::AtLeast(0.0));
     v("constraint_builder", constraint_builder);
     v("optimization", optimization);
   }
@@ -66,6 +73,7 @@ struct PoseGraphSnapshot {
   int num_nodes = 0;
   int num_constraints = 0;
   int num_loop_closures = 0;
+  int num_loop_closures_dropped = 0;  // by max_loop_closure_residual_m; not in num_constraints
   int num_loop_closure_searches = 0;
   int num_optimizations = 0;
   double last_optimization_s = 0.0;
@@ -126,7 +134,10 @@ class PoseGraph {
   // Appends `sampled` to `pairs`, or `budget` of them evenly spread and rotated by `shift`.
   static void spreadWithinBudget(const std::vector<std::pair<int, int>>& sampled, int budget, int shift,
                                  std::vector<std::pair<int, int>>* pairs);
+  // Solves, drops the loop closures over max_loop_closure_residual_m and, if any, solves again.
   void optimize(int max_num_iterations);
+  SpaSummary solve(int max_num_iterations);
+  int dropLoopClosures();
   void publish();
   bool lagged() const { return !options_.run_in_background && options_.deterministic_lag_nodes > 0; }
 
@@ -139,6 +150,9 @@ class PoseGraph {
   Pose2 T_global_local_;
   int nodes_since_optimization_ = 0;
   int num_optimizations_ = 0;
+  // Each (submap, node) pair is searched at most once (when the node is added if the submap is
+  // finished, else when the submap finishes), so a dropped closure is never found again.
+  int num_loop_closures_dropped_ = 0;
   SpaSummary last_summary_;
   double last_optimization_s_ = 0.0;
   long num_worker_nodes_ = 0;  // nodes processed since construction (the worker's count)

@@ -4,6 +4,7 @@
 
 #include "core/angles.h"
 #include "mapping/graph_slam.h"
+#include "mapping/map_state.h"
 #include "mapping/testing_world.h"
 #include "testing/catch.h"
 
@@ -78,6 +79,148 @@ TEST_CASE("lagged back end: inline results, exactly lag nodes late") {
       CHECK(other->trajectory[n].T_map_base.isApprox(inline_run.trajectory[n].T_map_base, 1e-12));
     }
   }
+}
+
+namespace {
+
+// The whole loop mapped inline with every loop closure kept, then only the right ones (within
+// 0.2 m and 2 deg of the truth through the submap's first node) that the optimised graph agrees
+// with left in it. (Four closures to submap 0 here are wrong by 0.6-1.8 m along a corridor and
+// agree with each other: the optimised graph follows them and stays 1.8 m from the three right
+// ones to that submap, so the residual test would drop the right ones and keep three wrong.)
+const PoseGraphState& loopGraph() {
+  static const PoseGraphState state = [] {
+    GraphSlamOptions options = testing::loopWorldSlamOptions(false);
+    options.pose_graph.max_loop_closure_residual_m = 0.0;
+    GraphSlam slam(options);
+    const std::vector<Pose2> truth = testing::loopTrajectory(0.3, 4.0);
+    const testing::World world = testing::makeLoopWorld();
+    testing::LidarModel lidar;
+    lidar.num_beams = 180;
+    lidar.max_range_m = 12.0;
+    Pose2 T_odom_base;
+    for (size_t k = 0; k < truth.size(); ++k) {
+      const Utime utime = 1'000'000 + static_cast<Utime>(k) * 100'000;
+      if (k > 0) {
+        const Pose2 delta = truth[k - 1].between(truth[k]);
+        T_odom_base = T_odom_base * Pose2(1.02 * delta.x(), delta.y(), delta.yaw() + degToRad(0.5));
+      }
+      slam.addOdometry(utime, T_odom_base);
+      slam.addScan(utime, testing::simulateScan(world, truth[k], lidar));
+    }
+    slam.finish();
+    PoseGraphState graph = slam.captureState().pose_graph;
+    const auto truthAt = [&](int node) {
+      return truth[static_cast<size_t>((graph.nodes[static_cast<size_t>(node)].utime - 1'000'000) / 100'000)];
+    };
+    std::map<int, ConstraintData> anchor;  // each submap's first node
+    for (const ConstraintData& c : graph.constraints) {
+      if (!c.loop_closure && (anchor.count(c.submap) == 0 || c.node < anchor[c.submap].node)) anchor[c.submap] = c;
+    }
+    std::vector<ConstraintData> kept;
+    for (const ConstraintData& c : graph.constraints) {
+      const ConstraintData& a = anchor.at(c.submap);
+      const Pose2 error = a.T_submap_node.between(c.T_submap_node).between(truthAt(a.node).between(truthAt(c.node)));
+      const Pose2 optimized = graph.submaps[static_cast<size_t>(c.submap)].T_global_submap.between(
+          graph.nodes[static_cast<size_t>(c.node)].T_global_node);
+      const bool right = error.translation().norm() < 0.2 && std::abs(error.yaw()) < degToRad(2.0);
+      const bool agreed = c.T_submap_node.between(optimized).translation().norm() < 0.2;
+      if (!c.loop_closure || (right && agreed)) kept.push_back(c);
+    }
+    graph.constraints = std::move(kept);
+    return graph;
+  }();
+  return state;
+}
+
+bool sameConstraint(const ConstraintData& a, const ConstraintData& b) {
+  return a.submap == b.submap && a.node == b.node && a.loop_closure == b.loop_closure &&
+         a.T_submap_node.vector() == b.T_submap_node.vector();
+}
+
+int count(const std::vector<ConstraintData>& constraints, const ConstraintData& c) {
+  int n = 0;
+  for (const ConstraintData& other : constraints) n += sameConstraint(other, c) ? 1 : 0;
+  return n;
+}
+
+struct Optimized {
+  PoseGraphState state;
+  std::shared_ptr<const PoseGraphSnapshot> snapshot;
+};
+
+Optimized optimizeGraph(const PoseGraphState& graph, double max_loop_closure_residual_m) {
+  PoseGraphOptions options = testing::loopWorldSlamOptions(false).pose_graph;
+  options.deterministic_lag_nodes = 0;
+  options.max_loop_closure_residual_m = max_loop_closure_residual_m;
+  PoseGraph pose_graph(options, graph, {});
+  pose_graph.runFinalOptimization();
+  return {pose_graph.captureState(), pose_graph.snapshot()};
+}
+
+}  // namespace
+
+TEST_CASE("a loop closure the optimised graph disagrees with is dropped, the right ones kept") {
+  const PoseGraphState& right = loopGraph();
+  std::vector<ConstraintData> closures;
+  for (const ConstraintData& c : right.constraints) {
+    if (c.loop_closure) closures.push_back(c);
+  }
+  REQUIRE(closures.size() >= 4);
+  // One closure again, its node's pose in the submap shifted by 3 m.
+  ConstraintData wrong = closures[closures.size() / 2];
+  wrong.T_submap_node = Pose2(wrong.T_submap_node.x() + 3.0, wrong.T_submap_node.y(), wrong.T_submap_node.yaw());
+  PoseGraphState with_wrong = right;
+  with_wrong.constraints.push_back(wrong);
+
+  const Optimized pruned = optimizeGraph(with_wrong, 0.5);
+  CHECK(count(pruned.state.constraints, wrong) == 0);
+  for (const ConstraintData& c : right.constraints) CHECK(count(pruned.state.constraints, c) == 1);
+  CHECK(pruned.state.constraints.size() == right.constraints.size());
+  CHECK(pruned.state.num_loop_closures_dropped == 1);
+  CHECK(pruned.snapshot->num_loop_closures_dropped == 1);
+  CHECK(pruned.snapshot->num_loop_closures == static_cast<int>(closures.size()));
+  CHECK(pruned.snapshot->num_constraints == static_cast<int>(right.constraints.size()));
+
+  // Solved again without it: the poses are those of the graph that never had it, not pulled
+  // towards the wrong closure as after the first, robust, solve.
+  const Optimized never = optimizeGraph(right, 0.5);
+  const Optimized kept = optimizeGraph(with_wrong, 0.0);
+  REQUIRE(never.state.num_loop_closures_dropped == 0);
+  double pruned_error_m = 0.0, kept_error_m = 0.0;
+  for (size_t n = 0; n < right.nodes.size(); ++n) {
+    const Eigen::Vector2d reference = never.state.nodes[n].T_global_node.translation();
+    pruned_error_m = std::max(pruned_error_m, (pruned.state.nodes[n].T_global_node.translation() - reference).norm());
+    kept_error_m = std::max(kept_error_m, (kept.state.nodes[n].T_global_node.translation() - reference).norm());
+  }
+  CAPTURE(pruned_error_m, kept_error_m);
+  CHECK(pruned_error_m < 1e-3);
+  CHECK(kept_error_m > 10 * pruned_error_m);
+
+  // With the option at 0 the wrong closure stays in the graph.
+  CHECK(count(kept.state.constraints, wrong) == 1);
+  CHECK(kept.state.constraints.size() == right.constraints.size() + 1);
+  CHECK(kept.state.num_loop_closures_dropped == 0);
+  CHECK(kept.snapshot->num_loop_closures == static_cast<int>(closures.size()) + 1);
+}
+
+TEST_CASE("a dropped loop closure stays dropped and is counted through save and load") {
+  const PoseGraphState& right = loopGraph();
+  PoseGraphState with_wrong = right;
+  for (const ConstraintData& c : right.constraints) {
+    if (!c.loop_closure) continue;
+    ConstraintData wrong = c;
+    wrong.T_submap_node = Pose2(c.T_submap_node.x(), c.T_submap_node.y() - 3.0, c.T_submap_node.yaw());
+    with_wrong.constraints.push_back(wrong);
+    break;
+  }
+  const Optimized first = optimizeGraph(with_wrong, 0.5);
+  REQUIRE(first.state.num_loop_closures_dropped == 1);
+  // Optimised again from the saved graph: nothing comes back, the count is kept.
+  const Optimized again = optimizeGraph(first.state, 0.5);
+  CHECK(again.state.num_loop_closures_dropped == 1);
+  CHECK(again.state.constraints.size() == right.constraints.size());
+  CHECK(again.snapshot->num_loop_closures_dropped == 1);
 }
 
 }  // namespace cairn::mapping

@@ -53,6 +53,7 @@ PoseGraph::PoseGraph(const PoseGraphOptions& options, const PoseGraphState& stat
   T_global_local_ = state.T_global_local;
   nodes_since_optimization_ = state.nodes_since_optimization;
   num_optimizations_ = state.num_optimizations;
+  num_loop_closures_dropped_ = state.num_loop_closures_dropped;
   last_optimization_s_ = state.last_optimization_s;
   publish();
 }
@@ -72,6 +73,7 @@ PoseGraphState PoseGraph::captureState() {
   state.nodes_since_optimization = nodes_since_optimization_;
   state.num_optimizations = num_optimizations_;
   state.num_loop_closure_searches = constraint_builder_.numSearches();
+  state.num_loop_closures_dropped = num_loop_closures_dropped_;
   state.last_optimization_s = last_optimization_s_;
   return state;
 }

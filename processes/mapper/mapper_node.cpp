@@ -193,7 +193,10 @@ void writeConstraints(const mapping::MapState& saved, const std::string& path) {
                "# x_m y_m yaw_rad: T_submap_node, the node's base pose in the submap frame (local SLAM's frame\n"
                "# moved to the sensor position of the submap's first node). score: mean probability of the\n"
                "# node's loop-closure points in the submap's grid at that pose. residual: how far the optimised\n"
-               "# graph (T_global_submap^-1 T_global_node) is from the constraint, translation and |yaw|.\n");
+               "# graph (T_global_submap^-1 T_global_node) is from the constraint, translation and |yaw|.\n"
+               "# Loop closures dropped (optimised residual over pose_graph.max_loop_closure_residual_m) are not\n"
+               "# listed: %d dropped.\n",
+               saved.pose_graph.num_loop_closures_dropped);
   int num_loop_closures = 0;
   for (const mapping::ConstraintRecord& c : mapping::constraintRecords(saved)) {
     const Pose2 residual = c.T_submap_node.between(c.T_submap_node_optimized);
@@ -205,8 +208,8 @@ void writeConstraints(const mapping::MapState& saved, const std::string& path) {
   const bool ok = std::fflush(out) == 0 && !std::ferror(out);
   std::fclose(out);
   if (!ok) throw std::runtime_error(path + ": write failed");
-  spdlog::info("mapper: wrote {} constraints ({} loop closures) to {}", saved.pose_graph.constraints.size(),
-               num_loop_closures, path);
+  spdlog::info("mapper: wrote {} constraints ({} loop closures) to {}; {} loop closures dropped",
+               saved.pose_graph.constraints.size(), num_loop_closures, path, saved.pose_graph.num_loop_closures_dropped);
 }
 
 void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
@@ -239,11 +242,11 @@ void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
   const mapping::MapperStatus s = state.slam->status();
   spdlog::info("mapper: {} scans, {} nodes, {} submaps, {} loop closures; local SLAM per scan median {:.2f} ms, "
                "p99 {:.2f} ms; peak RSS {:.0f} MB; beams: {} returns, {} misses, {} invalid; scans: {} out of order, "
-               "{} without odometry; map rendered {} times",
+               "{} without odometry; map rendered {} times; {} loop closures dropped by the optimised graph",
                s.num_scans, s.num_nodes, s.num_submaps, s.num_loop_closures, 1e3 * percentile(state.latencies_s, 0.5),
                1e3 * percentile(state.latencies_s, 0.99), usage.ru_maxrss / 1024.0, state.beams.returns,
                state.beams.misses, state.beams.invalid, s.num_dropped_scans, s.num_scans_without_odometry,
-               state.num_map_renders);
+               state.num_map_renders, s.num_loop_closures_dropped);
 }
 
 void attach(bus::Runtime& rt, const std::shared_ptr<State>& state, const Outputs& outputs) {
