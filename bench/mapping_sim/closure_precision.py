@@ -24,6 +24,7 @@ import argparse
 import bisect
 import json
 import math
+import re
 import sys
 
 
@@ -82,10 +83,15 @@ class Truth:
 
 
 def read_constraints(path):
-    loops, members = [], {}
+    """Loop closures, local constraints by submap, and the number of closures the mapper dropped
+    (its header's "N dropped." line; None when the file has no such line)."""
+    loops, members, dropped = [], {}, None
     with open(path) as f:
         for line in f:
             parts = line.split()
+            m = re.search(r"(\d+) dropped\.$", line.strip()) if line.startswith("#") else None
+            if m:
+                dropped = int(m.group(1))
             if not parts or parts[0].startswith("#"):
                 continue
             kind, submap, node, utime = parts[0], int(parts[1]), int(parts[2]), int(parts[3])
@@ -100,7 +106,7 @@ def read_constraints(path):
                 raise ValueError(f"{path}: unknown constraint kind {kind!r}")
     for records in members.values():
         records.sort(key=lambda r: r["node"])
-    return loops, members
+    return loops, members, dropped
 
 
 def closure_error(truth, member, closure):
@@ -122,7 +128,7 @@ def percentile(values, p):
 
 def evaluate(constraints_path, truth_path, max_translation_m, max_rotation_deg):
     truth = Truth(truth_path)
-    loops, members = read_constraints(constraints_path)
+    loops, members, dropped = read_constraints(constraints_path)
     rows, missing = [], 0
     for c in loops:
         own = members.get(c["submap"])
@@ -154,7 +160,7 @@ def evaluate(constraints_path, truth_path, max_translation_m, max_rotation_deg):
 
     return {"constraints": constraints_path, "ground_truth": truth_path,
             "max_translation_m": max_translation_m, "max_rotation_deg": max_rotation_deg,
-            "num_loop_closures": len(loops), "num_checked": len(rows), "num_without_truth": missing,
+            "num_loop_closures": len(loops), "num_dropped": dropped, "num_checked": len(rows), "num_without_truth": missing,
             "num_submaps": len(members), "anchor": summary("anchor"), "nearest": summary("nearest"),
             "min_score": min((r["score"] for r in rows), default=float("nan")), "closures": rows}
 
@@ -173,7 +179,7 @@ def main():
         with open(args.json, "w") as f:
             json.dump(r, f, indent=1)
     a, n = r["anchor"], r["nearest"]
-    print(f"loop closures {r['num_loop_closures']} (checked {r['num_checked']}, without truth "
+    print(f"loop closures {r['num_loop_closures']} (dropped by the mapper {r['num_dropped']}, checked {r['num_checked']}, without truth "
           f"{r['num_without_truth']}) in {r['num_submaps']} submaps; thresholds {args.max_translation_m} m, "
           f"{args.max_rotation_deg} deg")
     for name, s in (("anchor", a), ("nearest", n)):

@@ -63,7 +63,7 @@ def main():
     presets = [tuple(p.split("=", 1)) for p in args.preset] if args.preset else DEFAULT_PRESETS
     bin_dir = f"{args.build}/bin"
     rows = []
-    print(f"| sim preset ({args.duration:g} s) | mapper input | loop closures | precision (<0.2 m, <2°) | "
+    print(f"| sim preset ({args.duration:g} s) | mapper input | loop closures (dropped) | precision (<0.2 m, <2°) | "
           "closure error median / max (m) | wheel odometry ATE (m) | ATE rmse (m) | heading rmse (°) | local SLAM median / p99 (ms) | "
           "mapper CPU (s) |")
     print("|---|---|---|---|---|---|---|---|---|---|")
@@ -92,7 +92,8 @@ def main():
                 a = p["anchor"]
                 rows.append({"preset": name, "sim_config": sim_config, "duration_s": args.duration, "input": input_name,
                              "mapper_config": mapper_config, "feature_extractor_config": extractor_config,
-                             "loop_closures": p["num_loop_closures"], "checked": p["num_checked"],
+                             "loop_closures": p["num_loop_closures"], "loop_closures_dropped": p["num_dropped"],
+                             "checked": p["num_checked"],
                              "precision": a["precision"], "correct": a["correct"],
                              "closure_error_m_median": a["error_m_median"], "closure_error_m_max": a["error_m_max"],
                              "closure_error_deg_median": a["error_deg_median"], "closure_error_deg_max": a["error_deg_max"],
@@ -104,7 +105,7 @@ def main():
                              "mapper_cpu_s": cpu_s, "peak_rss_mb": peak_mb,
                              "wrong_closures": [c for c in p["closures"]
                                                 if not (c["anchor_error_m"] < 0.2 and c["anchor_error_deg"] < 2.0)]})
-                print(f"| {name} | {input_name} | {p['num_loop_closures']} | {100 * a['precision']:.1f}% "
+                print(f"| {name} | {input_name} | {p['num_loop_closures']} ({p['num_dropped']}) | {100 * a['precision']:.1f}% "
                       f"({a['correct']}/{p['num_checked']}) | {a['error_m_median']:.3f} / {a['error_m_max']:.3f} | "
                       f"{odometry_ate_m:.4f} | {ate_m:.4f} | {heading_deg:.3f} | {median_ms:.2f} / {p99_ms:.2f} | {cpu_s:.1f} |", flush=True)
     os.makedirs(f"{args.build}/bench", exist_ok=True)

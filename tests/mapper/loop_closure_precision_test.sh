@@ -2,8 +2,9 @@
 # Loop-closure precision in simulation (issue 5): cairn-sim -> cairn-feature-extractor
 # (de-skewing only) -> cairn-mapper --constraints-out, every accepted loop closure checked
 # against GROUND_TRUTH by bench/mapping_sim/closure_precision.py: at least 99% must be within
-# 0.2 m and 2 deg, and there must be closures to check. The checker itself must see a
-# closure moved by 0.3 m as wrong.
+# 0.2 m and 2 deg, and there must be closures to check. The closures the mapper kept are
+# within pose_graph.max_loop_closure_residual_m (0.5 m) of the optimised graph, the ones it
+# dropped are counted in the file. The checker itself must see a closure moved by 0.3 m as wrong.
 #   loop_closure_precision_test.sh BIN_DIR [MAPPER_CONFIG] [DURATION_S]
 set -u
 bin=$1
@@ -22,6 +23,13 @@ precision() { sed -n 's/.*anchor *precision \([0-9.]*\)% (\([0-9]*\)\/\([0-9]*\)
 "$bin/cairn-mapper" --config "$config" --offline "$tmp/fe.lcmlog" -o "$tmp/map.lcmlog" --trajectory-out "$tmp/slam.tum" \
   --constraints-out "$tmp/constraints.txt" >"$tmp/mapper.txt" 2>&1 || { cat "$tmp/mapper.txt"; fail "cairn-mapper"; }
 grep -q "loop closures) to" "$tmp/mapper.txt" || { cat "$tmp/mapper.txt"; fail "no 'wrote ... constraints' line"; }
+
+dropped=$(sed -n 's/^#.* \([0-9]*\) dropped\.$/\1/p' "$tmp/constraints.txt")
+[ -n "$dropped" ] || fail "no dropped loop closure count in the constraints file"
+grep -q "$dropped loop closures dropped" "$tmp/mapper.txt" || fail "the mapper's summary does not say $dropped dropped"
+max_residual=$(awk '$1 == "loop" && $9 > m { m = $9 } END { print m + 0 }' "$tmp/constraints.txt")
+awk -v m="$max_residual" 'BEGIN { exit !(m <= 0.5) }' || fail "a kept loop closure has an optimised residual of $max_residual m (> 0.5)"
+echo "loop closures dropped by the mapper: $dropped; largest residual kept: $max_residual m"
 
 check "$tmp/constraints.txt" "$tmp/gt.tum" --list >"$tmp/check.txt" || { cat "$tmp/check.txt"; fail "checker"; }
 cat "$tmp/check.txt"
