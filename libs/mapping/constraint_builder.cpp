@@ -28,7 +28,8 @@ const FastCorrelativeScanMatcher* ConstraintBuilder::prepare(const Submap& subma
 std::optional<LoopClosure> ConstraintBuilder::match(const FastCorrelativeScanMatcher& matcher, const Submap& submap,
                                                     const Pose2& initial_T_submap_node,
                                                     const PointCloud& points_node) const {
-  const ScanMatchResult coarse = matcher.match(initial_T_submap_node, points_node, options_.min_score);
+  const ScanMatchResult coarse =
+      matcher.match(initial_T_submap_node, points_node, options_.min_score, options_.angular_step_range_m);
   if (!coarse.found) return std::nullopt;
   const CeresScanMatchResult refined = CeresScanMatcher(options_.ceres_scan_matcher)
                                            .match(coarse.T_grid_node.translation(), coarse.T_grid_node, points_node,

@@ -25,6 +25,10 @@ struct ConstraintBuilderOptions {
   // newly finished submap at most this many of its sampled older nodes (spread over time).
   int max_searches_per_node = 2;
   int max_searches_per_finished_submap = 40;
+  // Branch and bound's rotations are one step apart that moves a point at this range by one
+  // cell (0: the farthest point, as Cartographer). Ceres then refines the angle; fewer
+  // rotations make every search cheaper in proportion.
+  double angular_step_range_m = 0.0;
   FastCorrelativeScanMatcherOptions fast_correlative_scan_matcher;
   CeresScanMatcherOptions ceres_scan_matcher{20.0, 10.0, 1.0, 10};
   template <class V> void visit(V& v) {
@@ -35,6 +39,7 @@ struct ConstraintBuilderOptions {
     v("loop_closure_rotation_weight", loop_closure_rotation_weight, options::AtLeast(0.0));
     v("max_searches_per_node", max_searches_per_node, options::AtLeast(0));
     v("max_searches_per_finished_submap", max_searches_per_finished_submap, options::AtLeast(0));
+    v("angular_step_range_m", angular_step_range_m, options::AtLeast(0.0));
     v("fast_correlative_scan_matcher", fast_correlative_scan_matcher);
     v("ceres_scan_matcher", ceres_scan_matcher);
   }

@@ -56,13 +56,13 @@ FastCorrelativeScanMatcher::Candidate FastCorrelativeScanMatcher::branchAndBound
 }
 
 ScanMatchResult FastCorrelativeScanMatcher::match(const Pose2& initial_T_grid_node, const PointCloud& points_node,
-                                                  double min_score) const {
+                                                  double min_score, double angular_step_range_m) const {
   ScanMatchResult result;
   result.T_grid_node = initial_T_grid_node;
   if (points_node.empty()) return result;
   const SearchWindow window = makeSearchWindow(options_.linear_search_window_m,
                                                degToRad(options_.angular_search_window_deg), points_node,
-                                               grid_.resolution());
+                                               grid_.resolution(), angular_step_range_m);
   Scans scans;
   scans.cells = discretizeScans(grid_, points_node, initial_T_grid_node, window);
   for (const auto& scan : scans.cells) {

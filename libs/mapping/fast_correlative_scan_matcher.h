@@ -25,7 +25,9 @@ class FastCorrelativeScanMatcher {
   FastCorrelativeScanMatcher(const ProbabilityGrid& grid, const FastCorrelativeScanMatcherOptions& options);
 
   // The best pose in the window around the initial one, if its score reaches min_score.
-  ScanMatchResult match(const Pose2& initial_T_grid_node, const PointCloud& points_node, double min_score) const;
+  // angular_step_range_m: see makeSearchWindow (0: the farthest point sets the step).
+  ScanMatchResult match(const Pose2& initial_T_grid_node, const PointCloud& points_node, double min_score,
+                        double angular_step_range_m = 0.0) const;
 
  private:
   struct Candidate {

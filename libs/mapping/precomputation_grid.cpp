@@ -66,7 +66,17 @@ int64_t PrecomputationGrid::sum(const std::vector<Eigen::Array2i>& cells, const 
                                 int64_t give_up_at) const {
   const bool inside = lo.x() + x_offset + offset_ >= 0 && lo.y() + y_offset + offset_ >= 0 &&
                       hi.x() + x_offset + offset_ < stride_ && hi.y() + y_offset + offset_ < rows_;
-  if (!inside) return sum(cells, lo, hi, x_offset, y_offset);
+  if (!inside) {
+    // Partly outside the grid (the window is wider than the submap): bounds-checked, and
+    // stopping early the same way.
+    const size_t n = cells.size();
+    int64_t total = 0;
+    for (size_t k = 0; k < n; ++k) {
+      total += value(cells[k].x() + x_offset, cells[k].y() + y_offset);
+      if ((k & 15) == 15 && total + 255 * static_cast<int64_t>(n - k - 1) <= give_up_at) return total;
+    }
+    return total;
+  }
   // Branch and bound spends its time here. Every value is at most 255: once even all the
   // rest at 255 cannot lift the sum above give_up_at, the candidate is pruned anyway.
   const uint8_t* base = cells_.data() + static_cast<ptrdiff_t>(y_offset + offset_) * stride_ + x_offset + offset_;

@@ -63,8 +63,9 @@ ScanMatchResult RealTimeCorrelativeScanMatcher::match(const Pose2& initial_T_gri
     sumWindow(grid, scans[k], bound, &sums);
     for (int dy = -bound; dy <= bound; ++dy) {
       for (int dx = -bound; dx <= bound; ++dx) {
-        const double delta_cost = std::hypot(dx, dy) * resolution * options_.translation_delta_cost_weight + rotation_cost;
         const double mean = sums[(dy + bound) * side + dx + bound] / static_cast<double>(scans[k].size());
+        if (mean <= best.score) continue;  // the discount is at most 1: it cannot win
+        const double delta_cost = std::hypot(dx, dy) * resolution * options_.translation_delta_cost_weight + rotation_cost;
         const double score = mean * std::exp(-delta_cost * delta_cost);
         if (score > best.score) {
           best.found = true;

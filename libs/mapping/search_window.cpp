@@ -6,10 +6,11 @@
 namespace cairn::mapping {
 
 SearchWindow makeSearchWindow(double linear_window_m, double angular_window_rad, const PointCloud& points,
-                              double resolution_m) {
+                              double resolution_m, double step_range_m) {
   float max_range = 0.f;
   for (const auto& p : points) max_range = std::max(max_range, p.norm());
-  const double range = std::max<double>(max_range, resolution_m);
+  const double farthest = step_range_m > 0.0 ? std::min<double>(max_range, step_range_m) : max_range;
+  const double range = std::max<double>(farthest, resolution_m);
   constexpr double kSafetyMargin = 1.0 - 1e-3;
   SearchWindow window;
   window.angular_step_rad =

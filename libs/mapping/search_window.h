@@ -26,8 +26,10 @@ struct SearchWindow {
   double angleOf(int scan_index) const { return (scan_index - num_angular_steps) * angular_step_rad; }
 };
 
+// The angular step moves the farthest point one cell, or, with step_range_m > 0, a point at
+// that range (farther points then move up to range / step_range_m cells per step).
 SearchWindow makeSearchWindow(double linear_window_m, double angular_window_rad, const PointCloud& points,
-                              double resolution_m);
+                              double resolution_m, double step_range_m = 0.0);
 
 // The scan rotated by each angle of the window and placed at `initial`, as grid cells.
 using DiscreteScan = std::vector<Eigen::Array2i>;
