@@ -23,7 +23,8 @@ calibration:
     train_fraction: 0.5
     bic_margin: 10.0
     min_heldout_improvement: 0.05
-    max_heldout_worsening: 0.02   # and neither held-out odometry error (translation, heading RMSE) worse by more
+    max_heldout_worsening: 0.02   # an effect that makes a held-out error figure worse by more than this fraction
+    heldout_worsening_z: 2.0      # and by more than this many standard errors (paired per window) is dropped
     slip_cell_m: 2.0          # region_slip: the box is grown from grid cells this size
     slip_min_z: 4.0           # whose fitted slip is this many standard errors from none
   scan_residuals:             # per-beam scan-to-map residuals (report, and the range bias fit)

@@ -84,13 +84,45 @@ void judgeCandidate(CandidateScore* s, const SelectionOptions& options) {
   s->verdict = text;
 }
 
+namespace {
+
+// Per window: squared translation error (m^2) and squared heading error (rad^2).
+std::vector<Eigen::Vector2d> windowSquares(const ModelState& model, const Predictor& predictor,
+                                           const std::vector<Window>& windows) {
+  std::vector<Eigen::Vector2d> out;
+  const auto p = model.pointers();
+  for (const Window& w : windows) {
+    const Pose2 predicted = predictor.slamIncrement(model.effects, p, w.t0_s, w.t1_s);
+    const double h = angleDiff(w.reference.yaw(), predicted.yaw());
+    out.emplace_back((w.reference.translation() - predicted.translation()).squaredNorm(), h * h);
+  }
+  return out;
+}
+
+// Mean of with - without over the windows, in standard errors of that mean.
+double pairedZ(const std::vector<Eigen::Vector2d>& with, const std::vector<Eigen::Vector2d>& without, int c) {
+  const double n = static_cast<double>(with.size());
+  if (n < 3) return 0.0;
+  double sum = 0.0, sum2 = 0.0;
+  for (size_t i = 0; i < with.size(); ++i) {
+    const double d = with[i][c] - without[i][c];
+    sum += d;
+    sum2 += d * d;
+  }
+  const double mean = sum / n, variance = std::max(sum2 / n - mean * mean, 0.0) * n / (n - 1.0);
+  return variance > 0 ? mean / std::sqrt(variance / n) : 0.0;
+}
+
+}  // namespace
+
 std::optional<DroppedEffect> effectToDrop(const ModelState& model, const Predictor& predictor,
                                           const std::vector<Window>& train, const std::vector<Window>& eval_test,
                                           const SelectionOptions& options) {
   const ErrorFigures with = errorFigures(model, predictor, eval_test);
   if (with.windows == 0) return std::nullopt;
+  const std::vector<Eigen::Vector2d> with_squares = windowSquares(model, predictor, eval_test);
   std::optional<DroppedEffect> worst;
-  double worst_change = options.max_heldout_worsening;
+  double worst_z = options.heldout_worsening_z;
   for (size_t k = 0; k < model.effects.size(); ++k) {
     ModelState reduced;
     for (size_t j = 0; j < model.effects.size(); ++j) {
@@ -101,20 +133,26 @@ std::optional<DroppedEffect> effectToDrop(const ModelState& model, const Predict
     const ModelState refit = reduced.effects.empty() ? reduced : fitModel(reduced, predictor, train).model;
     const ErrorFigures without = errorFigures(refit, predictor, eval_test);
     if (without.translation_rmse_m <= 0 || without.heading_rmse_deg <= 0) continue;
+    const std::vector<Eigen::Vector2d> without_squares = windowSquares(refit, predictor, eval_test);
     DroppedEffect d;
     d.name = model.effects[k]->name();
     d.translation_change = with.translation_rmse_m / without.translation_rmse_m - 1.0;
     d.heading_change = with.heading_rmse_deg / without.heading_rmse_deg - 1.0;
-    const double change = std::max(d.translation_change, d.heading_change);
-    if (change <= worst_change) continue;
-    char text[200];
+    d.translation_z = pairedZ(with_squares, without_squares, 0);
+    d.heading_z = pairedZ(with_squares, without_squares, 1);
+    const bool translation_worse =
+        d.translation_change > options.max_heldout_worsening && d.translation_z > options.heldout_worsening_z;
+    const bool heading_worse = d.heading_change > options.max_heldout_worsening && d.heading_z > options.heldout_worsening_z;
+    const double z = std::max(translation_worse ? d.translation_z : 0.0, heading_worse ? d.heading_z : 0.0);
+    if (z <= worst_z) continue;
+    char text[240];
     std::snprintf(text, sizeof(text),
-                  "dropped: with it the held-out translation RMSE is %+.1f%% and the heading RMSE %+.1f%% against the "
-                  "model without it",
-                  100.0 * d.translation_change, 100.0 * d.heading_change);
+                  "dropped: with it the held-out translation RMSE is %+.1f%% (%+.1f standard errors) and the heading "
+                  "RMSE %+.1f%% (%+.1f) against the model without it",
+                  100.0 * d.translation_change, d.translation_z, 100.0 * d.heading_change, d.heading_z);
     d.verdict = text;
     worst = d;
-    worst_change = change;
+    worst_z = z;
   }
   return worst;
 }

@@ -24,8 +24,11 @@ struct SelectionOptions {
   double min_heldout_improvement = 0.05;  // and the held-out weighted squares by this fraction
   // After the forward selection, an effect of the model that makes a held-out odometry
   // error figure (translation or heading RMSE over the evaluation windows, as reported in
-  // `after`) worse than the model without it by more than this fraction is dropped.
+  // `after`) worse than the model without it is dropped: worse means by more than this
+  // fraction (material) and with the per-window squared errors, paired with and without,
+  // up by more than heldout_worsening_z standard errors (not noise).
   double max_heldout_worsening = 0.02;
+  double heldout_worsening_z = 2.0;
   // region_slip: the box is proposed from where SLAM saw a fraction of the predicted
   // motion (turns included): the slip fitted per grid cell of this size, a seed cell this
   // many standard errors from none, grown by neighbours at least half as far on the same
@@ -40,6 +43,7 @@ struct SelectionOptions {
     v("bic_margin", bic_margin, options::Range(-1e6, 1e6));
     v("min_heldout_improvement", min_heldout_improvement, options::Range(-10.0, 1.0));
     v("max_heldout_worsening", max_heldout_worsening, options::Range(0.0, 10.0));
+    v("heldout_worsening_z", heldout_worsening_z, options::Range(0.0, 100.0));
   }
 };
 
@@ -77,11 +81,12 @@ struct DroppedEffect {
   std::string name;
   double translation_change = 0.0;  // held-out translation RMSE with / without - 1
   double heading_change = 0.0;      // held-out heading RMSE with / without - 1
+  double translation_z = 0.0, heading_z = 0.0;  // paired rise of the squared errors in standard errors
   std::string verdict;
 };
-// The effect to drop from `model` (fitted on `train`), if any: the one whose removal
-// (and a refit of the rest) lowers a held-out error figure over `eval_test` the most,
-// when that is by more than max_heldout_worsening.
+// The effect to drop from `model` (fitted on `train`), if any: of those that make a
+// held-out error figure over `eval_test` materially and significantly worse than the
+// rest refitted without them, the one with the largest rise in standard errors.
 std::optional<DroppedEffect> effectToDrop(const ModelState& model, const Predictor& predictor,
                                           const std::vector<Window>& train, const std::vector<Window>& eval_test,
                                           const SelectionOptions& options);

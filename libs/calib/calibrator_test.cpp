@@ -148,6 +148,7 @@ TEST_CASE("an effect of the model that makes a held-out error figure worse is th
   REQUIRE(drop);
   CHECK(drop->name == "wheel_radii");
   CHECK(drop->translation_change > 0.5);
+  CHECK(drop->translation_z > 2.0);
   CHECK(drop->verdict.rfind("dropped: with it the held-out translation RMSE is +", 0) == 0);
   model.parameters.back() = {1.0, 1.0};  // the declared values: nothing to gain by dropping it
   CHECK_FALSE(effectToDrop(model, predictor, windows, eval, SelectionOptions{}));

@@ -45,6 +45,8 @@ nlohmann::json droppedJson(const std::vector<DroppedEffect>& dropped) {
     out.push_back({{"name", d.name},
                    {"heldout_translation_change", d.translation_change},
                    {"heldout_heading_change", d.heading_change},
+                   {"heldout_translation_z", d.translation_z},
+                   {"heldout_heading_z", d.heading_z},
                    {"reason", d.verdict}});
   }
   return out;

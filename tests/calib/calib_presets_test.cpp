@@ -1,7 +1,8 @@
 // cairn-calibrate end to end on simulated logs whose robot differs from the declared
-// configs by several known effects, by the lidar offset, or by none: the report must name
-// exactly those effects and recover their parameters within the targets of issue 11.
-// Every single-effect preset runs in bench/calib (too slow for CI together).
+// configs by several known effects, by the lidar offset, the range calibration, a slip
+// region, or by none: the report must name exactly those effects and recover their
+// parameters within the targets of issue 11. Every single-effect preset runs in
+// bench/calib (too slow for CI together).
 
 #include <unistd.h>
 
@@ -33,10 +34,10 @@ std::string tempDir(const std::string& name) {
   return dir.string();
 }
 
-nlohmann::json calibratePreset(const std::string& preset) {
+nlohmann::json calibratePreset(const std::string& preset, double duration_s = kDurationS) {
   const std::string dir = tempDir(preset), log = dir + "/sim.lcmlog", report = dir + "/report";
   testing::ChildProcess sim({testing::binDir() + "/cairn-sim", "--config", "configs/sim/calib_" + preset + ".yaml",
-                             "--duration", std::to_string(kDurationS), "-o", log},
+                             "--duration", std::to_string(duration_s), "-o", log},
                             dir + "/sim.txt");
   REQUIRE(sim.waitFor(60s) == 0);
   testing::ChildProcess calibrate({testing::binDir() + "/cairn-calibrate", "--log", log, "--config",
@@ -56,8 +57,8 @@ nlohmann::json calibratePreset(const std::string& preset) {
   return j;
 }
 
-void check(const std::string& preset, const std::vector<Expected>& expected) {
-  const nlohmann::json report = calibratePreset(preset);
+nlohmann::json check(const std::string& preset, const std::vector<Expected>& expected, double duration_s = kDurationS) {
+  const nlohmann::json report = calibratePreset(preset, duration_s);
   std::map<std::string, nlohmann::json> found;
   for (const auto& e : report.at("effects")) found[e.at("name")] = e;
   std::set<std::string> wanted;
@@ -80,6 +81,7 @@ void check(const std::string& preset, const std::vector<Expected>& expected) {
     CHECK(report.at("after").at("odometry_translation_rmse_m").get<double>() <=
           report.at("before").at("odometry_translation_rmse_m").get<double>());
   }
+  return report;
 }
 
 }  // namespace
@@ -90,19 +92,30 @@ TEST_CASE("cairn-calibrate recovers the lidar offset within 1 cm") {
   check("lidar_offset", {{"lidar_mount", "offset_x_m", -0.04, 0.01}, {"lidar_mount", "offset_y_m", 0.03, 0.01}});
 }
 
-// The preset also scales the ranges by 1.02; the range scale (seen only against the
-// wheels) is not yet recovered reliably on short logs (bench/calib/README.md), so only
-// the bias, found from the scans alone, is checked here.
-TEST_CASE("cairn-calibrate recovers the range bias from the scans within 1 cm") {
-  const nlohmann::json report = calibratePreset("range");
-  const nlohmann::json* bias = nullptr;
-  for (const auto& e : report.at("effects")) {
-    if (e.at("name") == "range_bias") bias = &e;
-  }
-  INFO("effects found: " << report.at("effects").dump());
-  REQUIRE(bias != nullptr);
-  CHECK(std::abs(bias->at("parameters").at("range_bias_m").get<double>() - 0.03) <= 0.01);
+// Ranges 2 % long plus 3 cm: the scale is seen against the wheels (SLAM's world is scaled
+// by it), the bias from the scans alone. Two minutes: on 90 s the scale lands 0.21 % low
+// (bench/calib/README.md).
+TEST_CASE("cairn-calibrate recovers the range scale within 0.2 % and the range bias within 1 cm") {
+  const nlohmann::json report =
+      check("range", {{"range_scale", "range_scale", 1.02, 0.002 * 1.02}, {"range_bias", "range_bias_m", 0.03, 0.01}}, 120.0);
+  CHECK(report.at("config_patch").at("drivers/lidar.yaml").contains("revolution.range_scale"));
   CHECK(report.at("config_patch").at("drivers/lidar.yaml").contains("revolution.range_bias_m"));
+}
+
+// A wet floor (world box x 19..26, y 4..10 m) where the base covers 75 % of the wheel
+// travel; both halves of the two-minute route cross it. SLAM's map frame starts at the
+// robot's initial pose (5, 5, 0) in the world.
+TEST_CASE("cairn-calibrate finds the slip region and its slip ratio within 0.03") {
+  const nlohmann::json report = check("slip_region", {{"region_slip", "slip_ratio", 0.25, 0.03}}, 120.0);
+  for (const auto& e : report.at("effects")) {
+    if (e.at("name") != "region_slip") continue;
+    const auto& p = e.at("parameters");
+    const double x = 0.5 * (p.at("box_x_min_m").get<double>() + p.at("box_x_max_m").get<double>()) + 5.0;
+    const double y = 0.5 * (p.at("box_y_min_m").get<double>() + p.at("box_y_max_m").get<double>()) + 5.0;
+    INFO("box centre in the world (" << x << ", " << y << ")");
+    CHECK((x > 19.0 && x < 26.0 && y > 4.0 && y < 10.0));
+  }
+  CHECK(report.at("not_patched").size() == 1);
 }
 
 TEST_CASE("cairn-calibrate names every effect of the combined preset and recovers each") {
