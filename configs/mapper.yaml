@@ -63,7 +63,7 @@ pose_graph:
     loop_closure_rotation_weight: 100000.0
     max_searches_per_node: 2              # of the sampled ones (0: all, as Cartographer): keeps
     max_searches_per_finished_submap: 40  # a log that revisits a place from growing quadratically
-    angular_step_range_m: 0.0           # rotations one cell apart at this range (0: at the farthest point)
+    angular_step_range_m: 8.0           # rotations one cell apart at this range (0: at the farthest point, as Cartographer)
     fast_correlative_scan_matcher:
       linear_search_window_m: 7.0
       angular_search_window_deg: 30.0

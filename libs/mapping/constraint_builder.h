@@ -28,7 +28,7 @@ struct ConstraintBuilderOptions {
   // Branch and bound's rotations are one step apart that moves a point at this range by one
   // cell (0: the farthest point, as Cartographer). Ceres then refines the angle; fewer
   // rotations make every search cheaper in proportion.
-  double angular_step_range_m = 0.0;
+  double angular_step_range_m = 8.0;
   FastCorrelativeScanMatcherOptions fast_correlative_scan_matcher;
   CeresScanMatcherOptions ceres_scan_matcher{20.0, 10.0, 1.0, 10};
   template <class V> void visit(V& v) {

@@ -123,6 +123,7 @@ GraphSlamOptions loopWorldSlamOptions(bool run_in_background) {
   options.pose_graph.run_in_background = run_in_background;
   options.pose_graph.optimize_every_n_nodes = 40;
   options.pose_graph.constraint_builder.max_constraint_distance_m = 5.0;
+  options.pose_graph.constraint_builder.angular_step_range_m = 0.0;  // the farthest point sets the step
   options.pose_graph.constraint_builder.fast_correlative_scan_matcher.linear_search_window_m = 2.0;
   options.pose_graph.constraint_builder.fast_correlative_scan_matcher.angular_search_window_deg = 15.0;
   return options;
