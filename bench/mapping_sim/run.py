@@ -5,9 +5,11 @@
     (from the repo root; JSON goes to BUILD/bench/mapping_sim.json)
 
 For each sim preset: cairn-sim writes a log; cairn-mapper (configs/mapper/sim.yaml) maps it
-offline twice, on the raw LIDAR_SCAN (motion distortion as the lidar delivers it) and on
-the SCAN_FILTERED of cairn-feature-extractor with de-skewing only
-(bench/feature_extractor/deskew_only.yaml), writing --constraints-out. Each row: accepted
+offline three times, writing --constraints-out: on the raw LIDAR_SCAN (motion distortion as
+the lidar delivers it) with its own de-skew off (mapper_raw_no_deskew.yaml), on the raw
+LIDAR_SCAN de-skewed by cairn-mapper itself (process.deskew, the default), and on the
+SCAN_FILTERED of cairn-feature-extractor with de-skewing only
+(bench/feature_extractor/deskew_only.yaml). Each row: accepted
 loop closures, precision (share whose error against ground truth is under 0.2 m and 2 deg,
 closure_precision.py, through the submap's first node), ATE against GROUND_TRUTH
 (cairn-eval ate; also of the raw wheel odometry at the scan stamps), local SLAM latency median/p99 (the mapper's summary, wall clock, so load
@@ -28,7 +30,8 @@ import closure_precision  # noqa: E402
 
 DEFAULT_PRESETS = [("default", "configs/sim.yaml"), ("wheel_radius", "configs/sim/wheel_radius.yaml"),
                    ("loops_0.9mps", "bench/mapping_sim/loops.yaml")]
-INPUTS = [("raw", "configs/mapper/sim.yaml", None),
+INPUTS = [("raw", "bench/mapping_sim/mapper_raw_no_deskew.yaml", None),
+          ("raw, mapper de-skew", "configs/mapper/sim.yaml", None),
           ("deskewed", "bench/feature_extractor/mapper_scan_filtered.yaml", "bench/feature_extractor/deskew_only.yaml")]
 
 
@@ -81,7 +84,7 @@ def main():
                     mapper_in = f"{tmp}/{name}.fe.lcmlog"
                     run([f"{bin_dir}/cairn-feature-extractor", "--config", extractor_config, "--offline", log,
                          "--copy-input", "-o", mapper_in])
-                base = f"{tmp}/{name}.{input_name}"
+                base = f"{tmp}/{name}.{input_name.replace(', ', '_').replace(' ', '_')}"
                 out, cpu_s, peak_mb = timed([f"{bin_dir}/cairn-mapper", "--config", mapper_config, "--offline", mapper_in,
                                              "-o", f"{base}.out.lcmlog", "--trajectory-out", f"{base}.tum",
                                              "--constraints-out", f"{base}.constraints"], f"{base}.time.txt")

@@ -10,3 +10,6 @@ process:
   trajectory_period_s: 2.0
   background_when_offline: false
   odometry_wait_s: 0.5      # scans wait for the odometry that covers their stamp
+  # Sweeps with per-beam time offsets (cairn-sim's LIDAR_SCAN) are de-skewed to their stamp with
+  # the odometry (libs/sensors deskewScan); sweeps without (imported logs, SCAN_FILTERED) pass as they are.
+  deskew: {enabled: true, max_extrapolation_s: 0.05}

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -26,14 +27,27 @@
 #include "mapping/scan_collator.h"
 #include "particle_slam/rbpf_mapper.h"
 #include "scan_conversion.h"
+#include "sensors/scan_preprocessing.h"
 
 namespace cairn::mapper {
 namespace {
 
+// De-skew counts: sweeps moved to their stamp, sweeps without odometry covering them (passed
+// on as recorded), sweeps without per-beam time offsets (nothing to do) and undecodable ones.
+struct DeskewCounts {
+  long deskewed = 0, no_odometry = 0, untimed = 0, undecodable = 0;
+};
+
 struct State {
-  State(const ProcessOptions& p, std::unique_ptr<mapping::Mapper> mapper, std::string name)
-      : process(p), slam(std::move(mapper)), algorithm(std::move(name)), collator(p.odometry_wait_s) {}
+  State(const ProcessOptions& p, const sensors::DeskewOptions& d, std::unique_ptr<mapping::Mapper> mapper,
+        std::string name)
+      : process(p), deskew(d), slam(std::move(mapper)), algorithm(std::move(name)), collator(p.odometry_wait_s) {
+    const auto& m = p.lidar_mount_xyyaw;
+    T_base_laser = Pose2(m[0], m[1], m[2]);
+  }
   ProcessOptions process;
+  sensors::DeskewOptions deskew;  // disabled for the particle filter
+  Pose2 T_base_laser;
   std::unique_ptr<mapping::Mapper> slam;  // graph SLAM or the particle filter
   std::string algorithm;                  // "graph_slam" or "rbpf" (SLAM_STATUS)
   particle_slam::RbpfMapper* rbpf = nullptr;  // set for rbpf: N_eff and resampling in SLAM_STATUS
@@ -41,6 +55,11 @@ struct State {
   Utime resume_after_utime = 0;               // with a loaded state: its last scan
   long num_skipped_before_state = 0;
   mapping::ScanCollator collator;
+  // With deskew: the odometry poses, and the sweeps (with beam timing) waiting for odometry
+  // covering their last beam before they go to the collator.
+  sensors::PoseSource poses;
+  std::deque<cairn::laser_scan_t> sweeps;
+  DeskewCounts deskew_counts;
   std::vector<Utime> scan_utimes;
   std::vector<double> latencies_s;
   ConversionCounts beams;
@@ -148,8 +167,56 @@ void process(bus::Runtime& rt, State& state, const std::vector<mapping::TimedSca
   }
 }
 
+Utime sweepEnd(const cairn::laser_scan_t& msg) {
+  float last = 0.0f;
+  for (float t : msg.time_offset_s) last = std::max(last, t);
+  return msg.utime + secondsToUtime(last);
+}
+
+bool hasBeamTiming(const cairn::laser_scan_t& msg) {
+  return std::any_of(msg.time_offset_s.begin(), msg.time_offset_s.end(), [](float t) { return t != 0.0f; });
+}
+
+void collate(bus::Runtime& rt, State& state, const cairn::laser_scan_t& msg) {
+  process(rt, state, state.collator.addScan(msg.utime, toRangeData(msg, state.T_base_laser, &state.beams)));
+}
+
+// The sweep moved to the laser pose at its stamp with the buffered odometry (or passed on
+// as recorded when the odometry does not cover it), then on to the collator.
+void deskewAndCollate(bus::Runtime& rt, State& state, const cairn::laser_scan_t& msg) {
+  LaserScan scan;
+  if (!bus::fromMsg(msg, &scan)) {
+    ++state.deskew_counts.undecodable;  // sizes disagree: toRangeData uses what it can
+    collate(rt, state, msg);
+    return;
+  }
+  const sensors::DeskewResult result = sensors::deskewScan(&scan, state.poses, state.T_base_laser, state.deskew);
+  if (result == sensors::DeskewResult::kDone) {
+    ++state.deskew_counts.deskewed;
+  } else {
+    ++state.deskew_counts.no_odometry;
+  }
+  collate(rt, state, result == sensors::DeskewResult::kDone ? bus::toMsg(scan, msg.frame_id) : msg);
+}
+
+// Releases, in order, the waiting sweeps whose last beam the odometry covers, or that waited
+// more than odometry_wait_s of scan time (de-skewed by extrapolation, or passed on as recorded).
+void drainSweeps(bus::Runtime& rt, State& state, bool all) {
+  const Utime wait = secondsToUtime(state.process.odometry_wait_s);
+  while (!state.sweeps.empty()) {
+    const Utime end = sweepEnd(state.sweeps.front());
+    const bool covered = !state.poses.empty() && state.poses.newest() >= end;
+    const bool scans_moved_on = state.sweeps.back().utime > end + wait;
+    if (!(all || covered || scans_moved_on)) break;
+    const cairn::laser_scan_t front = std::move(state.sweeps.front());
+    state.sweeps.pop_front();
+    deskewAndCollate(rt, state, front);
+  }
+  if (!state.sweeps.empty()) state.poses.trimBefore(state.sweeps.front().utime - secondsToUtime(1.0));
+  else if (!state.poses.empty()) state.poses.trimBefore(state.poses.newest() - secondsToUtime(1.0));
+}
+
 void onScan(bus::Runtime& rt, State& state, const cairn::laser_scan_t& msg) {
-  const auto& mount = state.process.lidar_mount_xyyaw;
   if (msg.utime <= state.resume_after_utime) {
     ++state.num_skipped_before_state;  // already in the loaded state
     return;
@@ -159,7 +226,15 @@ void onScan(bus::Runtime& rt, State& state, const cairn::laser_scan_t& msg) {
     return;
   }
   state.last_scan_utime = msg.utime;
-  process(rt, state, state.collator.addScan(msg.utime, toRangeData(msg, Pose2(mount[0], mount[1], mount[2]), &state.beams)));
+  if (state.deskew.enabled && (hasBeamTiming(msg) || !state.sweeps.empty())) {
+    state.sweeps.push_back(msg);
+    drainSweeps(rt, state, false);
+    return;
+  }
+  // Without beam timing there is nothing to de-skew: straight to the collator, as with
+  // deskew off (so results on such logs do not depend on the option).
+  if (state.deskew.enabled) ++state.deskew_counts.untimed;
+  collate(rt, state, msg);
 }
 
 void writeMap(const mapping::OccupancyGrid& grid, const std::string& path) {
@@ -213,6 +288,7 @@ void writeConstraints(const mapping::MapState& saved, const std::string& path) {
 }
 
 void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
+  drainSweeps(rt, state, true);
   process(rt, state, state.collator.flush());
   // A loaded state was optimised before it was saved: with no new scan, optimising it again
   // would only move it by solver noise.
@@ -247,11 +323,21 @@ void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
                1e3 * percentile(state.latencies_s, 0.99), usage.ru_maxrss / 1024.0, state.beams.returns,
                state.beams.misses, state.beams.invalid, s.num_dropped_scans, s.num_scans_without_odometry,
                state.num_map_renders, s.num_loop_closures_dropped);
+  if (state.deskew.enabled) {
+    const DeskewCounts& d = state.deskew_counts;
+    spdlog::info("mapper: de-skew: {} sweeps de-skewed, {} without odometry covering them (as recorded), {} without "
+                 "beam timing (as recorded), {} undecodable; {} odometry out of order",
+                 d.deskewed, d.no_odometry, d.untimed, d.undecodable, state.poses.rejected());
+  }
 }
 
 void attach(bus::Runtime& rt, const std::shared_ptr<State>& state, const Outputs& outputs) {
   rt.bus().subscribe<cairn::wheel_odometry_t>(state->process.odometry_channel, [&rt, state](const cairn::wheel_odometry_t& msg) {
     state->slam->addOdometry(msg.utime, Pose2(msg.x_m, msg.y_m, msg.yaw_rad));
+    if (state->deskew.enabled) {
+      state->poses.add(msg.utime, Pose2(msg.x_m, msg.y_m, msg.yaw_rad));
+      drainSweeps(rt, *state, false);
+    }
     process(rt, *state, state->collator.addOdometry(msg.utime));
   });
   rt.bus().subscribe<cairn::laser_scan_t>(state->process.scan_channel,
@@ -285,7 +371,7 @@ std::unique_ptr<mapping::GraphSlam> loadGraphSlam(const std::string& path, const
 
 void attachMapper(bus::Runtime& rt, MapperProcessOptions options, const Outputs& outputs, const std::string& load_state) {
   if (rt.offline() && !options.process.background_when_offline) options.slam.pose_graph.run_in_background = false;
-  auto state = std::make_shared<State>(options.process, nullptr, "graph_slam");
+  auto state = std::make_shared<State>(options.process, options.process.deskew, nullptr, "graph_slam");
   std::unique_ptr<mapping::GraphSlam> slam = load_state.empty() ? std::make_unique<mapping::GraphSlam>(options.slam)
                                                                 : loadGraphSlam(load_state, options.slam, state.get());
   state->graph_slam = slam.get();
@@ -298,7 +384,9 @@ void attachRbpfMapper(bus::Runtime& rt, const RbpfMapperProcessOptions& options,
   if (!outputs.constraints.empty()) throw std::runtime_error("--constraints-out needs graph SLAM: the particle filter has no pose graph");
   auto rbpf = std::make_unique<particle_slam::RbpfMapper>(options.rbpf);
   auto* raw = rbpf.get();
-  auto state = std::make_shared<State>(options.process, std::move(rbpf), "rbpf");
+  sensors::DeskewOptions no_deskew;
+  no_deskew.enabled = false;
+  auto state = std::make_shared<State>(options.process, no_deskew, std::move(rbpf), "rbpf");
   state->rbpf = raw;
   attach(rt, state, outputs);
 }

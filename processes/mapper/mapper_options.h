@@ -6,6 +6,7 @@
 #include "core/options.h"
 #include "mapping/graph_slam.h"
 #include "particle_slam/rbpf_mapper.h"
+#include "sensors/scan_preprocessing.h"
 
 namespace cairn::mapper {
 
@@ -30,10 +31,23 @@ struct ProcessOptions {
   }
 };
 
+// Graph SLAM's process keys: the common ones plus the de-skew of sweeps with per-beam
+// stamps (libs/sensors deskewScan, the same as cairn-feature-extractor's): each sweep waits
+// for odometry covering its last beam (or odometry_wait_s), and every beam is moved to the
+// laser pose at the scan stamp. Sweeps whose time offsets are all zero (the imported
+// Kuemmerle logs, SCAN_FILTERED, cairn-calibrate's de-skewed logs) pass unchanged.
+struct GraphProcessOptions : ProcessOptions {
+  sensors::DeskewOptions deskew;
+  template <class V> void visit(V& v) {
+    ProcessOptions::visit(v);
+    v("deskew", deskew);
+  }
+};
+
 // A mapper config: the graph SLAM keys of configs/mapper.yaml plus this process's.
 struct MapperProcessOptions {
   mapping::GraphSlamOptions slam;
-  ProcessOptions process;
+  GraphProcessOptions process;
   template <class V> void visit(V& v) {
     slam.visit(v);
     v("process", process);

@@ -9,3 +9,9 @@ add_test(NAME "integration: cairn-mapper loop closures in simulation are right a
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties("integration: cairn-mapper loop closures in simulation are right against ground truth (99%)"
   PROPERTIES LABELS integration TIMEOUT 300)
+
+add_test(NAME "integration: cairn-mapper de-skews raw sweeps itself, loop closures right against ground truth (99%)"
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/loop_closure_precision_test.sh ${CMAKE_BINARY_DIR}/bin "" 120 raw
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties("integration: cairn-mapper de-skews raw sweeps itself, loop closures right against ground truth (99%)"
+  PROPERTIES LABELS integration TIMEOUT 300)
