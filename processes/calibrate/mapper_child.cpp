@@ -44,10 +44,13 @@ io::Trajectory runMapper(const MapperRun& run) {
 
 void writeMapperConfig(const std::string& path, const std::string& base_config, const std::vector<double>& mount) {
   std::ofstream out(path);
-  char line[256];
-  // Only the trajectory is read back: maps and trajectories on the bus once an hour.
+  char line[512];
+  // Only the trajectory is read back: maps and trajectories on the bus once an hour. The pass
+  // logs are de-skewed by the calibrator with the model under test, and sweeps it left as
+  // recorded are restamped to mid-sweep, so the mapper must not de-skew them again.
   std::snprintf(line, sizeof(line),
-                "process: {lidar_mount_xyyaw: [%.9g, %.9g, %.9g], map_period_s: 3600.0, trajectory_period_s: 3600.0}\n",
+                "process: {lidar_mount_xyyaw: [%.9g, %.9g, %.9g], map_period_s: 3600.0, trajectory_period_s: 3600.0, "
+                "deskew: {enabled: false, max_extrapolation_s: 0.05}}\n",
                 mount[0], mount[1], mount[2]);
   out << "# Written by cairn-calibrate: the declared mapper config with the corrected lidar mount.\n"
       << "extends: " << std::filesystem::absolute(base_config).string() << "\n"
