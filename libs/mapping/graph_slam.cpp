@@ -166,7 +166,7 @@ OccupancyGrid GraphSlam::occupancyGrid() const {
                                ? snapshot->T_global_submap[s]
                                : snapshot->T_global_local * submaps_[s]->T_local_submap());
   }
-  return renderOccupancyGrid(submaps_, T_map_submap, options_.local_slam.submaps.grid.resolution_m);
+  return renderer_.render(submaps_, T_map_submap);
 }
 
 MapperStatus GraphSlam::status() const {

@@ -71,6 +71,9 @@ class GraphSlam : public Mapper {
   int num_dropped_scans_ = 0;
   int num_scans_without_odometry_ = 0;
   std::optional<Pose2> last_odometry_at_scan_;
+  // The MAP is rendered every few seconds while mapping; only the active submaps change
+  // between optimisations.
+  mutable IncrementalOccupancyRenderer renderer_{options_.local_slam.submaps.grid.resolution_m};
 };
 
 }  // namespace cairn::mapping
