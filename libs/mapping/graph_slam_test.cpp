@@ -1,7 +1,5 @@
 #include "mapping/graph_slam.h"
 
-#include <random>
-
 #include "core/angles.h"
 #include "mapping/testing_world.h"
 #include "testing/catch.h"
@@ -30,24 +28,13 @@ struct Run {
 // 1 cm range noise lidar.
 Run drive(const GraphSlamOptions& options, double step_m = 0.2, const BadInput& bad = {}) {
   Run run;
-  run.truth = testing::loopTrajectory(step_m, 4.0);
+  const testing::LoopDrive loop(step_m, true);
+  run.truth = loop.truth;
   run.slam = std::make_unique<GraphSlam>(options);
-  const testing::World world = testing::makeLoopWorld();
-  testing::LidarModel lidar;
-  lidar.num_beams = 180;
-  lidar.max_range_m = 12.0;
-  std::mt19937 rng(11);
-  std::normal_distribution<double> noise(0.0, 0.01);
-  Pose2 T_odom_base;
   for (size_t k = 0; k < run.truth.size(); ++k) {
-    const Utime utime = 1'000'000 + static_cast<Utime>(k) * 100'000 + (bad.stamp_jumps && k >= 60 ? 30'000'000 : 0);
-    if (k > 0) {
-      const Pose2 delta = run.truth[k - 1].between(run.truth[k]);
-      T_odom_base = T_odom_base * Pose2(1.02 * delta.x(), delta.y(), delta.yaw() + degToRad(0.5));
-    }
-    if (!(bad.missing_odometry && k >= 100 && k < 110)) run.slam->addOdometry(utime, T_odom_base);
-    RangeData scan = testing::simulateScan(world, run.truth[k], lidar);
-    for (auto& p : scan.returns) p *= static_cast<float>(1.0 + noise(rng) / std::max(0.1f, p.norm()));
+    const Utime utime = testing::LoopDrive::stamp(k) + (bad.stamp_jumps && k >= 60 ? 30'000'000 : 0);
+    if (!(bad.missing_odometry && k >= 100 && k < 110)) run.slam->addOdometry(utime, loop.odometry[k]);
+    RangeData scan = loop.scans[k];
     if (bad.invalid_scans && k % 25 == 7) {
       for (auto& p : scan.returns) p = Eigen::Vector2f::Constant(std::nanf(""));
       ++run.num_sent_invalid;

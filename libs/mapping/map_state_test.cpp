@@ -16,30 +16,7 @@ namespace {
 
 // Odometry and scans around the loop world (2% odometry scale error, 1 cm range noise),
 // fed from step `begin` to `end`.
-struct Drive {
-  std::vector<Pose2> truth = testing::loopTrajectory(0.3, 4.0);
-  std::vector<Pose2> odometry;
-  std::vector<RangeData> scans;
-  Drive() {
-    const testing::World world = testing::makeLoopWorld();
-    testing::LidarModel lidar;
-    lidar.num_beams = 180;
-    lidar.max_range_m = 12.0;
-    std::mt19937 rng(11);
-    std::normal_distribution<double> noise(0.0, 0.01);
-    Pose2 T_odom_base;
-    for (size_t k = 0; k < truth.size(); ++k) {
-      if (k > 0) {
-        const Pose2 delta = truth[k - 1].between(truth[k]);
-        T_odom_base = T_odom_base * Pose2(1.02 * delta.x(), delta.y(), delta.yaw() + degToRad(0.5));
-      }
-      odometry.push_back(T_odom_base);
-      RangeData scan = testing::simulateScan(world, truth[k], lidar);
-      for (auto& p : scan.returns) p *= static_cast<float>(1.0 + noise(rng) / std::max(0.1f, p.norm()));
-      scans.push_back(std::move(scan));
-    }
-  }
-  static Utime stamp(size_t k) { return 1'000'000 + static_cast<Utime>(k) * 100'000; }
+struct Drive : testing::LoopDrive {
   // With `odometry_gap`, no odometry for steps 20 to 29: the scans more than 0.5 s after the
   // last sample are predicted without odometry (and counted).
   void feed(GraphSlam* slam, size_t begin, size_t end, bool odometry_gap = false) const {

@@ -23,22 +23,13 @@ Run drive(bool run_in_background, int lag_nodes) {
   GraphSlamOptions options = testing::loopWorldSlamOptions(run_in_background);
   options.pose_graph.deterministic_lag_nodes = lag_nodes;
   GraphSlam slam(options);
-  const std::vector<Pose2> truth = testing::loopTrajectory(0.3, 4.0);
-  const testing::World world = testing::makeLoopWorld();
-  testing::LidarModel lidar;
-  lidar.num_beams = 180;
-  lidar.max_range_m = 12.0;
+  const testing::LoopDrive loop(0.3, false);
   Run run;
-  Pose2 T_odom_base;
-  for (size_t k = 0; k < truth.size(); ++k) {
-    const Utime utime = 1'000'000 + static_cast<Utime>(k) * 100'000;
-    if (k > 0) {
-      const Pose2 delta = truth[k - 1].between(truth[k]);
-      T_odom_base = T_odom_base * Pose2(1.02 * delta.x(), delta.y(), delta.yaw() + degToRad(0.5));
-    }
-    slam.addOdometry(utime, T_odom_base);
+  for (size_t k = 0; k < loop.truth.size(); ++k) {
+    const Utime utime = testing::LoopDrive::stamp(k);
+    slam.addOdometry(utime, loop.odometry[k]);
     run.nodes_before.push_back(slam.status().num_nodes);
-    run.results.push_back(slam.addScan(utime, testing::simulateScan(world, truth[k], lidar)));
+    run.results.push_back(slam.addScan(utime, loop.scans[k]));
     run.optimizations_seen.push_back(slam.status().num_optimizations);
   }
   slam.finish();
@@ -93,20 +84,11 @@ const PoseGraphState& loopGraph() {
     GraphSlamOptions options = testing::loopWorldSlamOptions(false);
     options.pose_graph.max_loop_closure_residual_m = 0.0;
     GraphSlam slam(options);
-    const std::vector<Pose2> truth = testing::loopTrajectory(0.3, 4.0);
-    const testing::World world = testing::makeLoopWorld();
-    testing::LidarModel lidar;
-    lidar.num_beams = 180;
-    lidar.max_range_m = 12.0;
-    Pose2 T_odom_base;
+    const testing::LoopDrive loop(0.3, false);
+    const std::vector<Pose2>& truth = loop.truth;
     for (size_t k = 0; k < truth.size(); ++k) {
-      const Utime utime = 1'000'000 + static_cast<Utime>(k) * 100'000;
-      if (k > 0) {
-        const Pose2 delta = truth[k - 1].between(truth[k]);
-        T_odom_base = T_odom_base * Pose2(1.02 * delta.x(), delta.y(), delta.yaw() + degToRad(0.5));
-      }
-      slam.addOdometry(utime, T_odom_base);
-      slam.addScan(utime, testing::simulateScan(world, truth[k], lidar));
+      slam.addOdometry(testing::LoopDrive::stamp(k), loop.odometry[k]);
+      slam.addScan(testing::LoopDrive::stamp(k), loop.scans[k]);
     }
     slam.finish();
     PoseGraphState graph = slam.captureState().pose_graph;

@@ -1,7 +1,9 @@
 #include "mapping/testing_world.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "core/angles.h"
 #include "mapping/ray_casting.h"
@@ -127,6 +129,28 @@ GraphSlamOptions loopWorldSlamOptions(bool run_in_background) {
   options.pose_graph.constraint_builder.fast_correlative_scan_matcher.linear_search_window_m = 2.0;
   options.pose_graph.constraint_builder.fast_correlative_scan_matcher.angular_search_window_deg = 15.0;
   return options;
+}
+
+LoopDrive::LoopDrive(double step_m, bool range_noise) : truth(loopTrajectory(step_m, 4.0)) {
+  const World world = makeLoopWorld();
+  LidarModel lidar;
+  lidar.num_beams = 180;
+  lidar.max_range_m = 12.0;
+  std::mt19937 rng(11);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  Pose2 T_odom_base;
+  for (size_t k = 0; k < truth.size(); ++k) {
+    if (k > 0) {
+      const Pose2 delta = truth[k - 1].between(truth[k]);
+      T_odom_base = T_odom_base * Pose2(1.02 * delta.x(), delta.y(), delta.yaw() + degToRad(0.5));
+    }
+    odometry.push_back(T_odom_base);
+    RangeData scan = simulateScan(world, truth[k], lidar);
+    if (range_noise) {
+      for (auto& p : scan.returns) p *= static_cast<float>(1.0 + noise(rng) / std::max(0.1f, p.norm()));
+    }
+    scans.push_back(std::move(scan));
+  }
 }
 
 }  // namespace cairn::mapping::testing

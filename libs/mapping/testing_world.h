@@ -50,4 +50,15 @@ ProbabilityGrid mapFromPoses(const World& world, const std::vector<Pose2>& T_wor
 // the start, `step_m` apart on straights and turning in place 10 degrees a step at corners.
 std::vector<Pose2> loopTrajectory(double step_m, double overlap_m);
 
+// A drive around makeLoopWorld() on loopTrajectory(step_m, 4 m): wheel odometry with a 2%
+// scale error and 0.5 degrees per step, and 180-beam, 12 m scans, with 1 cm range noise
+// (seeded) when `range_noise`. Step k is stamped stamp(k), 10 Hz.
+struct LoopDrive {
+  explicit LoopDrive(double step_m = 0.3, bool range_noise = true);
+  static Utime stamp(size_t k) { return 1'000'000 + static_cast<Utime>(k) * 100'000; }
+  std::vector<Pose2> truth;
+  std::vector<Pose2> odometry;  // T_odom_base
+  std::vector<RangeData> scans;
+};
+
 }  // namespace cairn::mapping::testing
