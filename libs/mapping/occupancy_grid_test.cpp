@@ -94,9 +94,13 @@ TEST_CASE("incremental rendering equals the full render cell for cell") {
       for (Pose2& pose : poses) pose = Pose2(0.01, -0.02, 0.003) * pose;
       optimized = true;
     } else if (n == 7) {
-      // ... and one that moves only the last submap by one ulp (the cache keeps the rest).
+      // ... one that moves only the active submap, by one ulp ...
       Pose2& pose = poses.back();
       pose = Pose2(std::nextafter(pose.x(), 10.0), pose.y(), pose.yaw());
+    } else if (n == 8) {
+      // ... and one that moves a finished submap inside the map (the corner stays: the
+      // cache must restart all the same).
+      poses[3] = Pose2(0.03, 0.02, 0.01) * poses[3];
     }
     std::vector<std::shared_ptr<const Submap>> submaps(all.begin(), all.end());
     requireSameGrid(renderer.render(submaps, poses), renderOccupancyGrid(submaps, poses, resolution_m));
