@@ -1,0 +1,33 @@
+# Sourced by the offline SLAM tests (tests/mapper, tests/particle_slam) with the bin folder
+# and a name: a temporary folder, a simulated log with its ground truth and wheel odometry,
+# and the checks they share. Run from the repository root.
+bin=$1
+tmp=$(mktemp -d "/tmp/cairn_${2}_test_XXXX")
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+rmse() { "$bin/cairn-eval" ate --trajectory "$1" --ground-truth "$tmp/gt.tum" | sed -n 's/.*ATE rmse \([0-9.]*\) m.*/\1/p'; }
+
+# simulate PRESET SECONDS: $tmp/sim.lcmlog, its ground truth $tmp/gt.tum and the wheel
+# odometry at the scan stamps $tmp/odom.tum.
+simulate() {
+  "$bin/cairn-sim" --config "$1" --duration "$2" -o "$tmp/sim.lcmlog" 2>/dev/null || fail "cairn-sim"
+  "$bin/cairn-trajectory" "$tmp/sim.lcmlog" --channel GROUND_TRUTH -o "$tmp/gt.tum" 2>/dev/null || fail "ground truth"
+  "$bin/cairn-trajectory" "$tmp/sim.lcmlog" --channel ODOM_WHEEL --at LIDAR_SCAN -o "$tmp/odom.tum" 2>/dev/null ||
+    fail "wheel odometry"
+}
+
+# same_files A B WHAT: two offline runs must write identical files.
+same_files() { cmp -s "$1" "$2" || fail "two offline runs wrote different $3"; }
+
+# beats_odometry TUM NAME MIN_POSES RATIO: a pose for (nearly) every scan, ATE under 0.15 m
+# and at least RATIO times below the wheel odometry's.
+beats_odometry() {
+  local slam odom poses
+  slam=$(rmse "$1")
+  odom=$(rmse "$tmp/odom.tum")
+  poses=$(grep -c . "$1")
+  echo "ATE rmse: $2 $slam m, wheel odometry $odom m, $poses poses"
+  [ "$poses" -ge "$3" ] || fail "expected a pose for every scan, got $poses"
+  awk -v s="$slam" -v o="$odom" -v r="$4" 'BEGIN { exit !(s < 0.15 && o > r * s) }' ||
+    fail "$2 is not well below odometry drift"
+}
