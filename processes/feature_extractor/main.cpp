@@ -5,7 +5,6 @@
 // Subscribes LIDAR_SCAN and ODOM_WHEEL; publishes SCAN_FILTERED (laser_scan_t, laser frame,
 // time offsets 0) and SCAN_FEATURES (scan_features_t, base frame).
 
-#include <deque>
 #include <memory>
 
 #include <spdlog/spdlog.h>
@@ -16,6 +15,7 @@
 #include "cairn/scan_features_t.hpp"
 #include "cairn/wheel_odometry_t.hpp"
 #include "sensors/scan_preprocessing.h"
+#include "sensors/sweep_queue.h"
 
 namespace cairn::feature_extractor {
 
@@ -48,17 +48,10 @@ struct Options {
 struct State {
   Options options;
   Pose2 T_base_laser;
-  sensors::PoseSource poses;
-  std::deque<cairn::laser_scan_t> pending;
+  sensors::SweepQueue<cairn::laser_scan_t> pending{0.0};  // sweeps waiting for odometry, and the poses
   int64_t scans = 0, bad_scans = 0, no_pose = 0, deskewed = 0;
   int64_t invalid = 0, occluded = 0, parallel = 0, corners = 0, flats = 0;
 };
-
-Utime sweepEnd(const cairn::laser_scan_t& msg) {
-  float last = 0.0f;
-  for (float t : msg.time_offset_s) last = std::max(last, t);
-  return msg.utime + secondsToUtime(last);
-}
 
 void processScan(bus::Runtime& rt, State& state, const cairn::laser_scan_t& msg) {
   LaserScan scan;
@@ -68,7 +61,7 @@ void processScan(bus::Runtime& rt, State& state, const cairn::laser_scan_t& msg)
   }
   sensors::PreprocessingCounts counts;
   const sensors::ScanFeatures features =
-      sensors::preprocessScan(&scan, state.poses, state.T_base_laser, state.options.preprocessing, &counts);
+      sensors::preprocessScan(&scan, state.pending.poses(), state.T_base_laser, state.options.preprocessing, &counts);
   ++state.scans;
   state.invalid += counts.invalid;
   state.occluded += counts.occluded;
@@ -100,18 +93,7 @@ void processScan(bus::Runtime& rt, State& state, const cairn::laser_scan_t& msg)
 // Processes, in order, the waiting scans whose sweep the odometry covers, or that waited
 // longer than odometry_wait_s (those are de-skewed by extrapolation, or passed on as they are).
 void drain(bus::Runtime& rt, State& state, bool all) {
-  const Utime wait = secondsToUtime(state.options.process.odometry_wait_s);
-  while (!state.pending.empty()) {
-    const cairn::laser_scan_t& front = state.pending.front();
-    const bool covered = !state.poses.empty() && state.poses.newest() >= sweepEnd(front);
-    // Odometry that lags or is missing: scan time decides how long a sweep waits.
-    const bool scans_moved_on = state.pending.back().utime > sweepEnd(front) + wait;
-    if (!(all || covered || scans_moved_on)) break;
-    processScan(rt, state, front);
-    state.pending.pop_front();
-  }
-  if (!state.pending.empty()) state.poses.trimBefore(state.pending.front().utime - secondsToUtime(1.0));
-  else if (!state.poses.empty()) state.poses.trimBefore(state.poses.newest() - secondsToUtime(1.0));
+  state.pending.release(all, [&](const cairn::laser_scan_t& msg) { processScan(rt, state, msg); });
 }
 
 void attach(bus::Runtime& rt, const Options& options) {
@@ -119,13 +101,14 @@ void attach(bus::Runtime& rt, const Options& options) {
   state->options = options;
   const auto& m = options.process.lidar_mount_xyyaw;
   state->T_base_laser = Pose2(m[0], m[1], m[2]);
+  state->pending = sensors::SweepQueue<cairn::laser_scan_t>(options.process.odometry_wait_s);
   rt.bus().subscribe<cairn::wheel_odometry_t>(options.process.odometry_channel,
                                               [&rt, state](const cairn::wheel_odometry_t& msg) {
-                                                state->poses.add(msg.utime, Pose2(msg.x_m, msg.y_m, msg.yaw_rad));
+                                                state->pending.poses().add(msg.utime, Pose2(msg.x_m, msg.y_m, msg.yaw_rad));
                                                 drain(rt, *state, false);
                                               });
   rt.bus().subscribe<cairn::laser_scan_t>(options.process.scan_channel, [&rt, state](const cairn::laser_scan_t& msg) {
-    state->pending.push_back(msg);
+    state->pending.push(msg);
     drain(rt, *state, false);
   });
   rt.onShutdown([&rt, state] {
@@ -133,7 +116,7 @@ void attach(bus::Runtime& rt, const Options& options) {
     spdlog::info("feature_extractor: {} scans ({} de-skewed, {} without odometry, {} undecodable); beams removed: "
                  "{} invalid, {} occluded, {} grazing; {} corners, {} flat points; {} odometry out of order",
                  state->scans, state->deskewed, state->no_pose, state->bad_scans, state->invalid, state->occluded,
-                 state->parallel, state->corners, state->flats, state->poses.rejected());
+                 state->parallel, state->corners, state->flats, state->pending.poses().rejected());
   });
 }
 

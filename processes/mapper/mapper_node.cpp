@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <deque>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -16,6 +15,7 @@
 
 #include "bus/grid_conversion.h"
 #include "bus/msg_conversion.h"
+#include "core/angles.h"
 #include "cairn/occupancy_grid_t.hpp"
 #include "cairn/slam_status_t.hpp"
 #include "cairn/trajectory_t.hpp"
@@ -28,6 +28,7 @@
 #include "particle_slam/rbpf_mapper.h"
 #include "scan_conversion.h"
 #include "sensors/scan_preprocessing.h"
+#include "sensors/sweep_queue.h"
 
 namespace cairn::mapper {
 namespace {
@@ -41,7 +42,12 @@ struct DeskewCounts {
 struct State {
   State(const ProcessOptions& p, const sensors::DeskewOptions& d, std::unique_ptr<mapping::Mapper> mapper,
         std::string name)
-      : process(p), deskew(d), slam(std::move(mapper)), algorithm(std::move(name)), collator(p.odometry_wait_s) {
+      : process(p),
+        deskew(d),
+        slam(std::move(mapper)),
+        algorithm(std::move(name)),
+        collator(p.odometry_wait_s),
+        sweeps(p.odometry_wait_s) {
     const auto& m = p.lidar_mount_xyyaw;
     T_base_laser = Pose2(m[0], m[1], m[2]);
   }
@@ -55,10 +61,9 @@ struct State {
   Utime resume_after_utime = 0;               // with a loaded state: its last scan
   long num_skipped_before_state = 0;
   mapping::ScanCollator collator;
-  // With deskew: the odometry poses, and the sweeps (with beam timing) waiting for odometry
-  // covering their last beam before they go to the collator.
-  sensors::PoseSource poses;
-  std::deque<cairn::laser_scan_t> sweeps;
+  // With deskew: the sweeps (with beam timing) waiting for odometry covering their last beam
+  // before they go to the collator, and the odometry poses.
+  sensors::SweepQueue<cairn::laser_scan_t> sweeps;
   DeskewCounts deskew_counts;
   std::vector<Utime> scan_utimes;
   std::vector<double> latencies_s;
@@ -167,12 +172,6 @@ void process(bus::Runtime& rt, State& state, const std::vector<mapping::TimedSca
   }
 }
 
-Utime sweepEnd(const cairn::laser_scan_t& msg) {
-  float last = 0.0f;
-  for (float t : msg.time_offset_s) last = std::max(last, t);
-  return msg.utime + secondsToUtime(last);
-}
-
 bool hasBeamTiming(const cairn::laser_scan_t& msg) {
   return std::any_of(msg.time_offset_s.begin(), msg.time_offset_s.end(), [](float t) { return t != 0.0f; });
 }
@@ -190,7 +189,7 @@ void deskewAndCollate(bus::Runtime& rt, State& state, const cairn::laser_scan_t&
     collate(rt, state, msg);
     return;
   }
-  const sensors::DeskewResult result = sensors::deskewScan(&scan, state.poses, state.T_base_laser, state.deskew);
+  const sensors::DeskewResult result = sensors::deskewScan(&scan, state.sweeps.poses(), state.T_base_laser, state.deskew);
   if (result == sensors::DeskewResult::kDone) {
     ++state.deskew_counts.deskewed;
   } else {
@@ -202,18 +201,7 @@ void deskewAndCollate(bus::Runtime& rt, State& state, const cairn::laser_scan_t&
 // Releases, in order, the waiting sweeps whose last beam the odometry covers, or that waited
 // more than odometry_wait_s of scan time (de-skewed by extrapolation, or passed on as recorded).
 void drainSweeps(bus::Runtime& rt, State& state, bool all) {
-  const Utime wait = secondsToUtime(state.process.odometry_wait_s);
-  while (!state.sweeps.empty()) {
-    const Utime end = sweepEnd(state.sweeps.front());
-    const bool covered = !state.poses.empty() && state.poses.newest() >= end;
-    const bool scans_moved_on = state.sweeps.back().utime > end + wait;
-    if (!(all || covered || scans_moved_on)) break;
-    const cairn::laser_scan_t front = std::move(state.sweeps.front());
-    state.sweeps.pop_front();
-    deskewAndCollate(rt, state, front);
-  }
-  if (!state.sweeps.empty()) state.poses.trimBefore(state.sweeps.front().utime - secondsToUtime(1.0));
-  else if (!state.poses.empty()) state.poses.trimBefore(state.poses.newest() - secondsToUtime(1.0));
+  state.sweeps.release(all, [&](const cairn::laser_scan_t& msg) { deskewAndCollate(rt, state, msg); });
 }
 
 void onScan(bus::Runtime& rt, State& state, const cairn::laser_scan_t& msg) {
@@ -227,7 +215,7 @@ void onScan(bus::Runtime& rt, State& state, const cairn::laser_scan_t& msg) {
   }
   state.last_scan_utime = msg.utime;
   if (state.deskew.enabled && (hasBeamTiming(msg) || !state.sweeps.empty())) {
-    state.sweeps.push_back(msg);
+    state.sweeps.push(msg);
     drainSweeps(rt, state, false);
     return;
   }
@@ -277,7 +265,7 @@ void writeConstraints(const mapping::MapState& saved, const std::string& path) {
     const Pose2 residual = c.T_submap_node.between(c.T_submap_node_optimized);
     std::fprintf(out, "%s %d %d %lld %.9f %.9f %.9f %.6f %.6f %.4f\n", c.loop_closure ? "loop" : "local", c.submap,
                  c.node, static_cast<long long>(c.node_utime), c.T_submap_node.x(), c.T_submap_node.y(),
-                 c.T_submap_node.yaw(), c.score, residual.translation().norm(), std::abs(residual.yaw()) * 180.0 / M_PI);
+                 c.T_submap_node.yaw(), c.score, residual.translation().norm(), radToDeg(std::abs(residual.yaw())));
     num_loop_closures += c.loop_closure ? 1 : 0;
   }
   const bool ok = std::fflush(out) == 0 && !std::ferror(out);
@@ -327,7 +315,7 @@ void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
     const DeskewCounts& d = state.deskew_counts;
     spdlog::info("mapper: de-skew: {} sweeps de-skewed, {} without odometry covering them (as recorded), {} without "
                  "beam timing (as recorded), {} undecodable; {} odometry out of order",
-                 d.deskewed, d.no_odometry, d.untimed, d.undecodable, state.poses.rejected());
+                 d.deskewed, d.no_odometry, d.untimed, d.undecodable, state.sweeps.poses().rejected());
   }
 }
 
@@ -335,7 +323,7 @@ void attach(bus::Runtime& rt, const std::shared_ptr<State>& state, const Outputs
   rt.bus().subscribe<cairn::wheel_odometry_t>(state->process.odometry_channel, [&rt, state](const cairn::wheel_odometry_t& msg) {
     state->slam->addOdometry(msg.utime, Pose2(msg.x_m, msg.y_m, msg.yaw_rad));
     if (state->deskew.enabled) {
-      state->poses.add(msg.utime, Pose2(msg.x_m, msg.y_m, msg.yaw_rad));
+      state->sweeps.poses().add(msg.utime, Pose2(msg.x_m, msg.y_m, msg.yaw_rad));
       drainSweeps(rt, *state, false);
     }
     process(rt, *state, state->collator.addOdometry(msg.utime));
