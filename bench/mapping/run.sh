@@ -32,7 +32,7 @@ for name in "${datasets[@]}"; do
     echo "$name: reusing the mapper run in $out"
   else
     /usr/bin/time -v -o "$out/$name.time.txt" "$bin/cairn-mapper" --config "configs/mapper/$name.yaml" --offline "$out/$name.lcmlog" \
-      -o "$out/$name.out.lcmlog" --trajectory-out "$out/$name.tum" --map-out "$out/$name.map.yaml" > "$out/$name.mapper.txt" 2>&1
+      -o "$out/$name.out.lcmlog" --trajectory-out "$out/$name.tum" --trajectory-frame lidar --map-out "$out/$name.map.yaml" > "$out/$name.mapper.txt" 2>&1
   fi
   "$bin/cairn-eval" relations --trajectory "$out/$name.tum" --relations "$data/slameval-relations/$name.relations" \
     --lookup nearest --tolerance 0.001 --json > "$out/$name.eval.json"

@@ -4,7 +4,7 @@
 // (TUM) and the filter's statistics (JSON):
 //
 //   cairn-bench-rbpf --config configs/mapper/rbpf_intel.yaml --offline intel.lcmlog -o /tmp/out.lcmlog
-//     --trajectory-out traj.tum --stats-out stats.json [--particles 30] [--minimum-score 0]
+//     --trajectory-out traj.tum [--trajectory-frame lidar] --stats-out stats.json [--particles 30] [--minimum-score 0]
 
 #include <sys/resource.h>
 
@@ -62,15 +62,20 @@ void process(bus::Runtime& rt, State& state, const std::vector<mapping::TimedSca
   }
 }
 
-void finish(State& state, const std::string& trajectory_out, const std::string& stats_out) {
+void finish(State& state, const std::string& trajectory_out, const std::string& trajectory_frame,
+            const std::string& stats_out) {
   for (const auto& scan : state.collator.flush()) {
     state.mapper.addScan(scan.utime, scan.scan_base);
     state.scan_utimes.push_back(scan.utime);
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - state.start).count();
+  const auto& m = state.config.process.lidar_mount_xyyaw;
+  const Pose2 T_base_laser(m[0], m[1], m[2]);
   io::Trajectory trajectory;
   for (Utime utime : state.scan_utimes) {
-    if (auto pose = state.mapper.poseAt(utime)) trajectory.push_back({utime, *pose});
+    if (auto pose = state.mapper.poseAt(utime)) {
+      trajectory.push_back({utime, trajectory_frame == "lidar" ? *pose * T_base_laser : *pose});
+    }
   }
   if (!trajectory_out.empty()) io::writeTum(trajectory_out, trajectory);
   rusage usage{};
@@ -110,7 +115,7 @@ void finish(State& state, const std::string& trajectory_out, const std::string& 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string trajectory_out, stats_out;
+  std::string trajectory_out, trajectory_frame = "base", stats_out;
   int particles = 0;
   double minimum_score = -1.0;
   return bus::runProcess(
@@ -135,10 +140,15 @@ int main(int argc, char** argv) {
           process(rt, *state,
                   state->collator.addScan(msg.utime, mapper::toRangeData(msg, Pose2(m[0], m[1], m[2]), &state->beams)));
         });
-        rt.onShutdown([state, &trajectory_out, &stats_out] { finish(*state, trajectory_out, stats_out); });
+        rt.onShutdown([state, &trajectory_out, &trajectory_frame, &stats_out] {
+          finish(*state, trajectory_out, trajectory_frame, stats_out);
+        });
       },
       [&](CLI::App& app) {
         app.add_option("--trajectory-out", trajectory_out, "at the end, the best particle's pose at every scan (TUM)");
+        app.add_option("--trajectory-frame", trajectory_frame,
+                       "pose of base_link or of the lidar (base_link with process.lidar_mount_xyyaw) in --trajectory-out")
+            ->check(CLI::IsMember({"base", "lidar"}));
         app.add_option("--stats-out", stats_out, "at the end, the filter's statistics (JSON)");
         app.add_option("--particles", particles, "overrides rbpf.filter.num_particles");
         app.add_option("--minimum-score", minimum_score, "overrides rbpf.filter.minimum_score");

@@ -54,7 +54,7 @@ if [[ $report_only == 0 ]]; then
         echo "$(date -u +%H:%M:%S) $name particles=$n minimum_score=$s"
         /usr/bin/time -v "$bin/cairn-bench-rbpf" --config "configs/mapper/rbpf_$name.yaml" \
           --offline "$out/logs/$name.lcmlog" -o "$cell/out.lcmlog" --particles "$n" --minimum-score "$s" \
-          --trajectory-out "$cell/trajectory.tum" --stats-out "$cell/stats.json" > "$cell/run.txt" 2> "$cell/time.txt"
+          --trajectory-out "$cell/trajectory.tum" --trajectory-frame lidar --stats-out "$cell/stats.json" > "$cell/run.txt" 2> "$cell/time.txt"
         "$bin/cairn-eval" relations --trajectory "$cell/trajectory.tum" \
           --relations "$data/slameval-relations/$name.relations" --lookup nearest --tolerance 0.001 --json \
           > "$cell/eval.json"

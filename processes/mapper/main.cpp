@@ -1,5 +1,6 @@
 // cairn-mapper: graph SLAM or (`algorithm: rbpf`) the particle filter over the bus, live or over a log:
-//   cairn-mapper --config configs/mapper/intel.yaml --offline IN.lcmlog -o OUT.lcmlog --trajectory-out traj.tum [--map-out map.yaml]
+//   cairn-mapper --config configs/mapper/intel.yaml --offline IN.lcmlog -o OUT.lcmlog --trajectory-out traj.tum
+//     [--trajectory-frame base|lidar] [--map-out map.yaml]
 //     [--save-state map.state] [--load-state earlier.state] [--constraints-out constraints.txt]
 
 #include "bus/runtime.h"
@@ -25,6 +26,9 @@ int main(int argc, char** argv) {
       },
       [&](CLI::App& app) {
         app.add_option("--trajectory-out", outputs.trajectory_tum, "at the end, the optimised pose at every scan stamp (TUM)");
+        app.add_option("--trajectory-frame", outputs.trajectory_frame,
+                       "pose of base_link or of the lidar (base_link with process.lidar_mount_xyyaw) in --trajectory-out")
+            ->check(CLI::IsMember({"base", "lidar"}));
         app.add_option("--map-out", outputs.map_yaml, "at the end, the map as map_server PGM+YAML (MAP.yaml, MAP.pgm)");
         app.add_option("--save-state", outputs.state, "at the end (offline) or shutdown (live), graph SLAM's full state (msgpack)");
         app.add_option("--constraints-out", outputs.constraints,

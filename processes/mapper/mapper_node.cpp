@@ -296,10 +296,12 @@ void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
   if (!outputs.trajectory_tum.empty()) {
     io::Trajectory trajectory;
     for (Utime utime : state.scan_utimes) {
-      if (auto pose = state.slam->poseAt(utime)) trajectory.push_back({utime, *pose});
+      if (auto pose = state.slam->poseAt(utime)) {
+        trajectory.push_back({utime, outputs.trajectory_frame == "lidar" ? *pose * state.T_base_laser : *pose});
+      }
     }
     io::writeTum(outputs.trajectory_tum, trajectory);
-    spdlog::info("mapper: wrote {} poses to {}", trajectory.size(), outputs.trajectory_tum);
+    spdlog::info("mapper: wrote {} {} poses to {}", trajectory.size(), outputs.trajectory_frame, outputs.trajectory_tum);
   }
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);

@@ -10,6 +10,10 @@ namespace cairn::mapper {
 // Files written at shutdown; empty paths are skipped.
 struct Outputs {
   std::string trajectory_tum;  // the optimised pose at every scan stamp
+  // The frame whose poses trajectory_tum holds: "base" (base_link) or "lidar" (base_link
+  // composed with process.lidar_mount_xyyaw, the frame benchmark relations such as
+  // Kuemmerle et al.'s are given in).
+  std::string trajectory_frame = "base";
   std::string map_yaml;        // map_server PGM+YAML
   std::string state;           // graph SLAM's full state (msgpack, mapping/map_state.h)
   std::string constraints;     // graph SLAM's pose-graph constraints, one text line each
