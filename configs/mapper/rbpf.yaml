@@ -10,6 +10,8 @@ rbpf:
     resolution_m: 0.05           # delta
     max_usable_range_m: 30.0     # maxUrange
     seed: 1
+    refine_sigma: 0.0            # not in GMapping (0: off): step poses refined with this sharper score sigma (m^2)
+    refine_insert: false         # and the scan inserted at the refined pose
     motion_model:
       model: differential        # or tracked (skid-steer slip as in configs/sim tracked presets)
       translation_per_translation: 0.1   # srr
@@ -38,6 +40,7 @@ rbpf:
     angular_update_rad: 0.5      # angularUpdate
     temporal_update_s: -1.0      # temporalUpdate (off)
     match_between_steps: true    # GMapping: false (other scans placed by odometry alone)
+    refine_sigma: 0.01           # not in GMapping (0: off): the between-step match refined with this sharper score sigma (m^2) before it decides the increment and places the scan
   extra_predictions:             # not in GMapping: odometry increments tried besides the measured one
     reversed_odometry: {enabled: true, min_score_gain: 0.02}   # translation reversed (speed without sign)
     constant_velocity: {enabled: false, min_score_gain: 0.1}   # the previous increment continued (on: MIT CSAIL 1.86 m)

@@ -16,7 +16,14 @@ constexpr double kGoodMatchFraction = 0.7;
 }  // namespace
 
 RbpfMapper::RbpfMapper(const RbpfOptions& options)
-    : options_(options), filter_(options.filter), matcher_(options.filter.scan_matcher) {}
+    : options_(options),
+      filter_(options.filter),
+      matcher_(options.filter.scan_matcher),
+      refine_matcher_([&] {
+        ScanMatcherOptions o = options.filter.scan_matcher;
+        if (options.update.refine_sigma > 0.0) o.sigma = options.update.refine_sigma;
+        return o;
+      }()) {}
 
 void RbpfMapper::addOdometry(Utime utime, const Pose2& T_odom_base) {
   if (!odometry_.empty() && utime <= odometry_.back().first) return;  // out of order: keep the older
@@ -85,6 +92,13 @@ Pose2 RbpfMapper::chooseIncrement(Utime utime, const Pose2& measured, const Matc
       best_match = candidate;
     }
   }
+  // GMapping's flat score stops hill climbing a few cm from the optimum, as much as a slow
+  // back-up moves: the match that stands is refined with the sharper score before it
+  // decides the increment (and places the scan).
+  if (options_.update.refine_sigma > 0.0) {
+    const Pose2 coarse = best_match;
+    refine_matcher_.optimize(best.map, coarse, scan, &best_match);
+  }
   const Pose2 implied = from->between(best_match);
   auto distance = [&](const Pose2& increment) {
     return std::hypot(implied.x() - increment.x(), implied.y() - increment.y()) +
@@ -108,7 +122,9 @@ Pose2 RbpfMapper::chooseIncrement(Utime utime, const Pose2& measured, const Matc
     }
   }
   if (guesses[chosen].counter != nullptr) ++*guesses[chosen].counter;
-  if (best_score * static_cast<double>(scan.ends.size()) > options_.filter.minimum_score) *match = best_match;
+  if (best_score * static_cast<double>(scan.ends.size()) > options_.filter.minimum_score) {
+    *match = best_match;
+  }
   return guesses[chosen].increment;
 }
 
@@ -190,7 +206,7 @@ const std::vector<Pose2>& RbpfMapper::bestPath() const {
   if (filter_.initialized()) {
     for (const TrajectoryNode* node = filter_.particles()[static_cast<size_t>(filter_.bestIndex())].node.get();
          node != nullptr; node = node->parent.get()) {
-      if (node->step < static_cast<int>(best_path_.size())) best_path_[static_cast<size_t>(node->step)] = node->pose;
+      if (node->step < static_cast<int>(best_path_.size())) best_path_[static_cast<size_t>(node->step)] = node->output;
     }
   }
   best_path_steps_ = static_cast<int>(steps_.size());

@@ -21,11 +21,13 @@ struct UpdateGateOptions {
   double angular_update_rad = 0.5;
   double temporal_update_s = -1.0;
   bool match_between_steps = true;
+  double refine_sigma = 0.0;  // m^2; > 0: the between-step match is then refined with this score sigma
   template <class V> void visit(V& v) {
     v("linear_update_m", linear_update_m, options::Range(0.0, 1000.0));
     v("angular_update_rad", angular_update_rad, options::Range(0.0, 100.0));
     v("temporal_update_s", temporal_update_s, options::Range(-1.0, 1e6));
     v("match_between_steps", match_between_steps);
+    v("refine_sigma", refine_sigma, options::Range(0.0, 10.0));
   }
 };
 
@@ -120,6 +122,7 @@ class RbpfMapper : public mapping::Mapper {
   RbpfOptions options_;
   ParticleFilter filter_;
   ScanMatcher matcher_;
+  ScanMatcher refine_matcher_;
   std::vector<std::pair<Utime, Pose2>> odometry_;
   std::vector<StepRecord> steps_;
   std::vector<ScanRecord> scans_;
