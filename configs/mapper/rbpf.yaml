@@ -10,8 +10,6 @@ rbpf:
     resolution_m: 0.05           # delta
     max_usable_range_m: 30.0     # maxUrange
     seed: 1
-    refine_sigma: 0.0            # not in GMapping (0: off): step poses refined with this sharper score sigma (m^2)
-    refine_insert: false         # and the scan inserted at the refined pose
     motion_model:
       model: differential        # or tracked (skid-steer slip as in configs/sim tracked presets)
       translation_per_translation: 0.1   # srr
@@ -44,6 +42,7 @@ rbpf:
   extra_predictions:             # not in GMapping: odometry increments tried besides the measured one
     reversed_odometry: {enabled: true, min_score_gain: 0.02}   # translation reversed (speed without sign)
     constant_velocity: {enabled: false, min_score_gain: 0.1}   # the previous increment continued (on: MIT CSAIL 1.86 m)
+    clearly_off_floor_m: 0.05    # another guess replaces the measured increment only when the match is this far off it (and 3 sigma)
     max_acceleration_mps2: 0.0   # 0: off (the study's setting); graph SLAM's 8 vetoes MIT CSAIL's false reversals
 process:
   scan_channel: LIDAR_SCAN

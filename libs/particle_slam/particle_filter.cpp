@@ -20,11 +20,6 @@ ParticleFilter::ParticleFilter(const ParticleFilterOptions& options)
     : options_(options),
       motion_(options.motion_model),
       matcher_(options.scan_matcher),
-      refine_matcher_([&] {
-        ScanMatcherOptions o = options.scan_matcher;
-        if (options.refine_sigma > 0.0) o.sigma = options.refine_sigma;
-        return o;
-      }()),
       rng_(static_cast<uint64_t>(options.seed)) {}
 
 void ParticleFilter::initialize(const Pose2& pose, const mapping::RangeData& scan_base) {
@@ -144,14 +139,8 @@ StepStats ParticleFilter::update(const Pose2& odometry_increment, double dt_s, c
   // The scan goes in before resampling: copies of one parent then share its new tiles
   // instead of each writing the same cells.
   for (Particle& particle : particles_) {
-    Pose2 output = particle.pose;
-    if (options_.refine_sigma > 0.0 && !scan.empty()) {
-      refine_matcher_.optimize(particle.map, particle.pose, scan, &output);
-      if (options_.refine_insert) particle.pose = output;
-    }
     particle.map.insertScan(mapping::transformRangeData(scan_base, particle.pose), options_.max_usable_range_m);
     particle.node = std::make_shared<TrajectoryNode>(num_steps_, particle.pose, std::move(particle.node));
-    particle.node->output = output;
     particle.predicted = particle.pose;
   }
   predicted_since_step_ = false;

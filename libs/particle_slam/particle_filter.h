@@ -40,8 +40,6 @@ struct ParticleFilterOptions {
   double resolution_m = 0.05;        // GMapping delta
   double max_usable_range_m = 30.0;  // GMapping maxUrange: longer returns clear space only
   int seed = 1;
-  double refine_sigma = 0.0;  // m^2; > 0: each step pose is also refined with this sharper score (output)
-  bool refine_insert = false; // and the scan goes into the map (and the particle) at the refined pose
   OdometryMotionModelOptions motion_model;
   ScanMatcherOptions scan_matcher;
   ProposalOptions proposal;
@@ -53,8 +51,6 @@ struct ParticleFilterOptions {
     v("resolution_m", resolution_m, options::Range(0.005, 1.0));
     v("max_usable_range_m", max_usable_range_m, options::Range(0.1, 1000.0));
     v("seed", seed, options::AtLeast(0));
-    v("refine_sigma", refine_sigma, options::Range(0.0, 10.0));
-    v("refine_insert", refine_insert);
     v("motion_model", motion_model);
     v("scan_matcher", scan_matcher);
     v("proposal", proposal);
@@ -65,13 +61,12 @@ struct ParticleFilterOptions {
 // a tree whose dead branches free themselves.
 struct TrajectoryNode {
   TrajectoryNode(int step_in, const Pose2& pose_in, std::shared_ptr<TrajectoryNode> parent_in)
-      : step(step_in), pose(pose_in), output(pose_in), parent(std::move(parent_in)) {}
+      : step(step_in), pose(pose_in), parent(std::move(parent_in)) {}
   ~TrajectoryNode();  // unlinks iteratively: a long path must not recurse
   TrajectoryNode(const TrajectoryNode&) = delete;
   TrajectoryNode& operator=(const TrajectoryNode&) = delete;
   int step;
   Pose2 pose;
-  Pose2 output;
   std::shared_ptr<TrajectoryNode> parent;
 };
 
@@ -131,7 +126,6 @@ class ParticleFilter {
   ParticleFilterOptions options_;
   OdometryMotionModel motion_;
   ScanMatcher matcher_;
-  ScanMatcher refine_matcher_;
   std::mt19937_64 rng_;
   std::vector<Particle> particles_;
   int num_steps_ = 0;

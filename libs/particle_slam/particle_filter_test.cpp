@@ -72,45 +72,6 @@ TEST_CASE("the improved proposal concentrates particles around the true pose, th
   CHECK(oneStep(options).median_error_m < 0.01);
 }
 
-TEST_CASE("refinement with a sharper score brings the step poses nearer the truth, the proposal keeps its spread") {
-  const mt::World room = mt::makeRoom();
-  const mt::LidarModel lidar{360, 20.0};
-  const Pose2 start(-1.0, -1.0, 0.2);
-  const Pose2 truth = start * Pose2(0.6, 0.0, 0.1);
-  const Pose2 odometry_increment(0.6 + 0.08, 0.03, 0.1 - degToRad(2.0));
-  double proposal_median_m = 0.0;
-  for (const bool insert : {false, true}) {
-    ParticleFilterOptions options;
-    options.resample_threshold = 0.0;
-    options.refine_sigma = 0.01;
-    options.refine_insert = insert;
-    ParticleFilter filter(options);
-    filter.initialize(start, mt::simulateScan(room, start, lidar));
-    filter.update(odometry_increment, 1.0, mt::simulateScan(room, truth, lidar));
-    std::vector<Particle> outputs = filter.particles();
-    for (Particle& p : outputs) {
-      CHECK(p.node->pose.translation() == p.pose.translation());
-      p.pose = p.node->output;
-    }
-    const double output_median_m = spreadAround(outputs, truth).median_error_m;
-    const double output_std_m = spreadAround(outputs, truth).std_m;
-    const Spread particles = spreadAround(filter.particles(), truth);
-    if (!insert) {
-      // The particles keep the proposal's draws (GMapping's flat score: a few cm off and
-      // apart); the refined step poses are nearer the truth and gather at the sharp optimum.
-      proposal_median_m = particles.median_error_m;
-      CHECK(proposal_median_m > 0.02);
-      CHECK(output_median_m < 0.02);
-      CHECK(output_median_m < 0.8 * proposal_median_m);
-      CHECK(output_std_m < 0.8 * particles.std_m);
-    } else {
-      // Inserted at the refined pose: the particles move there too.
-      CHECK(particles.median_error_m == Approx(output_median_m));
-      CHECK(particles.median_error_m < 0.8 * proposal_median_m);
-    }
-  }
-}
-
 TEST_CASE("resampling in the filter keeps N particles and copies share maps without leaking writes") {
   const mt::World room = mt::makeRoom();
   const mt::LidarModel lidar{360, 20.0};

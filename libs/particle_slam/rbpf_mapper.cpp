@@ -108,7 +108,7 @@ Pose2 RbpfMapper::chooseIncrement(Utime utime, const Pose2& measured, const Matc
   // measured one (beyond 3 sigma of the motion model's noise and one cell) and at most half
   // as far from that guess. A two-cell floor ignores Freiburg 079's slow back-ups while
   // turning (1.33 m instead of 0.100 m at 30 particles).
-  const double off = OdometryMotionModel(options_.filter.motion_model).clearlyOffM(measured, options_.filter.resolution_m);
+  const double off = OdometryMotionModel(options_.filter.motion_model).clearlyOffM(measured, extra.clearly_off_floor_m);
   // And the match must be about as good as the previous scan's: when both guesses are far
   // off (odometry that stalled, then jumped) the better of two bad matches proves nothing.
   size_t chosen = 0;
@@ -206,7 +206,7 @@ const std::vector<Pose2>& RbpfMapper::bestPath() const {
   if (filter_.initialized()) {
     for (const TrajectoryNode* node = filter_.particles()[static_cast<size_t>(filter_.bestIndex())].node.get();
          node != nullptr; node = node->parent.get()) {
-      if (node->step < static_cast<int>(best_path_.size())) best_path_[static_cast<size_t>(node->step)] = node->output;
+      if (node->step < static_cast<int>(best_path_.size())) best_path_[static_cast<size_t>(node->step)] = node->pose;
     }
   }
   best_path_steps_ = static_cast<int>(steps_.size());

@@ -45,10 +45,12 @@ struct RbpfExtraPredictionOptions {
   mapping::ExtraPrediction reversed_odometry{true, 0.02};   // the increment with its translation reversed
   mapping::ExtraPrediction constant_velocity{false, 0.1};   // the previous scan's increment continued
   double max_acceleration_mps2 = 0.0;
+  double clearly_off_floor_m = 0.05;  // the match must be off the measured increment by at least this
   template <class V> void visit(V& v) {
     v("reversed_odometry", reversed_odometry);
     v("constant_velocity", constant_velocity);
     v("max_acceleration_mps2", max_acceleration_mps2, options::Range(0.0, 1000.0));
+    v("clearly_off_floor_m", clearly_off_floor_m, options::Range(0.0, 1.0));
   }
 };
 

@@ -150,3 +150,49 @@ TEST_CASE("rbpf mapper: scans before the first odometry message count as standin
 }
 
 }  // namespace cairn::particle_slam
+
+namespace cairn::particle_slam {
+namespace {
+
+// Mean position error of every scan (steps and the scans between them) driving 6 m along
+// the loop world's first corridor with odometry 5 % long and drifting in yaw.
+double betweenStepError(double refine_sigma) {
+  const mapping::testing::World world = mapping::testing::makeLoopWorld();
+  const mapping::testing::LidarModel lidar{180, 20.0};
+  const std::vector<Pose2> loop = mapping::testing::loopTrajectory(0.1, 0.0);
+  RbpfOptions options;
+  options.filter.num_particles = 5;
+  options.update.refine_sigma = refine_sigma;
+  RbpfMapper mapper(options);
+  Pose2 odometry = loop.front();
+  double sum_m = 0.0;
+  const int n = 61;
+  for (int i = 0; i < n; ++i) {
+    const Utime utime = 1'000'000 + static_cast<Utime>(i) * 200'000;
+    if (i > 0) {
+      const Pose2 step = loop[static_cast<size_t>(i - 1)].between(loop[static_cast<size_t>(i)]);
+      odometry = odometry * Pose2(1.05 * step.x(), step.y(), step.yaw() + 0.002);
+    }
+    mapper.addOdometry(utime, odometry);
+    mapper.addScan(utime, mapping::testing::simulateScan(world, loop[static_cast<size_t>(i)], lidar));
+  }
+  for (int i = 0; i < n; ++i) {
+    const auto pose = mapper.poseAt(1'000'000 + static_cast<Utime>(i) * 200'000);
+    REQUIRE(pose);
+    sum_m += (pose->translation() - loop.front().between(loop[static_cast<size_t>(i)]).translation()).norm();
+  }
+  return sum_m / n;
+}
+
+}  // namespace
+
+TEST_CASE("rbpf mapper: refining the between-step match with a sharper score places the scans nearer the truth") {
+  const double flat = betweenStepError(0.0);
+  const double refined = betweenStepError(0.01);
+  INFO("mean error with GMapping's flat score " << flat << " m, refined " << refined << " m");
+  // Measured 0.030 and 0.022 m: the step poses (the proposal's draws) keep a few cm.
+  CHECK(refined < 0.85 * flat);
+  CHECK(refined < 0.025);
+}
+
+}  // namespace cairn::particle_slam
