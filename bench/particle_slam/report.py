@@ -57,6 +57,9 @@ def load_cells(out):
             "fallback_fraction": st["fallback_draws"] / max(1, st["fallback_draws"] + st["proposal_draws"]),
             "ms_per_step": st["ms_per_step"], "map_tiles_mb": st["map_tiles_mb"],
             "reversed_odometry": st.get("reversed_odometry"),
+            # Cells run before run.sh recorded the commit (at or before 8711345, base_link poses).
+            "commit": (open(os.path.join(cell_dir, "commit.txt")).read().strip()
+                       if os.path.exists(os.path.join(cell_dir, "commit.txt")) else "old"),
         })
     order = {d: i for i, d in enumerate(DATASETS)}
     cells.sort(key=lambda c: (order.get(c["dataset"], 99), c["particles"], c["minimum_score"]))
@@ -65,17 +68,22 @@ def load_cells(out):
 
 def markdown(cells):
     lines = ["| dataset | particles | min. score | transl. error (m) | rot. (deg) | wall (s) | CPU (s) | x real time (CPU) "
-             "| peak RSS (MB) | steps | resamples | mean N_eff | fallback | reversed odom. (scans) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| peak RSS (MB) | steps | resamples | mean N_eff | fallback | reversed odom. (scans) | commit |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for c in cells:
         t, r = c["translation_m"], c["rotation_deg"]
         lines.append(f"| {LABELS.get(c['dataset'], c['dataset'])} | {c['particles']} | {c['minimum_score']} "
                      f"| {t['mean']:.3f} ± {t['std']:.3f} | {r['mean']:.2f} | {c['wall_s']:.0f} | {c['cpu_s']:.0f} "
                      f"| {c['real_time_factor']:.1f} | {c['peak_rss_mb']:.0f} | {c['steps']} | {c['resamples']} "
                      f"| {c['neff_mean']:.1f} | {100 * c['fallback_fraction']:.0f} % "
-                     f"| {'' if c['reversed_odometry'] is None else c['reversed_odometry']} |")
+                     f"| {'' if c['reversed_odometry'] is None else c['reversed_odometry']} | {c['commit']} |")
     for d in DATASETS:
-        lines.append(f"| {LABELS[d]} | GMapping, 50 [K09] | | {GMAPPING[d][0]:.3f} ± {GMAPPING[d][1]:.3f} | | | | | | | | | | |")
+        lines.append(f"| {LABELS[d]} | GMapping, 50 [K09] | | {GMAPPING[d][0]:.3f} ± {GMAPPING[d][1]:.3f} | | | | | | | | | | | |")
+    if any(c["commit"] == "old" for c in cells):
+        lines.append("")
+        lines.append("commit `old`: run before run.sh recorded the commit (the filter at or before 8711345, base_link "
+                     "poses scored: Freiburg 079's are 4 cm behind the lidar the relations are of); not comparable with "
+                     "the cells run at a commit.")
     done = {(c["dataset"], c["particles"], c["minimum_score"]) for c in cells}
     missing = [f"{LABELS[d]} {n}/{s}" for d in DATASETS for n in GRID_PARTICLES for s in GRID_SCORES if (d, n, s) not in done]
     if missing:

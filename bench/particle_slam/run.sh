@@ -51,6 +51,10 @@ if [[ $report_only == 0 ]]; then
         cell=$out/cells/$name-p$n-s$s
         if [[ $force == 0 && -s $cell/eval.json ]]; then continue; fi
         mkdir -p "$cell"
+        # The code the cell ran: the commit, and "+" when the particle filter's files differ from it.
+        commit=$(git rev-parse --short HEAD)
+        git diff --quiet HEAD -- libs/particle_slam bench/particle_slam/bench_rbpf.cpp configs/mapper || commit="$commit+"
+        echo "$commit" > "$cell/commit.txt"
         echo "$(date -u +%H:%M:%S) $name particles=$n minimum_score=$s"
         /usr/bin/time -v "$bin/cairn-bench-rbpf" --config "configs/mapper/rbpf_$name.yaml" \
           --offline "$out/logs/$name.lcmlog" -o "$cell/out.lcmlog" --particles "$n" --minimum-score "$s" \
