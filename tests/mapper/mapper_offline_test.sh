@@ -15,16 +15,7 @@ for run in a b; do
     { cat "$tmp/mapper_$run.txt"; fail "cairn-mapper"; }
 done
 same_files "$tmp/map_a.lcmlog" "$tmp/map_b.lcmlog" logs
-python3 - "$tmp/slam_a.tum" "$tmp/slam_b.tum" <<'PY' || fail "the lidar trajectory is not the base trajectory moved by the mount"
-import math, sys
-rows = [[l.split() for l in open(p) if not l.startswith("#")] for p in sys.argv[1:]]
-assert len(rows[0]) == len(rows[1]) > 0, "different pose counts"
-for base, lidar in zip(*rows):
-    b, l = [float(v) for v in base], [float(v) for v in lidar]
-    yaw = 2 * math.atan2(b[6], b[7])
-    assert b[0] == l[0] and b[3:] == l[3:], f"stamp or rotation differs at {b[0]}"
-    assert abs(b[1] + 0.1 * math.cos(yaw) - l[1]) < 1e-9 and abs(b[2] + 0.1 * math.sin(yaw) - l[2]) < 1e-9, f"at {b[0]}"
-PY
+moved_by_mount "$tmp/slam_a.tum" "$tmp/slam_b.tum" 0.1
 beats_odometry "$tmp/slam_a.tum" slam 1150 5
 grep -q "loop closures" "$tmp/mapper_a.txt" || fail "no summary line"
 echo "mapper offline: ok"

@@ -31,3 +31,19 @@ beats_odometry() {
   awk -v s="$slam" -v o="$odom" -v r="$4" 'BEGIN { exit !(s < 0.15 && o > r * s) }' ||
     fail "$2 is not well below odometry drift"
 }
+
+# moved_by_mount BASE_TUM LIDAR_TUM MOUNT_X: the second run's --trajectory-frame lidar poses
+# must be the first run's base poses moved MOUNT_X ahead (a mount without y or yaw), pose for pose.
+moved_by_mount() {
+  python3 - "$1" "$2" "$3" <<'PY' || fail "the lidar trajectory is not the base trajectory moved by the mount"
+import math, sys
+rows = [[l.split() for l in open(p) if not l.startswith("#")] for p in sys.argv[1:3]]
+mount = float(sys.argv[3])
+assert len(rows[0]) == len(rows[1]) > 0, "different pose counts"
+for base, lidar in zip(*rows):
+    b, l = [float(v) for v in base], [float(v) for v in lidar]
+    yaw = 2 * math.atan2(b[6], b[7])
+    assert b[0] == l[0] and b[3:] == l[3:], f"stamp or rotation differs at {b[0]}"
+    assert abs(b[1] + mount * math.cos(yaw) - l[1]) < 1e-9 and abs(b[2] + mount * math.sin(yaw) - l[2]) < 1e-9, f"at {b[0]}"
+PY
+}
