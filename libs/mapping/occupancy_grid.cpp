@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <optional>
 
 namespace cairn::mapping {
 namespace {
@@ -44,11 +45,23 @@ struct Layout {
   int height = 0;
 };
 
-Layout layoutOf(const Box& all, double resolution_m) {
+// The layout of the union of `boxes`, also set as `map`'s origin and size; none when every
+// box is empty.
+std::optional<Layout> layoutOf(const std::vector<Box>& boxes, double resolution_m, OccupancyGrid& map) {
+  Box all;
+  for (const Box& box : boxes) {
+    if (box.empty()) continue;
+    all.extend(box.min);
+    all.extend(box.max);
+  }
+  if (all.empty()) return std::nullopt;
   Layout layout;
   layout.min = all.min;
   layout.width = static_cast<int>(std::ceil((all.max.x() - all.min.x()) / resolution_m)) + 1;
   layout.height = static_cast<int>(std::ceil((all.max.y() - all.min.y()) / resolution_m)) + 1;
+  map.T_map_origin = Pose2(layout.min.x(), layout.min.y(), 0.0);
+  map.width = layout.width;
+  map.height = layout.height;
   return layout;
 }
 
@@ -104,19 +117,10 @@ OccupancyGrid renderOccupancyGrid(const std::vector<std::shared_ptr<const Submap
   OccupancyGrid map;
   map.resolution_m = resolution_m;
   std::vector<Box> boxes;
-  Box all;
-  for (size_t s = 0; s < submaps.size(); ++s) {
-    boxes.push_back(knownBox(*submaps[s], T_map_submap[s]));
-    if (!boxes.back().empty()) {
-      all.extend(boxes.back().min);
-      all.extend(boxes.back().max);
-    }
-  }
-  if (all.empty()) return map;
-  const Layout layout = layoutOf(all, resolution_m);
-  map.T_map_origin = Pose2(layout.min.x(), layout.min.y(), 0.0);
-  map.width = layout.width;
-  map.height = layout.height;
+  for (size_t s = 0; s < submaps.size(); ++s) boxes.push_back(knownBox(*submaps[s], T_map_submap[s]));
+  const std::optional<Layout> found = layoutOf(boxes, resolution_m, map);
+  if (!found) return map;
+  const Layout& layout = *found;
   std::vector<float> log_odds(static_cast<size_t>(map.width) * map.height, 0.f);
   std::vector<uint8_t> known(log_odds.size(), 0);
   for (size_t s = 0; s < submaps.size(); ++s) {
@@ -138,7 +142,6 @@ OccupancyGrid IncrementalOccupancyRenderer::render(const std::vector<std::shared
   map.resolution_m = resolution_m_;
   // Boxes as in renderOccupancyGrid; a finished submap's known cells are looked up once.
   std::vector<Box> boxes;
-  Box all;
   for (size_t s = 0; s < submaps.size(); ++s) {
     const Submap& submap = *submaps[s];
     if (submap.finished()) {
@@ -154,16 +157,10 @@ OccupancyGrid IncrementalOccupancyRenderer::render(const std::vector<std::shared
       if (s < finished_bounds_.size()) finished_bounds_.resize(s);
       boxes.push_back(knownBox(submap, T_map_submap[s]));
     }
-    if (!boxes.back().empty()) {
-      all.extend(boxes.back().min);
-      all.extend(boxes.back().max);
-    }
   }
-  if (all.empty()) return map;
-  const Layout layout = layoutOf(all, resolution_m_);
-  map.T_map_origin = Pose2(layout.min.x(), layout.min.y(), 0.0);
-  map.width = layout.width;
-  map.height = layout.height;
+  const std::optional<Layout> found = layoutOf(boxes, resolution_m_, map);
+  if (!found) return map;
+  const Layout& layout = *found;
 
   // Keep the cache only if every cached submap is still there, unmoved, and the cell
   // centres are the same (same lower-left corner; the map only grew up and right).
