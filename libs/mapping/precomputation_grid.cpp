@@ -94,21 +94,6 @@ int64_t PrecomputationGrid::sum(const std::vector<Eigen::Array2i>& cells, const 
   return total;
 }
 
-int64_t PrecomputationGrid::sum(const std::vector<Eigen::Array2i>& cells, const Eigen::Array2i& lo,
-                                const Eigen::Array2i& hi, int x_offset, int y_offset) const {
-  int64_t total = 0;
-  const bool inside = lo.x() + x_offset + offset_ >= 0 && lo.y() + y_offset + offset_ >= 0 &&
-                      hi.x() + x_offset + offset_ < stride_ && hi.y() + y_offset + offset_ < rows_;
-  if (!inside) {
-    for (const auto& cell : cells) total += value(cell.x() + x_offset, cell.y() + y_offset);
-    return total;
-  }
-  // Branch and bound spends its time here: no bounds checks when the whole scan is inside.
-  const uint8_t* base = cells_.data() + static_cast<ptrdiff_t>(y_offset + offset_) * stride_ + x_offset + offset_;
-  for (const auto& cell : cells) total += base[static_cast<ptrdiff_t>(cell.y()) * stride_ + cell.x()];
-  return total;
-}
-
 PrecomputationGridStack::PrecomputationGridStack(const ProbabilityGrid& grid, int depth) {
   grids_.reserve(depth);
   for (int level = 0; level < depth; ++level) grids_.emplace_back(grid, 1 << level, (1 << (depth - 1)) - 1);

@@ -22,11 +22,9 @@ class PrecomputationGrid {
     if (sx < 0 || sy < 0 || sx >= stride_ || sy >= rows_) return 0;
     return cells_[static_cast<size_t>(sy) * stride_ + sx];
   }
-  // Sums values at cells + (x_offset, y_offset), given the cells' bounding box [lo, hi].
-  int64_t sum(const std::vector<Eigen::Array2i>& cells, const Eigen::Array2i& lo, const Eigen::Array2i& hi,
-              int x_offset, int y_offset) const;
-  // The same with the cells also given as flat offsets (y * stride() + x). Stops early, with
-  // a result of at most `give_up_at`, once the sum can no longer exceed give_up_at.
+  // Sums values at cells + (x_offset, y_offset), given the cells' bounding box [lo, hi] and
+  // the cells also as flat offsets (y * stride() + x). Stops early, with a result of at most
+  // `give_up_at`, once the sum can no longer exceed give_up_at.
   int64_t sum(const std::vector<Eigen::Array2i>& cells, const std::vector<int32_t>& flat, const Eigen::Array2i& lo,
               const Eigen::Array2i& hi, int x_offset, int y_offset, int64_t give_up_at) const;
   int stride() const { return stride_; }
