@@ -30,8 +30,12 @@ using namespace cairn;
 
 struct State {
   explicit State(const bench::RbpfMapperConfig& c)
-      : config(c), mapper(c.rbpf), collator(c.process.odometry_wait_s) {}
+      : config(c),
+        T_base_laser(c.process.lidar_mount_xyyaw[0], c.process.lidar_mount_xyyaw[1], c.process.lidar_mount_xyyaw[2]),
+        mapper(c.rbpf),
+        collator(c.process.odometry_wait_s) {}
   bench::RbpfMapperConfig config;
+  Pose2 T_base_laser;  // process.lidar_mount_xyyaw
   particle_slam::RbpfMapper mapper;
   mapping::ScanCollator collator;
   mapper::ConversionCounts beams;
@@ -69,12 +73,10 @@ void finish(State& state, const std::string& trajectory_out, const std::string& 
     state.scan_utimes.push_back(scan.utime);
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - state.start).count();
-  const auto& m = state.config.process.lidar_mount_xyyaw;
-  const Pose2 T_base_laser(m[0], m[1], m[2]);
   io::Trajectory trajectory;
   for (Utime utime : state.scan_utimes) {
     if (auto pose = state.mapper.poseAt(utime)) {
-      trajectory.push_back({utime, trajectory_frame == "lidar" ? *pose * T_base_laser : *pose});
+      trajectory.push_back({utime, trajectory_frame == "lidar" ? *pose * state.T_base_laser : *pose});
     }
   }
   if (!trajectory_out.empty()) io::writeTum(trajectory_out, trajectory);
@@ -136,9 +138,7 @@ int main(int argc, char** argv) {
             return;
           }
           state->last_scan_utime = msg.utime;
-          const auto& m = state->config.process.lidar_mount_xyyaw;
-          process(rt, *state,
-                  state->collator.addScan(msg.utime, mapper::toRangeData(msg, Pose2(m[0], m[1], m[2]), &state->beams)));
+          process(rt, *state, state->collator.addScan(msg.utime, mapper::toRangeData(msg, state->T_base_laser, &state->beams)));
         });
         rt.onShutdown([state, &trajectory_out, &trajectory_frame, &stats_out] {
           finish(*state, trajectory_out, trajectory_frame, stats_out);
