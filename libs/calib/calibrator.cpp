@@ -86,19 +86,6 @@ void judgeCandidate(CandidateScore* s, const SelectionOptions& options) {
 
 namespace {
 
-// Per window: squared translation error (m^2) and squared heading error (rad^2).
-std::vector<Eigen::Vector2d> windowSquares(const ModelState& model, const Predictor& predictor,
-                                           const std::vector<Window>& windows) {
-  std::vector<Eigen::Vector2d> out;
-  const auto p = model.pointers();
-  for (const Window& w : windows) {
-    const Pose2 predicted = predictor.slamIncrement(model.effects, p, w.t0_s, w.t1_s);
-    const double h = angleDiff(w.reference.yaw(), predicted.yaw());
-    out.emplace_back((w.reference.translation() - predicted.translation()).squaredNorm(), h * h);
-  }
-  return out;
-}
-
 // Mean of with - without over the windows, in standard errors of that mean.
 double pairedZ(const std::vector<Eigen::Vector2d>& with, const std::vector<Eigen::Vector2d>& without, int c) {
   const double n = static_cast<double>(with.size());
@@ -118,9 +105,9 @@ double pairedZ(const std::vector<Eigen::Vector2d>& with, const std::vector<Eigen
 std::optional<DroppedEffect> effectToDrop(const ModelState& model, const Predictor& predictor,
                                           const std::vector<Window>& train, const std::vector<Window>& eval_test,
                                           const SelectionOptions& options) {
-  const ErrorFigures with = errorFigures(model, predictor, eval_test);
+  std::vector<Eigen::Vector2d> with_squares;
+  const ErrorFigures with = errorFigures(model, predictor, eval_test, &with_squares);
   if (with.windows == 0) return std::nullopt;
-  const std::vector<Eigen::Vector2d> with_squares = windowSquares(model, predictor, eval_test);
   std::optional<DroppedEffect> worst;
   double worst_z = options.heldout_worsening_z;
   for (size_t k = 0; k < model.effects.size(); ++k) {
@@ -131,9 +118,9 @@ std::optional<DroppedEffect> effectToDrop(const ModelState& model, const Predict
       reduced.parameters.push_back(model.effects[j]->identity());
     }
     const ModelState refit = reduced.effects.empty() ? reduced : fitModel(reduced, predictor, train).model;
-    const ErrorFigures without = errorFigures(refit, predictor, eval_test);
+    std::vector<Eigen::Vector2d> without_squares;
+    const ErrorFigures without = errorFigures(refit, predictor, eval_test, &without_squares);
     if (without.translation_rmse_m <= 0 || without.heading_rmse_deg <= 0) continue;
-    const std::vector<Eigen::Vector2d> without_squares = windowSquares(refit, predictor, eval_test);
     DroppedEffect d;
     d.name = model.effects[k]->name();
     d.translation_change = with.translation_rmse_m / without.translation_rmse_m - 1.0;
@@ -171,8 +158,10 @@ PreparedData prepare(const CalibData& data, double scan_time_shift_s, const std:
                       relativeTimes(data.reference, epoch, scan_time_shift_s), scans, scan_time_shift_s};
 }
 
-ErrorFigures errorFigures(const ModelState& model, const Predictor& predictor, const std::vector<Window>& windows) {
+ErrorFigures errorFigures(const ModelState& model, const Predictor& predictor, const std::vector<Window>& windows,
+                          std::vector<Eigen::Vector2d>* squares) {
   ErrorFigures f;
+  if (squares != nullptr) squares->clear();
   double t2 = 0, rel2 = 0, h2 = 0, g2 = 0;
   int gyro_count = 0;
   const auto p = model.pointers();
@@ -185,6 +174,9 @@ ErrorFigures errorFigures(const ModelState& model, const Predictor& predictor, c
     if (w.path_m > 0) rel2 += (e / w.path_m) * (e / w.path_m);
     const double h = angleDiff(w.reference.yaw(), predicted.yaw());
     h2 += h * h;
+    if (squares != nullptr) {
+      squares->emplace_back((w.reference.translation() - predicted.translation()).squaredNorm(), h * h);
+    }
     if (w.has_gyro) {
       const double g = (predictor.measuredGyro(model.effects, p, w.t0_s, w.t1_s) - bias * (w.t1_s - w.t0_s)) / scale - w.dyaw_rad;
       g2 += g * g;

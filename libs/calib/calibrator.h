@@ -155,7 +155,9 @@ CalibrationResult calibrate(const PreparedData& data, const DeclaredModel& decla
 std::optional<Eigen::Vector4d> proposeSlipRegion(const ModelState& model, const Predictor& predictor,
                                                  const std::vector<Window>& windows, const SelectionOptions& options);
 
-// Errors of `model` over the windows against their reference.
-ErrorFigures errorFigures(const ModelState& model, const Predictor& predictor, const std::vector<Window>& windows);
+// Errors of `model` over the windows against their reference; with `squares`, also each
+// window's squared translation error (m^2) and squared heading error (rad^2).
+ErrorFigures errorFigures(const ModelState& model, const Predictor& predictor, const std::vector<Window>& windows,
+                          std::vector<Eigen::Vector2d>* squares = nullptr);
 
 }  // namespace cairn::calib
