@@ -5,12 +5,21 @@
 //
 //   cairn-bench-rbpf --config configs/mapper/rbpf_intel.yaml --offline intel.lcmlog -o /tmp/out.lcmlog
 //     --trajectory-out traj.tum [--trajectory-frame lidar] --stats-out stats.json [--particles 30] [--minimum-score 0]
+//     [--seed 1] [--steps-out steps.csv]
+//
+// --steps-out writes one line per filter step, for finding where and how a run goes wrong:
+// N_eff before resampling, whether it resampled, the best particle, whether the best
+// particle's path is a continuation of the previous best's (and if not, how many steps back
+// the two paths meet), the distinct ancestors the particles have 10 and 50 steps back, and
+// the spread of the particle poses.
 
 #include <sys/resource.h>
 
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <memory>
+#include <unordered_set>
 
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
@@ -45,8 +54,66 @@ struct State {
   int steps = 0;
   double neff_sum = 0.0;
   double neff_min = 1e300;
+  std::ofstream steps_out;
+  int last_resamples = 0;
+  std::shared_ptr<particle_slam::TrajectoryNode> last_best;  // held: its path may die out in resampling
+  int best_switches = 0;  // steps whose best particle does not continue the previous best's path
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
 };
+
+// Distinct nodes the particles' paths pass through `depth` steps back.
+int distinctAncestors(const std::vector<particle_slam::Particle>& particles, int depth) {
+  std::unordered_set<const particle_slam::TrajectoryNode*> nodes;
+  for (const particle_slam::Particle& p : particles) {
+    const particle_slam::TrajectoryNode* node = p.node.get();
+    for (int d = 0; d < depth && node->parent; ++d) node = node->parent.get();
+    nodes.insert(node);
+  }
+  return static_cast<int>(nodes.size());
+}
+
+// Steps back from `a` to the node its path shares with `b`'s.
+int stepsToCommonAncestor(const particle_slam::TrajectoryNode* a, const particle_slam::TrajectoryNode* b) {
+  std::unordered_set<const particle_slam::TrajectoryNode*> on_b;
+  for (; b != nullptr; b = b->parent.get()) on_b.insert(b);
+  int steps = 0;
+  for (; a != nullptr && on_b.count(a) == 0; a = a->parent.get()) ++steps;
+  return steps;
+}
+
+void traceStep(State& state, Utime utime, const mapping::ScanResult& result) {
+  const particle_slam::ParticleFilter& filter = state.mapper.filter();
+  const auto& particles = filter.particles();
+  const particle_slam::RbpfStatus s = state.mapper.rbpfStatus();
+  const int best = filter.bestIndex();
+  const particle_slam::TrajectoryNode* best_node = particles[static_cast<size_t>(best)].node.get();
+  // After a resampling the copies have new nodes on the same parents: compare the parents.
+  const bool continues = state.last_best == nullptr || best_node->parent == state.last_best;
+  const int back = continues ? 0 : stepsToCommonAncestor(best_node->parent.get(), state.last_best.get());
+  if (!continues) ++state.best_switches;
+  double mx = 0.0, my = 0.0;
+  for (const auto& p : particles) {
+    mx += p.pose.x() / static_cast<double>(particles.size());
+    my += p.pose.y() / static_cast<double>(particles.size());
+  }
+  double var = 0.0, yaw_var = 0.0;
+  const double best_yaw = particles[static_cast<size_t>(best)].pose.yaw();
+  for (const auto& p : particles) {
+    var += ((p.pose.x() - mx) * (p.pose.x() - mx) + (p.pose.y() - my) * (p.pose.y() - my)) /
+           static_cast<double>(particles.size());
+    const double dyaw = std::remainder(p.pose.yaw() - best_yaw, 2.0 * M_PI);
+    yaw_var += dyaw * dyaw / static_cast<double>(particles.size());
+  }
+  const auto& pose = particles[static_cast<size_t>(best)].pose;
+  state.steps_out << utimeToSeconds(utime) << "," << s.num_steps - 1 << "," << s.effective_sample_size << ","
+                  << (s.num_resamples > state.last_resamples ? 1 : 0) << "," << best << "," << (continues ? 1 : 0)
+                  << "," << back << "," << distinctAncestors(particles, 10) << "," << distinctAncestors(particles, 50)
+                  << "," << std::sqrt(var) << "," << std::sqrt(yaw_var) << "," << result.match_score << ","
+                  << s.num_fallbacks << "," << s.num_reversed_odometry << "," << pose.x() << "," << pose.y() << ","
+                  << pose.yaw() << "\n";
+  state.last_resamples = s.num_resamples;
+  state.last_best = particles[static_cast<size_t>(best)].node;
+}
 
 void process(bus::Runtime& rt, State& state, const std::vector<mapping::TimedScan>& scans) {
   for (const mapping::TimedScan& scan : scans) {
@@ -60,6 +127,7 @@ void process(bus::Runtime& rt, State& state, const std::vector<mapping::TimedSca
         state.neff_sum += neff;
         state.neff_min = std::min(state.neff_min, neff);
       }
+      if (state.steps_out.is_open()) traceStep(state, scan.utime, result);
     }
     state.scan_utimes.push_back(scan.utime);
     rt.bus().publish("POSE_MAP", bus::toStampedMsg(scan.utime, "map", "base_link", result.T_map_base));
@@ -92,12 +160,14 @@ void finish(State& state, const std::string& trajectory_out, const std::string& 
       {"resamples", s.num_resamples},
       {"proposal_draws", s.num_matched},
       {"fallback_draws", s.num_fallbacks},
+      {"tracked_start_draws", s.num_tracked},
       {"matched_between_steps", s.num_matched_between_steps},
       {"reversed_odometry", s.num_reversed_odometry},
       {"constant_velocity", s.num_constant_velocity},
       {"neff_last", s.effective_sample_size},
       {"neff_mean", state.steps > 1 ? state.neff_sum / (state.steps - 1) : 0.0},
       {"neff_min", state.steps > 1 ? state.neff_min : 0.0},
+      {"best_switches", state.best_switches},
       {"map_tiles", s.num_tiles},
       {"map_tiles_mb", s.map_memory_mb},
       {"filter_seconds", state.step_seconds},
@@ -117,8 +187,9 @@ void finish(State& state, const std::string& trajectory_out, const std::string& 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string trajectory_out, trajectory_frame = "base", stats_out;
+  std::string trajectory_out, trajectory_frame = "base", stats_out, steps_out;
   int particles = 0;
+  int seed = -1;
   double minimum_score = -1.0;
   return bus::runProcess(
       argc, argv, "bench-rbpf",
@@ -126,7 +197,14 @@ int main(int argc, char** argv) {
         auto config = rt.loadOptions<bench::RbpfMapperConfig>();
         if (particles > 0) config.rbpf.filter.num_particles = particles;
         if (minimum_score >= 0.0) config.rbpf.filter.minimum_score = minimum_score;
+        if (seed >= 0) config.rbpf.filter.seed = seed;
         auto state = std::make_shared<State>(config);
+        if (!steps_out.empty()) {
+          state->steps_out.open(steps_out);
+          state->steps_out.precision(10);
+          state->steps_out << "t_s,step,neff,resampled,best,best_continues,best_switch_back_steps,ancestors_10,"
+                              "ancestors_50,spread_m,spread_yaw_rad,best_score,fallbacks,reversed,x_m,y_m,yaw_rad\n";
+        }
         rt.bus().subscribe<cairn::wheel_odometry_t>(
             config.process.odometry_channel, [&rt, state](const cairn::wheel_odometry_t& msg) {
               state->mapper.addOdometry(msg.utime, Pose2(msg.x_m, msg.y_m, msg.yaw_rad));
@@ -152,5 +230,7 @@ int main(int argc, char** argv) {
         app.add_option("--stats-out", stats_out, "at the end, the filter's statistics (JSON)");
         app.add_option("--particles", particles, "overrides rbpf.filter.num_particles");
         app.add_option("--minimum-score", minimum_score, "overrides rbpf.filter.minimum_score");
+        app.add_option("--seed", seed, "overrides rbpf.filter.seed");
+        app.add_option("--steps-out", steps_out, "one CSV line per filter step (N_eff, resampling, best particle, ...)");
       });
 }
