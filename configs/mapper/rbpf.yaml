@@ -29,6 +29,7 @@ rbpf:
       refinements: 5             # iterations
       beam_skip: 0               # lskip
     proposal:                    # llsamplerange, llsamplestep, lasamplerange, lasamplestep
+      tracked_start: true        # not in GMapping: each match also starts from the increment the between-step scans tracked; the better one stands
       linear_range_m: 0.01
       linear_step_m: 0.01
       angular_range_rad: 0.005

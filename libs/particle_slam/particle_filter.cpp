@@ -31,13 +31,25 @@ void ParticleFilter::initialize(const Pose2& pose, const mapping::RangeData& sca
 }
 
 bool ParticleFilter::drawParticle(Particle* particle, const Pose2& odometry_increment, double dt_s,
-                                  const MatchScan& scan, double* score_out) {
+                                  const MatchScan& scan, const std::optional<Pose2>& tracked_increment,
+                                  double* score_out) {
   const Pose2 from = particle->pose;
   // As GMapping, the match starts from the particle's motion-model prediction: particles
   // that share a parent and a map still start apart, which keeps the filter diverse.
   const Pose2 drawn = predicted_since_step_ ? particle->predicted : motion_.sample(from, odometry_increment, dt_s, rng_);
   Pose2 match;
-  const double score = matcher_.optimize(particle->map, drawn, scan, &match);
+  double score = matcher_.optimize(particle->map, drawn, scan, &match);
+  if (tracked_increment && options_.proposal.tracked_start) {
+    // The same motion-noise draw about the tracked increment instead of the odometry's.
+    const Pose2 noise = (from * motion_.meanIncrement(odometry_increment, dt_s)).between(drawn);
+    Pose2 tracked_match;
+    const double tracked_score = matcher_.optimize(particle->map, from * *tracked_increment * noise, scan, &tracked_match);
+    if (tracked_score > score) {
+      score = tracked_score;
+      match = tracked_match;
+      ++num_tracked_in_step_;
+    }
+  }
   *score_out = score;
   if (!(score > options_.minimum_score)) {
     particle->pose = drawn;
@@ -120,20 +132,23 @@ void ParticleFilter::predict(const Pose2& odometry_increment, double dt_s) {
   predicted_since_step_ = true;
 }
 
-StepStats ParticleFilter::update(const Pose2& odometry_increment, double dt_s, const mapping::RangeData& scan_base) {
+StepStats ParticleFilter::update(const Pose2& odometry_increment, double dt_s, const mapping::RangeData& scan_base,
+                                 const std::optional<Pose2>& tracked_increment) {
   StepStats stats;
+  num_tracked_in_step_ = 0;
   const MatchScan scan = makeMatchScan(scan_base, options_.max_usable_range_m, options_.scan_matcher.beam_skip,
                                        options_.resolution_m);
   stats.best_score = -1.0;
   for (Particle& particle : particles_) {
     double score = 0.0;
-    if (drawParticle(&particle, odometry_increment, dt_s, scan, &score)) {
+    if (drawParticle(&particle, odometry_increment, dt_s, scan, tracked_increment, &score)) {
       ++stats.num_matched;
     } else {
       ++stats.num_fallbacks;
     }
     stats.best_score = std::max(stats.best_score, score);
   }
+  stats.num_tracked = num_tracked_in_step_;
   const std::vector<double> weights = normalizedWeights();
   stats.effective_sample_size = effectiveSampleSize(weights);
   // The scan goes in before resampling: copies of one parent then share its new tiles

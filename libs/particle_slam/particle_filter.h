@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -22,7 +23,14 @@ struct ProposalOptions {
   double linear_step_m = 0.01;
   double angular_range_rad = 0.005;
   double angular_step_rad = 0.005;
+  // Not in GMapping: when the mapper tracks the scans between steps, each particle's match
+  // also starts from its last step pose moved by the tracked increment (with the particle's
+  // own motion-noise draw), and the better-scoring match stands. Over a 1 m / 0.5 rad step the
+  // odometry can be off by more than hill climbing recovers (Freiburg 079 at 1001 s: a turn
+  // under-reported by 0.3 rad), while the tracked increment is good to a few cm.
+  bool tracked_start = true;
   template <class V> void visit(V& v) {
+    v("tracked_start", tracked_start);
     v("linear_range_m", linear_range_m, options::Range(0.0, 1.0));
     v("linear_step_m", linear_step_m, options::Range(1e-4, 1.0));
     v("angular_range_rad", angular_range_rad, options::Range(0.0, 1.0));
@@ -83,6 +91,7 @@ struct StepStats {
   bool resampled = false;
   int num_matched = 0;    // particles that took the improved proposal
   int num_fallbacks = 0;  // particles whose match scored at most minimum_score
+  int num_tracked = 0;    // particles whose match from the tracked start stood
   double effective_sample_size = 0.0;
   double best_score = 0.0;
 };
@@ -105,8 +114,11 @@ class ParticleFilter {
   // one scan, as GMapping does at every scan (steps run only on some).
   void predict(const Pose2& odometry_increment, double dt_s);
   // One step with the odometry increment (in the previous step's frame) since the last one;
-  // scan matching starts from each particle's prediction.
-  StepStats update(const Pose2& odometry_increment, double dt_s, const mapping::RangeData& scan_base);
+  // scan matching starts from each particle's prediction, and (proposal.tracked_start) from
+  // its last pose moved by tracked_increment when one is given (the motion since the last
+  // step that the scans between steps measured, in the same frame).
+  StepStats update(const Pose2& odometry_increment, double dt_s, const mapping::RangeData& scan_base,
+                   const std::optional<Pose2>& tracked_increment = std::nullopt);
 
   const std::vector<Particle>& particles() const { return particles_; }
   std::vector<Particle>& mutableParticles() { return particles_; }
@@ -120,8 +132,9 @@ class ParticleFilter {
  private:
   // Samples a particle's new pose; returns whether the match was used.
   bool drawParticle(Particle* particle, const Pose2& odometry_increment, double dt_s, const MatchScan& scan,
-                    double* score);
+                    const std::optional<Pose2>& tracked_increment, double* score);
   bool predicted_since_step_ = false;
+  int num_tracked_in_step_ = 0;
 
   ParticleFilterOptions options_;
   OdometryMotionModel motion_;

@@ -72,6 +72,39 @@ TEST_CASE("the improved proposal concentrates particles around the true pose, th
   CHECK(oneStep(options).median_error_m < 0.01);
 }
 
+TEST_CASE("a match from the tracked increment recovers a turn the odometry under-reports by 0.6 rad") {
+  const mt::World room = mt::makeRoom();
+  const mt::LidarModel lidar{360, 20.0};
+  const Pose2 start(-1.0, -1.0, 0.2);
+  const Pose2 truth_increment(0.5, 0.1, 0.6);
+  const Pose2 truth = start * truth_increment;
+  // The wheels report no turn (0.6 rad short); the scans between steps tracked it to ~1 cm.
+  const Pose2 odometry_increment(0.5, 0.1, 0.0);
+  const Pose2 tracked_increment = truth_increment * Pose2(0.01, -0.01, 0.005);
+  auto step = [&](bool tracked_start, bool give_tracked) {
+    ParticleFilterOptions options;
+    options.num_particles = 30;
+    options.resample_threshold = 0.0;
+    options.proposal.tracked_start = tracked_start;
+    ParticleFilter filter(options);
+    filter.initialize(start, mt::simulateScan(room, start, lidar));
+    const StepStats stats = filter.update(odometry_increment, 1.0, mt::simulateScan(room, truth, lidar),
+                                          give_tracked ? std::optional<Pose2>(tracked_increment) : std::nullopt);
+    return std::make_pair(spreadAround(filter.particles(), truth), stats.num_tracked);
+  };
+  const auto [from_odometry, none] = step(true, false);
+  CHECK(none == 0);
+  CHECK(from_odometry.median_error_m > 0.06);
+  const auto [off, none_either] = step(false, true);  // the option off: the tracked increment is ignored
+  CHECK(none_either == 0);
+  CHECK(off.median_error_m == from_odometry.median_error_m);
+  const auto [from_tracked, num_tracked] = step(true, true);
+  CHECK(num_tracked > 15);
+  CHECK(from_tracked.median_error_m < 0.035);
+  CHECK(from_odometry.median_error_m > 3.0 * from_tracked.median_error_m);
+  CHECK(from_tracked.mean_yaw_error_rad < degToRad(0.5));
+}
+
 TEST_CASE("resampling in the filter keeps N particles and copies share maps without leaking writes") {
   const mt::World room = mt::makeRoom();
   const mt::LidarModel lidar{360, 20.0};

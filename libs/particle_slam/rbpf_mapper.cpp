@@ -173,10 +173,16 @@ mapping::ScanResult RbpfMapper::addScan(Utime utime, const mapping::RangeData& s
     step = linear_since_step_ >= gate.linear_update_m || angular_since_step_ >= gate.angular_update_rad ||
            (gate.temporal_update_s >= 0.0 && since_s >= gate.temporal_update_s);
     if (step) {
-      const StepStats stats = filter_.update(steps_.back().T_odom_base.between(corrected_odometry_), since_s, scan_base);
+      // The motion since the last step as the scans between steps tracked it on the best
+      // particle's map: this scan's match, relative to that particle's last step pose.
+      std::optional<Pose2> tracked;
+      if (gate.match_between_steps && match) tracked = bestPath()[steps_.size() - 1].between(*match);
+      const StepStats stats =
+          filter_.update(steps_.back().T_odom_base.between(corrected_odometry_), since_s, scan_base, tracked);
       steps_.push_back({utime, corrected_odometry_});
       num_fallbacks_ += stats.num_fallbacks;
       num_matched_ += stats.num_matched;
+      num_tracked_ += stats.num_tracked;
       last_neff_ = stats.effective_sample_size;
       result.match_score = stats.best_score;
     }
@@ -251,6 +257,7 @@ RbpfStatus RbpfMapper::rbpfStatus(bool with_map_memory) const {
   s.num_resamples = filter_.numResamples();
   s.num_fallbacks = num_fallbacks_;
   s.num_matched = num_matched_;
+  s.num_tracked = num_tracked_;
   s.num_matched_between_steps = num_matched_between_;
   s.num_reversed_odometry = num_reversed_;
   s.num_constant_velocity = num_constant_velocity_;

@@ -71,6 +71,7 @@ struct RbpfStatus {
   int num_resamples = 0;
   int num_fallbacks = 0;  // particle draws that fell back to the motion model
   int num_matched = 0;    // particle draws from the improved proposal
+  int num_tracked = 0;    // of those, matches from the tracked start (proposal.tracked_start)
   int num_matched_between_steps = 0;  // scans between steps placed by a match
   int num_reversed_odometry = 0;      // scans whose increment was taken reversed
   int num_constant_velocity = 0;      // scans whose increment was the previous one continued
@@ -134,6 +135,7 @@ class RbpfMapper : public mapping::Mapper {
   int num_constant_velocity_ = 0;
   int num_fallbacks_ = 0;
   int num_matched_ = 0;
+  int num_tracked_ = 0;
   double last_neff_ = 0.0;
   double linear_since_step_ = 0.0;
   double angular_since_step_ = 0.0;
