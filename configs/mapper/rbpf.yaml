@@ -44,7 +44,7 @@ rbpf:
     reversed_odometry: {enabled: true, min_score_gain: 0.02}   # translation reversed (speed without sign)
     constant_velocity: {enabled: false, min_score_gain: 0.1}   # the previous increment continued (on: MIT CSAIL 1.86 m)
     clearly_off_floor_m: 0.05    # another guess replaces the measured increment only when the match is this far off it (and 3 sigma)
-    max_acceleration_mps2: 0.0   # 0: off (the study's setting); graph SLAM's 8 vetoes MIT CSAIL's false reversals
+    max_acceleration_mps2: 8.0   # as graph SLAM (0: off): a reversal needing more is not tried (MIT CSAIL corridors at 1.3 m/s, Intel scan-stamp bursts)
 process:
   scan_channel: LIDAR_SCAN
   odometry_channel: ODOM_WHEEL
