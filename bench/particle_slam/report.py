@@ -3,8 +3,9 @@
 
     python3 bench/particle_slam/report.py BUILD/bench/particle_slam
 
-Reads cells/<dataset>-p<particles>-s<minimum_score>/{stats.json,eval.json,time.txt}; writes
-study.md, study.json and study.svg next to them and prints the table.
+Reads cells/<dataset>-p<particles>-s<minimum_score>[-seed<k>]/{stats.json,eval.json,time.txt};
+writes study.md, study.json and study.svg next to them and prints the table. The grid table
+and the plot are seed 1's cells; a second table lists every setting run with more seeds.
 """
 import glob
 import json
@@ -36,7 +37,7 @@ def time_v(path):
 def load_cells(out):
     cells = []
     for cell_dir in sorted(glob.glob(os.path.join(out, "cells", "*"))):
-        m = re.match(r"(.+)-p(\d+)-s([0-9.]+)$", os.path.basename(cell_dir))
+        m = re.match(r"(.+)-p(\d+)-s([0-9.]+?)(?:-seed(\d+))?$", os.path.basename(cell_dir))
         if not m or not os.path.exists(os.path.join(cell_dir, "eval.json")):
             continue
         try:
@@ -48,6 +49,7 @@ def load_cells(out):
         score = float(m.group(3))
         cells.append({
             "dataset": m.group(1), "particles": int(m.group(2)), "minimum_score": int(score) if score.is_integer() else score,
+            "seed": int(m.group(4)) if m.group(4) else 1,
             "relations_used": ev["used"], "relations_missing": ev["missing"],
             "translation_m": ev["translation_m"], "rotation_deg": ev["rotation_deg"],
             "translation_sq_m2": ev.get("translation_sq_m2"), "rotation_sq_deg2": ev.get("rotation_sq_deg2"),
@@ -62,7 +64,7 @@ def load_cells(out):
                        if os.path.exists(os.path.join(cell_dir, "commit.txt")) else "old"),
         })
     order = {d: i for i, d in enumerate(DATASETS)}
-    cells.sort(key=lambda c: (order.get(c["dataset"], 99), c["particles"], c["minimum_score"]))
+    cells.sort(key=lambda c: (order.get(c["dataset"], 99), c["particles"], c["minimum_score"], c["seed"]))
     return cells
 
 
@@ -90,6 +92,28 @@ def markdown(cells):
         lines.append("")
         lines.append(f"Not run ({len(missing)} of {len(DATASETS) * len(GRID_PARTICLES) * len(GRID_SCORES)} cells, "
                      f"particles/minimum_score): " + ", ".join(missing) + ".")
+    return "\n".join(lines) + "\n"
+
+
+def seed_table(all_cells):
+    """Settings run with more than one seed: the error per seed and the mean over seeds."""
+    groups = {}
+    for c in all_cells:
+        groups.setdefault((c["dataset"], c["particles"], c["minimum_score"]), []).append(c)
+    rows = [(k, v) for k, v in groups.items() if len(v) > 1]
+    if not rows:
+        return ""
+    seeds = sorted({c["seed"] for _, v in rows for c in v})
+    lines = ["", "Seeds (`rbpf.filter.seed`; seed 1 is the cell above): translation error (m), mean ± std per run", "",
+             "| dataset | particles / min. score | " + " | ".join(f"seed {k}" for k in seeds) + " | mean over seeds | commits |",
+             "|---|---|" + "---|" * len(seeds) + "---|---|"]
+    for (d, n, sc), v in rows:
+        by_seed = {c["seed"]: c for c in v}
+        cols = [f"{by_seed[k]['translation_m']['mean']:.3f} ± {by_seed[k]['translation_m']['std']:.3f}" if k in by_seed else ""
+                for k in seeds]
+        mean = sum(c["translation_m"]["mean"] for c in v) / len(v)
+        commits = ", ".join(sorted({c["commit"] for c in v}))
+        lines.append(f"| {LABELS.get(d, d)} | {n} / {sc} | " + " | ".join(cols) + f" | {mean:.3f} | {commits} |")
     return "\n".join(lines) + "\n"
 
 
@@ -150,18 +174,19 @@ def svg(cells):
 
 def main():
     out = sys.argv[1]
-    cells = load_cells(out)
-    table = markdown(cells)
+    all_cells = load_cells(out)
+    cells = [c for c in all_cells if c["seed"] == 1]
+    table = markdown(cells) + seed_table(all_cells)
     open(os.path.join(out, "study.md"), "w").write(table)
     json.dump({"method": "cairn-bench-rbpf offline over the imported benchmark bag; best particle's pose at every scan; "
                          "cairn-eval relations (nearest stamp within 0.001 s, population std); wall time, CPU time and "
                          "peak RSS from /usr/bin/time -v; x real time = log duration / CPU time",
                "reference": {d: {"translation_mean_m": m, "translation_std_m": s, "source": "K09 via ../shared/data/README.md"}
                              for d, (m, s) in GMAPPING.items()},
-               "cells": cells}, open(os.path.join(out, "study.json"), "w"), indent=2)
+               "cells": all_cells}, open(os.path.join(out, "study.json"), "w"), indent=2)
     open(os.path.join(out, "study.svg"), "w").write(svg(cells))
     print(table)
-    print(f"wrote {out}/study.md, study.json, study.svg ({len(cells)} cells)")
+    print(f"wrote {out}/study.md, study.json, study.svg ({len(all_cells)} cells, {len(cells)} at seed 1)")
 
 
 if __name__ == "__main__":

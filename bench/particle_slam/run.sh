@@ -6,17 +6,20 @@
 # run so far (cells already done are kept, so the grid can be filled over several runs).
 #
 #   bench/particle_slam/run.sh [--particles "30 50 70 90 120"] [--scores "0 25 50"]
-#                              [--datasets "intel fr079 mit-csail"] [--force] [BUILD_DIR]
+#                              [--datasets "intel fr079 mit-csail"] [--seeds "1 2 3"] [--force] [BUILD_DIR]
 #   bench/particle_slam/run.sh --report [BUILD_DIR]     (only rebuild table, JSON and plot)
 #
 # The defaults run the full grid. Output: BUILD/bench/particle_slam/{study.md,study.json,study.svg}
-# and one folder per cell. Exits 77 (skip) when ../shared/data is absent.
+# and one folder per cell. --seeds (default 1) also runs rbpf.filter.seed 2, 3, ...: cells
+# <name>-p<n>-s<score>-seed<k>, summarised per seed in the report (seed 1 is the study cell).
+# Exits 77 (skip) when ../shared/data is absent.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
 particles="30 50 70 90 120"
 scores="0 25 50"
 datasets="intel fr079 mit-csail"
+seeds="1"
 force=0
 report_only=0
 while [[ $# -gt 0 ]]; do
@@ -24,6 +27,7 @@ while [[ $# -gt 0 ]]; do
     --particles) particles=$2; shift 2 ;;
     --scores) scores=$2; shift 2 ;;
     --datasets) datasets=$2; shift 2 ;;
+    --seeds) seeds=$2; shift 2 ;;
     --force) force=1; shift ;;
     --report) report_only=1; shift ;;
     *) break ;;
@@ -48,21 +52,24 @@ if [[ $report_only == 0 ]]; then
   for n in $particles; do
     for s in $scores; do
       for name in $datasets; do
-        cell=$out/cells/$name-p$n-s$s
-        if [[ $force == 0 && -s $cell/eval.json ]]; then continue; fi
-        mkdir -p "$cell"
-        # The code the cell ran: the commit, and "+" when the particle filter's files differ from it.
-        commit=$(git rev-parse --short HEAD)
-        git diff --quiet HEAD -- libs/particle_slam bench/particle_slam/bench_rbpf.cpp configs/mapper || commit="$commit+"
-        echo "$commit" > "$cell/commit.txt"
-        echo "$(date -u +%H:%M:%S) $name particles=$n minimum_score=$s"
-        /usr/bin/time -v "$bin/cairn-bench-rbpf" --config "configs/mapper/rbpf_$name.yaml" \
-          --offline "$out/logs/$name.lcmlog" -o "$cell/out.lcmlog" --particles "$n" --minimum-score "$s" \
-          --trajectory-out "$cell/trajectory.tum" --trajectory-frame lidar --stats-out "$cell/stats.json" > "$cell/run.txt" 2> "$cell/time.txt"
-        "$bin/cairn-eval" relations --trajectory "$cell/trajectory.tum" \
-          --relations "$data/slameval-relations/$name.relations" --lookup nearest --tolerance 0.001 --json \
-          > "$cell/eval.json"
-        rm -f "$cell/out.lcmlog"
+        for seed in $seeds; do
+          cell=$out/cells/$name-p$n-s$s
+          [[ $seed == 1 ]] || cell=$cell-seed$seed
+          if [[ $force == 0 && -s $cell/eval.json ]]; then continue; fi
+          mkdir -p "$cell"
+          # The code the cell ran: the commit, and "+" when the particle filter's files differ from it.
+          commit=$(git rev-parse --short HEAD)
+          git diff --quiet HEAD -- libs/particle_slam bench/particle_slam/bench_rbpf.cpp configs/mapper || commit="$commit+"
+          echo "$commit" > "$cell/commit.txt"
+          echo "$(date -u +%H:%M:%S) $name particles=$n minimum_score=$s seed=$seed"
+          /usr/bin/time -v "$bin/cairn-bench-rbpf" --config "configs/mapper/rbpf_$name.yaml" \
+            --offline "$out/logs/$name.lcmlog" -o "$cell/out.lcmlog" --particles "$n" --minimum-score "$s" --seed "$seed" \
+            --trajectory-out "$cell/trajectory.tum" --trajectory-frame lidar --stats-out "$cell/stats.json" > "$cell/run.txt" 2> "$cell/time.txt"
+          "$bin/cairn-eval" relations --trajectory "$cell/trajectory.tum" \
+            --relations "$data/slameval-relations/$name.relations" --lookup nearest --tolerance 0.001 --json \
+            > "$cell/eval.json"
+          rm -f "$cell/out.lcmlog"
+        done
       done
     done
   done
