@@ -15,8 +15,29 @@
 namespace cairn::io::testing {
 namespace {
 
+// One directory per test process, removed with everything in it when the process exits, so
+// repeated test runs leave nothing behind in the temp directory.
+class TempDirectory {
+ public:
+  TempDirectory()
+      : path_(std::filesystem::temp_directory_path() / ("cairn_io_" + std::to_string(::getpid()))) {
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDirectory() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  TempDirectory(const TempDirectory&) = delete;
+  TempDirectory& operator=(const TempDirectory&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
 std::string tempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("cairn_io_" + std::to_string(::getpid()) + "_" + name)).string();
+  static const TempDirectory directory;
+  return (directory.path() / name).string();
 }
 
 void putField(Bytes* out, const std::string& name, const std::string& value) {

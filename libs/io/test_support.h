@@ -14,7 +14,8 @@ namespace cairn::io::testing {
 
 using Bytes = std::vector<uint8_t>;
 
-// Writes `bytes` to a fresh file in the temp directory and returns its path.
+// Writes `bytes` to a fresh file in this test process's temp directory (removed when the
+// process exits) and returns its path.
 std::string writeTempFile(const std::string& name, const std::string& bytes);
 std::string writeTempFile(const std::string& name, const Bytes& bytes);
 std::string writeTempGzip(const std::string& name, const std::string& text);
