@@ -19,6 +19,8 @@ local_slam:
     no_motion: {enabled: false, min_score_gain: 0.1}
     reversed_odometry: {enabled: true, min_score_gain: 0.02}   # odometry that loses its sign backing up (Freiburg 079)
     max_acceleration_mps2: 8.0         # guesses needing more to follow the last scans' velocity are skipped
+    min_distinctness: 0.07             # a winning guess must also beat the poses half way back to the prediction and
+                                       # as far beyond by this, or the scan cannot resolve the step (a corridor)
   real_time_correlative_scan_matcher:
     linear_search_window_m: 0.1
     angular_search_window_deg: 20.0
@@ -26,7 +28,8 @@ local_slam:
     rotation_delta_cost_weight: 0.1
   ceres_scan_matcher:
     occupied_space_weight: 1.0
-    translation_weight: 10.0
+    translation_weight: 2.0            # Cartographer's 10 keeps the odometry's along-track step (short by 6% on
+                                       # MIT CSAIL, mis-stamped on Intel) where the scan sees the motion
     rotation_weight: 40.0
     max_num_iterations: 20
   motion_filter:

@@ -70,6 +70,8 @@ class GraphSlam : public Mapper {
   std::vector<std::shared_ptr<const Submap>> submaps_;
   int num_dropped_scans_ = 0;
   int num_scans_without_odometry_ = 0;
+  int num_extra_predictions_taken_ = 0;
+  int num_extra_predictions_indistinct_ = 0;
   std::optional<Pose2> last_odometry_at_scan_;
   // The MAP is rendered every few seconds while mapping; only the active submaps change
   // between optimisations.

@@ -1,8 +1,21 @@
 #include "mapping/local_slam.h"
 
+#include <algorithm>
+
 #include "core/angles.h"
 
 namespace cairn::mapping {
+namespace {
+
+// The mean probability under the points at one pose: the correlative score without the
+// discount for the distance from the initial pose.
+double meanProbability(const ProbabilityGrid& grid, const PointCloud& points_node, const Pose2& T_grid_node) {
+  if (points_node.empty()) return 0.0;
+  double sum = 0.0;
+  for (const auto& p : transformPoints(points_node, T_grid_node)) sum += grid.probability(grid.cellIndex(p));
+  return sum / static_cast<double>(points_node.size());
+}
+}  // namespace
 
 LocalSlam::LocalSlam(const LocalSlamOptions& options)
     : options_(options),
@@ -37,8 +50,8 @@ RangeData LocalSlam::filterRanges(const RangeData& scan_base) const {
   return filtered;
 }
 
-Pose2 LocalSlam::match(const Pose2& predicted_T_local_base, const std::vector<AlternativePrediction>& alternatives,
-                       const PointCloud& points_base, double* score) const {
+void LocalSlam::match(const Pose2& predicted_T_local_base, const std::vector<AlternativePrediction>& alternatives,
+                      const PointCloud& points_base, LocalSlamResult* result) const {
   const Submap& submap = *active_submaps_.matchingSubmap();
   const Pose2 T_submap_local = submap.T_local_submap().inverse();
   const Pose2 predicted_T_submap_base = T_submap_local * predicted_T_local_base;
@@ -65,15 +78,28 @@ Pose2 LocalSlam::match(const Pose2& predicted_T_local_base, const std::vector<Al
           std::abs(from_prediction.yaw()) <= degToRad(window.angular_search_window_deg)) {
         continue;
       }
+      // The scan must also tell the guess from the poses halfway back to the prediction and
+      // as far beyond it, or the gain is noise along a line the scan cannot resolve.
+      const Eigen::Vector2d half = 0.5 * (other.T_grid_node.translation() - predicted_T_submap_base.translation());
+      const auto shifted = [&](double sign) {
+        return meanProbability(submap.grid(), points_base,
+                               Pose2(other.T_grid_node.translation() + sign * half, other.T_grid_node.yaw()));
+      };
+      const double at = meanProbability(submap.grid(), points_base, other.T_grid_node);
+      if (at - std::max(shifted(1.0), shifted(-1.0)) < options_.extra_predictions.min_distinctness) {
+        ++result->extra_predictions_indistinct;
+        continue;
+      }
+      result->extra_prediction_taken = true;
       coarse = other;
       target = other.T_grid_node;  // the prediction is not trusted: Ceres is not pulled back to it
     }
     initial = coarse.found ? coarse.T_grid_node : target;
-    *score = coarse.score;
+    result->match_score = coarse.score;
   }
   const CeresScanMatchResult fine =
       ceres_matcher_.match(target.translation(), initial, points_base, submap.grid());
-  return submap.T_local_submap() * fine.T_grid_node;
+  result->T_local_base = submap.T_local_submap() * fine.T_grid_node;
 }
 
 LocalSlamResult LocalSlam::addScan(Utime utime, const RangeData& scan_base, const Pose2& predicted_T_local_base,
@@ -84,7 +110,7 @@ LocalSlamResult LocalSlam::addScan(Utime utime, const RangeData& scan_base, cons
   if (filtered.returns.empty()) return result;
   const PointCloud points = adaptiveVoxelFilter(filtered.returns, options_.adaptive_voxel_filter);
   if (active_submaps_.matchingSubmap() != nullptr) {
-    result.T_local_base = match(predicted_T_local_base, alternatives, points, &result.match_score);
+    match(predicted_T_local_base, alternatives, points, &result);
   }
   result.matched = true;
   if (motion_filter_.isSimilar(utime, result.T_local_base)) return result;

@@ -11,7 +11,7 @@
 namespace cairn::mapping {
 
 // Cartographer's trajectory_builder_2d defaults, except that online correlative matching is
-// on (the issue asks for it as the initial guess).
+// on (the issue asks for it as the initial guess) and the Ceres translation weight (below).
 // Guesses searched besides the odometry prediction, for odometry that fails in ways real
 // logs show: it stalls and then jumps (MIT CSAIL), or reports speed without its sign when
 // the robot backs up (Freiburg 079). The best correlative score wins.
@@ -34,11 +34,19 @@ struct ExtraPredictionOptions {
   // one 0.2 s scan period (MIT CSAIL's false reversals) needs about 12 m/s^2; scan-matching
   // jitter while turning on the spot (Freiburg 079) reaches about 6, and 3 broke that log.
   double max_acceleration_mps2 = 8.0;
+  // A guess that wins must also score this much better than the poses half its distance to
+  // the prediction ahead of it and behind it. Where it does not, the scan cannot tell poses
+  // along that line apart (a corridor along the step): its gain is noise and the prediction
+  // stays. On Intel, whose scan and odometry stamps are arrival times, extra guesses
+  // otherwise win along corridors and shift a stretch of the map by up to 2 m: those stand
+  // out by at most 0.05, the reversals of Freiburg 079's back-ups by at least 0.097.
+  double min_distinctness = 0.07;
   template <class V> void visit(V& v) {
     v("constant_velocity", constant_velocity);
     v("no_motion", no_motion);
     v("reversed_odometry", reversed_odometry);
     v("max_acceleration_mps2", max_acceleration_mps2, options::AtLeast(0.0));
+    v("min_distinctness", min_distinctness, options::Range(0.0, 1.0));
   }
 };
 
@@ -58,7 +66,10 @@ struct LocalSlamOptions {
   bool use_online_correlative_scan_matching = true;
   ExtraPredictionOptions extra_predictions;  // needs the online correlative matcher
   RealTimeCorrelativeScanMatcherOptions real_time_correlative_scan_matcher;
-  CeresScanMatcherOptions ceres_scan_matcher;
+  // Translation weight 2, not Cartographer's 10: that keeps the odometry's along-track step
+  // where the scan sees the motion (MIT CSAIL's odometry is 6% short there, Intel's is stamped
+  // by arrival), and 2 scores better on all three Kuemmerle logs.
+  CeresScanMatcherOptions ceres_scan_matcher{1.0, 2.0, 40.0, 20};
   MotionFilterOptions motion_filter;
   SubmapOptions submaps;
   template <class V> void visit(V& v) {
@@ -86,6 +97,8 @@ struct LocalSlamResult {
   bool matched = false;  // false: no points to match, the prediction was kept
   Pose2 T_local_base;
   double match_score = 0.0;
+  bool extra_prediction_taken = false;  // an extra guess won over the prediction
+  int extra_predictions_indistinct = 0;  // guesses that beat the prediction but were not distinct
   std::optional<NodeInsertion> insertion;  // set when the scan passed the motion filter
 };
 
@@ -111,8 +124,9 @@ class LocalSlam {
   RangeData filterRanges(const RangeData& scan_base) const;
 
  private:
-  Pose2 match(const Pose2& predicted_T_local_base, const std::vector<AlternativePrediction>& alternatives,
-              const PointCloud& points_base, double* score) const;
+  // Sets result->T_local_base, match_score and the extra-guess fields.
+  void match(const Pose2& predicted_T_local_base, const std::vector<AlternativePrediction>& alternatives,
+             const PointCloud& points_base, LocalSlamResult* result) const;
 
   LocalSlamOptions options_;
   RealTimeCorrelativeScanMatcher real_time_matcher_;

@@ -26,14 +26,15 @@ TEST_CASE("local SLAM turns far returns into misses and cuts misses") {
 
 namespace {
 
-LocalSlamResult matchAfterFiveViews(const LocalSlamOptions& options, const Pose2& truth, const Pose2& predicted) {
+LocalSlamResult matchAfterFiveViews(const LocalSlamOptions& options, const Pose2& truth, const Pose2& predicted,
+                                    const std::vector<AlternativePrediction>& alternatives = {}) {
   const testing::World room = testing::makeRoom();
   const testing::LidarModel lidar;
   LocalSlam slam(options);
   const Pose2 start(0.0, 0.0, 0.0);
   // The same view five times (the motion filter passes them on time), for a confident submap.
   for (int k = 0; k < 5; ++k) slam.addScan(k * 6'000'000, testing::simulateScan(room, start, lidar), start);
-  return slam.addScan(30'000'000, testing::simulateScan(room, truth, lidar), predicted);
+  return slam.addScan(30'000'000, testing::simulateScan(room, truth, lidar), predicted, alternatives);
 }
 
 }  // namespace
@@ -43,7 +44,7 @@ TEST_CASE("local SLAM corrects a wrong prediction by scan matching") {
   const Pose2 predicted(0.35, 0.05, degToRad(8.0));  // 7 cm and 3 degrees off
   const LocalSlamResult result = matchAfterFiveViews(LocalSlamOptions{}, truth, predicted);
   CHECK(result.matched);
-  // Cartographer's translation prior (weight 10) pulls toward the prediction; rotation is free.
+  // The translation prior (weight 2) pulls toward the prediction; rotation is free.
   CHECK((result.T_local_base.translation() - truth.translation()).norm() < 0.05);
   CHECK(std::abs(angleDiff(result.T_local_base.yaw(), truth.yaw())) < degToRad(0.5));
   REQUIRE(result.insertion);
@@ -60,6 +61,27 @@ TEST_CASE("local SLAM with a weak translation prior matches to within a fraction
   const LocalSlamResult result = matchAfterFiveViews(options, truth, Pose2(0.35, 0.05, degToRad(8.0)));
   CHECK((result.T_local_base.translation() - truth.translation()).norm() < 0.015);
   CHECK(std::abs(angleDiff(result.T_local_base.yaw(), truth.yaw())) < degToRad(0.3));
+}
+
+TEST_CASE("local SLAM takes an extra guess only where the scan tells it from poses along the step") {
+  const Pose2 truth(0.3, 0.1, degToRad(5.0));
+  const Pose2 predicted(-0.15, 0.1, degToRad(5.0));  // 0.45 m off: outside the correlative window
+  const std::vector<AlternativePrediction> guesses = {{Pose2(0.32, 0.1, degToRad(5.0)), 0.02}};
+  SECTION("in a room the guess is distinct and wins") {
+    const LocalSlamResult result = matchAfterFiveViews(LocalSlamOptions{}, truth, predicted, guesses);
+    CHECK(result.extra_prediction_taken);
+    CHECK(result.extra_predictions_indistinct == 0);
+    CHECK((result.T_local_base.translation() - truth.translation()).norm() < 0.03);
+  }
+  SECTION("a guess that must stand out more than any scan can is counted and not taken") {
+    LocalSlamOptions options;
+    options.extra_predictions.min_distinctness = 1.0;
+    const LocalSlamResult result = matchAfterFiveViews(options, truth, predicted, guesses);
+    CHECK_FALSE(result.extra_prediction_taken);
+    CHECK(result.extra_predictions_indistinct == 1);
+    // Matched around the prediction instead: the window cannot reach the truth.
+    CHECK((result.T_local_base.translation() - truth.translation()).norm() > 0.2);
+  }
 }
 
 }  // namespace cairn::mapping

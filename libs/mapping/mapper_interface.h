@@ -42,6 +42,10 @@ struct MapperStatus {
   int num_optimizations = 0;
   double last_optimization_s = 0.0;
   int num_scans_without_odometry = 0;  // predicted without odometry at the scan's stamp
+  // Local SLAM's extra guesses in this run (not saved with the state): scans placed from one,
+  // and guesses that beat the prediction but could not be told from poses along the step.
+  int num_extra_predictions_taken = 0;
+  int num_extra_predictions_indistinct = 0;
 };
 
 // A SLAM back end fed with odometry and scans: graph SLAM now, a particle filter later.

@@ -122,6 +122,10 @@ GraphSlamOptions loopWorldSlamOptions(bool run_in_background) {
   GraphSlamOptions options;
   options.local_slam.submaps.num_range_data = 25;
   options.local_slam.real_time_correlative_scan_matcher.angular_search_window_deg = 10.0;
+  // Cartographer's translation weight: in this world (2 m corridors, 180 beams, odometry 2%
+  // long) the default 2 drifts more along the corridors (mean error 0.045 m, max 0.137 m over
+  // the loop) than 10 (0.030 m, 0.052 m); the Kuemmerle logs score better with 2.
+  options.local_slam.ceres_scan_matcher.translation_weight = 10.0;
   options.pose_graph.run_in_background = run_in_background;
   options.pose_graph.optimize_every_n_nodes = 40;
   options.pose_graph.constraint_builder.max_constraint_distance_m = 5.0;

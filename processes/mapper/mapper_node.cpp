@@ -308,11 +308,12 @@ void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
   const mapping::MapperStatus s = state.slam->status();
   spdlog::info("mapper: {} scans, {} nodes, {} submaps, {} loop closures; local SLAM per scan median {:.2f} ms, "
                "p99 {:.2f} ms; peak RSS {:.0f} MB; beams: {} returns, {} misses, {} invalid; scans: {} out of order, "
-               "{} without odometry; map rendered {} times; {} loop closures dropped by the optimised graph",
+               "{} without odometry, {} placed from an extra guess ({} indistinct guesses not taken); map rendered {} "
+               "times; {} loop closures dropped by the optimised graph",
                s.num_scans, s.num_nodes, s.num_submaps, s.num_loop_closures, 1e3 * percentile(state.latencies_s, 0.5),
                1e3 * percentile(state.latencies_s, 0.99), usage.ru_maxrss / 1024.0, state.beams.returns,
                state.beams.misses, state.beams.invalid, s.num_dropped_scans, s.num_scans_without_odometry,
-               state.num_map_renders, s.num_loop_closures_dropped);
+               s.num_extra_predictions_taken, s.num_extra_predictions_indistinct, state.num_map_renders, s.num_loop_closures_dropped);
   if (state.deskew.enabled) {
     const DeskewCounts& d = state.deskew_counts;
     spdlog::info("mapper: de-skew: {} sweeps de-skewed, {} without odometry covering them (as recorded), {} without "
