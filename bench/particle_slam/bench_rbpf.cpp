@@ -140,6 +140,7 @@ void finish(State& state, const std::string& trajectory_out, const std::string& 
     state.mapper.addScan(scan.utime, scan.scan_base);
     state.scan_utimes.push_back(scan.utime);
   }
+  state.mapper.finish();  // as cairn-mapper does before it writes the trajectory
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - state.start).count();
   io::Trajectory trajectory;
   for (Utime utime : state.scan_utimes) {
