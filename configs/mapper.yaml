@@ -30,7 +30,7 @@ local_slam:
     occupied_space_weight: 1.0
     translation_weight: 2.0            # Cartographer's 10 keeps the odometry's along-track step (short by 6% on
                                        # MIT CSAIL, mis-stamped on Intel) where the scan sees the motion
-    rotation_weight: 40.0
+    rotation_weight: 20.0              # Cartographer's 40 holds Ceres near the correlative search's angle step
     max_num_iterations: 20
   motion_filter:
     max_time_s: 5.0

@@ -11,7 +11,7 @@
 namespace cairn::mapping {
 
 // Cartographer's trajectory_builder_2d defaults, except that online correlative matching is
-// on (the issue asks for it as the initial guess) and the Ceres translation weight (below).
+// on (the issue asks for it as the initial guess) and the Ceres weights (below).
 // Guesses searched besides the odometry prediction, for odometry that fails in ways real
 // logs show: it stalls and then jumps (MIT CSAIL), or reports speed without its sign when
 // the robot backs up (Freiburg 079). The best correlative score wins.
@@ -66,10 +66,10 @@ struct LocalSlamOptions {
   bool use_online_correlative_scan_matching = true;
   ExtraPredictionOptions extra_predictions;  // needs the online correlative matcher
   RealTimeCorrelativeScanMatcherOptions real_time_correlative_scan_matcher;
-  // Translation weight 2, not Cartographer's 10: that keeps the odometry's along-track step
-  // where the scan sees the motion (MIT CSAIL's odometry is 6% short there, Intel's is stamped
-  // by arrival), and 2 scores better on all three Kuemmerle logs.
-  CeresScanMatcherOptions ceres_scan_matcher{1.0, 2.0, 40.0, 20};
+  // Translation weight 2 and rotation weight 20, not Cartographer's 10 and 40: those keep the
+  // odometry's along-track step where the scan sees the motion (MIT CSAIL's odometry is 6%
+  // short there, Intel's is stamped by arrival) and the correlative search's angle step.
+  CeresScanMatcherOptions ceres_scan_matcher{1.0, 2.0, 20.0, 20};
   MotionFilterOptions motion_filter;
   SubmapOptions submaps;
   template <class V> void visit(V& v) {
