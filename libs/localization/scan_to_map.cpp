@@ -31,13 +31,7 @@ ScanToMap::ScanToMap(const ScanToMapOptions& options, LocalizationMap map, Updat
           grid_, wholeMap(map_, options.global_branch_and_bound_depth))) {}
 
 double ScanToMap::score(const Pose2& T_map_base, const mapping::PointCloud& points_base) const {
-  if (points_base.empty()) return 0.0;
-  double sum = 0.0;
-  for (const auto& p : points_base) {
-    const Eigen::Vector2d q = T_map_base * p.cast<double>();
-    sum += grid_.probability(grid_.cellIndex(q.cast<float>()));
-  }
-  return sum / static_cast<double>(points_base.size());
+  return mapping::meanProbability(grid_, points_base, T_map_base);
 }
 
 Eigen::Matrix3d ScanToMap::laplaceCovariance(const Pose2& T_map_base, const mapping::PointCloud& points) const {

@@ -5,17 +5,6 @@
 #include "core/angles.h"
 
 namespace cairn::mapping {
-namespace {
-
-// The mean probability under the points at one pose: the correlative score without the
-// discount for the distance from the initial pose.
-double meanProbability(const ProbabilityGrid& grid, const PointCloud& points_node, const Pose2& T_grid_node) {
-  if (points_node.empty()) return 0.0;
-  double sum = 0.0;
-  for (const auto& p : transformPoints(points_node, T_grid_node)) sum += grid.probability(grid.cellIndex(p));
-  return sum / static_cast<double>(points_node.size());
-}
-}  // namespace
 
 LocalSlam::LocalSlam(const LocalSlamOptions& options)
     : options_(options),

@@ -191,12 +191,7 @@ std::vector<ConstraintRecord> constraintRecords(const MapState& state) {
   for (const ConstraintData& c : graph.constraints) {
     const NodeData& node = graph.nodes[static_cast<size_t>(c.node)];
     const ProbabilityGrid& grid = graph.submaps[static_cast<size_t>(c.submap)].submap->grid();
-    double sum = 0.0;
-    for (const Eigen::Vector2f& point : node.points_node) {
-      const Eigen::Vector2d in_submap = c.T_submap_node * point.cast<double>();
-      sum += grid.probability(grid.cellIndex(in_submap.cast<float>()));
-    }
-    const double score = node.points_node.empty() ? 0.0 : sum / static_cast<double>(node.points_node.size());
+    const double score = meanProbability(grid, node.points_node, c.T_submap_node);
     const Pose2 optimized = graph.submaps[static_cast<size_t>(c.submap)].T_global_submap.between(node.T_global_node);
     records.push_back({c.submap, c.node, node.utime, c.loop_closure, c.T_submap_node, score, optimized});
   }

@@ -108,4 +108,14 @@ bool ProbabilityGrid::knownBounds(Eigen::Array2i* min, Eigen::Array2i* max) cons
   return true;
 }
 
+double meanProbability(const ProbabilityGrid& grid, const PointCloud& points, const Pose2& T_grid_points) {
+  if (points.empty()) return 0.0;
+  double sum = 0.0;
+  for (const Eigen::Vector2f& p : points) {
+    const Eigen::Vector2d q = T_grid_points * p.cast<double>();
+    sum += grid.probability(grid.cellIndex(q.cast<float>()));
+  }
+  return sum / static_cast<double>(points.size());
+}
+
 }  // namespace cairn::mapping

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "core/options.h"
+#include "mapping/range_data.h"
 
 namespace cairn::mapping {
 
@@ -99,5 +100,9 @@ class ProbabilityGrid {
   float min_probability_;
   float max_probability_;
 };
+
+// The mean probability under `points` placed at `T_grid_points`: how well one pose fits, as
+// the correlative matchers score it but without a search or a distance discount.
+double meanProbability(const ProbabilityGrid& grid, const PointCloud& points, const Pose2& T_grid_points);
 
 }  // namespace cairn::mapping

@@ -313,7 +313,8 @@ void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
                s.num_scans, s.num_nodes, s.num_submaps, s.num_loop_closures, 1e3 * percentile(state.latencies_s, 0.5),
                1e3 * percentile(state.latencies_s, 0.99), usage.ru_maxrss / 1024.0, state.beams.returns,
                state.beams.misses, state.beams.invalid, s.num_dropped_scans, s.num_scans_without_odometry,
-               s.num_extra_predictions_taken, s.num_extra_predictions_indistinct, state.num_map_renders, s.num_loop_closures_dropped);
+               s.num_extra_predictions_taken, s.num_extra_predictions_indistinct, state.num_map_renders,
+               s.num_loop_closures_dropped);
   if (state.deskew.enabled) {
     const DeskewCounts& d = state.deskew_counts;
     spdlog::info("mapper: de-skew: {} sweeps de-skewed, {} without odometry covering them (as recorded), {} without "
