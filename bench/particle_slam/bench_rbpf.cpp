@@ -163,6 +163,8 @@ void finish(State& state, const std::string& trajectory_out, const std::string& 
       {"fallback_draws", s.num_fallbacks},
       {"tracked_start_draws", s.num_tracked},
       {"matched_between_steps", s.num_matched_between_steps},
+      {"line_refined_between_steps", s.num_line_refined_between_steps},
+      {"line_refined_draws", s.num_line_refined_draws},
       {"reversed_odometry", s.num_reversed_odometry},
       {"constant_velocity", s.num_constant_velocity},
       {"neff_last", s.effective_sample_size},

@@ -30,6 +30,19 @@ rbpf:
       beam_skip: 0               # lskip
     proposal:                    # llsamplerange, llsamplestep, lasamplerange, lasamplestep
       tracked_start: true        # not in GMapping: each match also starts from the increment the between-step scans tracked; the better one stands
+      # Not in GMapping (iterations 0: off): each particle's match refined by Gauss-Newton on point-to-line
+      # distances (lines fitted to the cell means) before the Gaussian is fitted around it; hill climbing on
+      # the flat score stops ~3 cm off, and the scans go into the maps there. 30 / 0, seeds 1-3, with
+      # update.refine_lines: Intel 0.053 -> 0.028, Freiburg 079 0.071 -> 0.042, MIT CSAIL 0.048 -> 0.034 m
+      # (mean), +15 % CPU.
+      refine_lines:
+        iterations: 10
+        neighbourhood_cells: 2
+        huber_m: 0.02
+        max_residual_m: 0.1
+        max_shift_m: 0.1
+        max_rotation_rad: 0.05
+        min_beams: 20
       linear_range_m: 0.01
       linear_step_m: 0.01
       angular_range_rad: 0.005
@@ -40,6 +53,14 @@ rbpf:
     temporal_update_s: -1.0      # temporalUpdate (off)
     match_between_steps: true    # GMapping: false (other scans placed by odometry alone)
     refine_sigma: 0.01           # not in GMapping (0: off): the between-step match refined with this sharper score sigma (m^2) before it decides the increment and places the scan
+    refine_lines:                # not in GMapping (iterations 0: off): then refined by Gauss-Newton on point-to-line distances (lines fitted to the cell means), as filter.proposal.refine_lines
+      iterations: 10
+      neighbourhood_cells: 2     # line fit over the occupied means in 5 x 5 cells
+      huber_m: 0.02
+      max_residual_m: 0.1
+      max_shift_m: 0.1           # a refinement moving the match farther is not taken
+      max_rotation_rad: 0.05
+      min_beams: 20
   extra_predictions:             # not in GMapping: odometry increments tried besides the measured one
     reversed_odometry: {enabled: true, min_score_gain: 0.02}   # translation reversed (speed without sign)
     constant_velocity: {enabled: false, min_score_gain: 0.1}   # the previous increment continued (on: MIT CSAIL 1.86 m)

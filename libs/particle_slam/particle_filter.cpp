@@ -58,8 +58,12 @@ bool ParticleFilter::drawParticle(Particle* particle, const Pose2& odometry_incr
     particle->total_log_weight += l;
     return false;
   }
-  // The likelihood times the motion prior on a small grid around the match.
   const ProposalOptions& p = options_.proposal;
+  if (p.refine_lines.iterations > 0) {
+    const Pose2 coarse = match;
+    if (matcher_.refineToLines(particle->map, coarse, scan, p.refine_lines, &match)) ++num_line_refined_;
+  }
+  // The likelihood times the motion prior on a small grid around the match.
   const int nl = static_cast<int>(std::floor(p.linear_range_m / p.linear_step_m + 1e-9));
   const int na = static_cast<int>(std::floor(p.angular_range_rad / p.angular_step_rad + 1e-9));
   std::vector<Eigen::Vector3d> offsets;

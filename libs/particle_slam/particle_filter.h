@@ -29,8 +29,12 @@ struct ProposalOptions {
   // odometry can be off by more than hill climbing recovers (Freiburg 079 at 1001 s: a turn
   // under-reported by 0.3 rad), while the tracked increment is good to a few cm.
   bool tracked_start = true;
+  // Not in GMapping (iterations 0: off): each particle's match is refined on point-to-line
+  // distances before the Gaussian is fitted around it.
+  LineRefinementOptions refine_lines;
   template <class V> void visit(V& v) {
     v("tracked_start", tracked_start);
+    v("refine_lines", refine_lines);
     v("linear_range_m", linear_range_m, options::Range(0.0, 1.0));
     v("linear_step_m", linear_step_m, options::Range(1e-4, 1.0));
     v("angular_range_rad", angular_range_rad, options::Range(0.0, 1.0));
@@ -125,6 +129,7 @@ class ParticleFilter {
   int bestIndex() const;
   int numSteps() const { return num_steps_; }
   int numResamples() const { return num_resamples_; }
+  int numLineRefined() const { return num_line_refined_; }  // matches proposal.refine_lines moved
   // Weights as resampling sees them: exp((L - L_max) / (likelihood_gain N)), normalised.
   std::vector<double> normalizedWeights() const;
   const ParticleFilterOptions& options() const { return options_; }
@@ -143,6 +148,7 @@ class ParticleFilter {
   std::vector<Particle> particles_;
   int num_steps_ = 0;
   int num_resamples_ = 0;
+  int num_line_refined_ = 0;
 };
 
 }  // namespace cairn::particle_slam

@@ -72,6 +72,22 @@ TEST_CASE("the improved proposal concentrates particles around the true pose, th
   CHECK(oneStep(options).median_error_m < 0.01);
 }
 
+TEST_CASE("the proposal with point-to-line refinement puts the particles within a few mm, still apart") {
+  ParticleFilterOptions options;
+  options.num_particles = 30;
+  options.resample_threshold = 0.0;
+  const Spread flat = oneStep(options);
+  options.proposal.refine_lines.iterations = 10;
+  const Spread refined = oneStep(options);
+  INFO("median error flat " << flat.median_error_m << " m, refined " << refined.median_error_m << " m (spread "
+                            << refined.std_m << " m)");
+  CHECK(refined.median_error_m < 0.01);
+  CHECK(refined.median_error_m < 0.5 * flat.median_error_m);
+  CHECK(refined.mean_yaw_error_rad < degToRad(0.2));
+  // The Gaussian draw around each refined match keeps the particles apart.
+  CHECK(refined.std_m > 1e-4);
+}
+
 TEST_CASE("a match from the tracked increment recovers a turn the odometry under-reports by 0.6 rad") {
   const mt::World room = mt::makeRoom();
   const mt::LidarModel lidar{360, 20.0};

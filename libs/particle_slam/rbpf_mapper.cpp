@@ -99,6 +99,10 @@ Pose2 RbpfMapper::chooseIncrement(Utime utime, const Pose2& measured, const Matc
     const Pose2 coarse = best_match;
     refine_matcher_.optimize(best.map, coarse, scan, &best_match);
   }
+  if (options_.update.refine_lines.iterations > 0) {
+    const Pose2 coarse = best_match;
+    if (matcher_.refineToLines(best.map, coarse, scan, options_.update.refine_lines, &best_match)) ++num_line_refined_;
+  }
   const Pose2 implied = from->between(best_match);
   auto distance = [&](const Pose2& increment) {
     return std::hypot(implied.x() - increment.x(), implied.y() - increment.y()) +
@@ -259,6 +263,8 @@ RbpfStatus RbpfMapper::rbpfStatus(bool with_map_memory) const {
   s.num_matched = num_matched_;
   s.num_tracked = num_tracked_;
   s.num_matched_between_steps = num_matched_between_;
+  s.num_line_refined_between_steps = num_line_refined_;
+  s.num_line_refined_draws = filter_.numLineRefined();
   s.num_reversed_odometry = num_reversed_;
   s.num_constant_velocity = num_constant_velocity_;
   s.effective_sample_size = last_neff_;

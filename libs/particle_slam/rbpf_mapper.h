@@ -22,12 +22,15 @@ struct UpdateGateOptions {
   double temporal_update_s = -1.0;
   bool match_between_steps = true;
   double refine_sigma = 0.0;  // m^2; > 0: the between-step match is then refined with this score sigma
+  // And then (iterations > 0) refined to sub-cell precision on point-to-line distances.
+  LineRefinementOptions refine_lines;
   template <class V> void visit(V& v) {
     v("linear_update_m", linear_update_m, options::Range(0.0, 1000.0));
     v("angular_update_rad", angular_update_rad, options::Range(0.0, 100.0));
     v("temporal_update_s", temporal_update_s, options::Range(-1.0, 1e6));
     v("match_between_steps", match_between_steps);
     v("refine_sigma", refine_sigma, options::Range(0.0, 10.0));
+    v("refine_lines", refine_lines);
   }
 };
 
@@ -73,6 +76,8 @@ struct RbpfStatus {
   int num_matched = 0;    // particle draws from the improved proposal
   int num_tracked = 0;    // of those, matches from the tracked start (proposal.tracked_start)
   int num_matched_between_steps = 0;  // scans between steps placed by a match
+  int num_line_refined_between_steps = 0;  // matches of scans (update.refine_lines) refined
+  int num_line_refined_draws = 0;          // particle matches (proposal.refine_lines) refined
   int num_reversed_odometry = 0;      // scans whose increment was taken reversed
   int num_constant_velocity = 0;      // scans whose increment was the previous one continued
   double effective_sample_size = 0.0;  // after the last step, before its resampling
@@ -131,6 +136,7 @@ class RbpfMapper : public mapping::Mapper {
   std::vector<ScanRecord> scans_;
   int num_dropped_scans_ = 0;
   int num_matched_between_ = 0;
+  int num_line_refined_ = 0;
   int num_reversed_ = 0;
   int num_constant_velocity_ = 0;
   int num_fallbacks_ = 0;

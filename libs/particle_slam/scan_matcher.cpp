@@ -3,6 +3,11 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+#include "core/angles.h"
+
 namespace cairn::particle_slam {
 
 MatchScan makeMatchScan(const mapping::RangeData& scan_base, double max_usable_range_m, int beam_skip,
@@ -124,6 +129,96 @@ double ScanMatcher::optimize(const CowGrid& grid, const Pose2& initial, const Ma
   } while (current_score > best_score || refinement < options_.refinements);
   *best = current;
   return best_score;
+}
+
+bool ScanMatcher::refineToLines(const CowGrid& grid, const Pose2& initial, const MatchScan& scan,
+                                const LineRefinementOptions& o, Pose2* refined) const {
+  *refined = initial;
+  if (o.iterations <= 0 || scan.empty()) return false;
+  const float threshold = static_cast<float>(options_.fullness_threshold);
+  const double r = grid.resolution();
+  auto occupied = [&](const Cell& cell) {
+    return cell.hits > 0 && static_cast<float>(cell.hits) > threshold * static_cast<float>(cell.visits);
+  };
+  auto mean = [&](int x, int y, const Cell& cell) {
+    return Eigen::Vector2d((x + 0.5) * r + cell.sum_dx / cell.hits, (y + 0.5) * r + cell.sum_dy / cell.hits);
+  };
+  const int k = options_.kernel_size;
+  const int n = o.neighbourhood_cells;
+  Eigen::Vector3d x(initial.x(), initial.y(), initial.yaw());
+  for (int iteration = 0; iteration < o.iterations; ++iteration) {
+    const double c = std::cos(x.z()), s = std::sin(x.z());
+    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d b = Eigen::Vector3d::Zero();
+    int used = 0;
+    for (size_t i = 0; i < scan.ends.size(); ++i) {
+      const Eigen::Vector2d& e = scan.ends[i];
+      const Eigen::Vector2d& f = scan.frees[i];
+      const Eigen::Vector2d hit(x.x() + c * e.x() - s * e.y(), x.y() + s * e.x() + c * e.y());
+      const Eigen::Vector2d free(x.x() + c * f.x() - s * f.y(), x.y() + s * f.x() + c * f.y());
+      const Eigen::Array2i ihit = grid.cellIndex(hit);
+      const Eigen::Array2i dfree = grid.cellIndex(free) - ihit;
+      // The association the score makes: the nearest occupied mean whose cell one step
+      // back along the beam is not occupied.
+      double best = std::numeric_limits<double>::max();
+      Eigen::Array2i best_cell(0, 0);
+      for (int yy = ihit.y() - k; yy <= ihit.y() + k; ++yy) {
+        for (int xx = ihit.x() - k; xx <= ihit.x() + k; ++xx) {
+          const Cell& cell = grid.cell(xx, yy);
+          if (!occupied(cell) || occupied(grid.cell(xx + dfree.x(), yy + dfree.y()))) continue;
+          const double d2 = (hit - mean(xx, yy, cell)).squaredNorm();
+          if (d2 < best) {
+            best = d2;
+            best_cell = Eigen::Array2i(xx, yy);
+          }
+        }
+      }
+      if (best == std::numeric_limits<double>::max()) continue;
+      // The line through the occupied means around it.
+      Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+      Eigen::Matrix2d outer = Eigen::Matrix2d::Zero();
+      int count = 0;
+      for (int yy = best_cell.y() - n; yy <= best_cell.y() + n; ++yy) {
+        for (int xx = best_cell.x() - n; xx <= best_cell.x() + n; ++xx) {
+          const Cell& cell = grid.cell(xx, yy);
+          if (!occupied(cell)) continue;
+          const Eigen::Vector2d m = mean(xx, yy, cell);
+          sum += m;
+          outer += m * m.transpose();
+          ++count;
+        }
+      }
+      if (count < 3) continue;
+      const Eigen::Vector2d centroid = sum / count;
+      const Eigen::Matrix2d covariance = outer / count - centroid * centroid.transpose();
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(covariance);
+      // A line, not a blob: the spread across it well below the spread along it.
+      if (!(eigen.eigenvalues()(0) < 0.1 * eigen.eigenvalues()(1))) continue;
+      const Eigen::Vector2d normal = eigen.eigenvectors().col(0);
+      const double residual = normal.dot(hit - centroid);
+      if (std::abs(residual) > o.max_residual_m) continue;
+      const double weight = std::abs(residual) <= o.huber_m ? 1.0 : o.huber_m / std::abs(residual);
+      const Eigen::Vector2d d_hit_d_yaw(-s * e.x() - c * e.y(), c * e.x() - s * e.y());
+      const Eigen::Vector3d J(normal.x(), normal.y(), normal.dot(d_hit_d_yaw));
+      H += weight * J * J.transpose();
+      b += weight * residual * J;
+      ++used;
+    }
+    if (used < o.min_beams) return false;
+    // Levenberg damping: a direction no line constrains (along a corridor) stays put.
+    H.diagonal() += 1e-6 * H.trace() * Eigen::Vector3d::Ones();
+    const Eigen::Vector3d delta = -H.ldlt().solve(b);
+    if (!delta.allFinite()) return false;
+    x += delta;
+    if (delta.head<2>().norm() < 1e-5 && std::abs(delta.z()) < 1e-5) break;
+  }
+  const Pose2 result(x.x(), x.y(), x.z());
+  if ((result.translation() - initial.translation()).norm() > o.max_shift_m ||
+      std::abs(wrapAngle(result.yaw() - initial.yaw())) > o.max_rotation_rad) {
+    return false;
+  }
+  *refined = result;
+  return true;
 }
 
 }  // namespace cairn::particle_slam
