@@ -32,6 +32,17 @@ local_slam:
                                        # MIT CSAIL, mis-stamped on Intel) where the scan sees the motion
     rotation_weight: 20.0              # Cartographer's 40 holds Ceres near the correlative search's angle step
     max_num_iterations: 20
+  scan_to_scan_matcher:                # point-to-line ICP of each node's scan against the node before's;
+    enabled: true                      # the pose graph keeps that relative pose between them (not in Cartographer)
+    max_correspondence_distance_m: 0.3 # halves each stage down to the minimum
+    min_correspondence_distance_m: 0.08
+    iterations_per_stage: 15
+    huber_m: 0.02
+    max_neighbour_gap_m: 0.15          # beam neighbours farther apart define no line
+    translation_prior_weight: 0.02     # toward local SLAM's step, where the lines do not fix it (corridors)
+    min_matched_fraction: 0.3          # else local SLAM's relative pose stands
+    max_correction_m: 0.1
+    max_correction_deg: 2.0
   motion_filter:
     max_time_s: 5.0
     max_distance_m: 0.2
@@ -54,6 +65,8 @@ pose_graph:
   matcher_rotation_weight: 1600.0
   local_slam_pose_translation_weight: 100000.0   # between consecutive nodes
   local_slam_pose_rotation_weight: 100000.0
+  scan_to_scan_translation_weight: 0.0      # consecutive nodes' scan-to-scan match (local_slam.scan_to_scan_matcher):
+  scan_to_scan_rotation_weight: 100000.0    # its rotation, weighed as local SLAM's (not in Cartographer)
   max_num_final_iterations: 200
   loop_closure_threads: 2          # searches of one node run in parallel; results keep a fixed order
   max_loop_closure_residual_m: 0.5 # loop closures the optimised graph is further than this from are

@@ -10,7 +10,7 @@ packages=(
   liblcm-dev libglib2.0-dev liblcm-bin liblcm-java libjchart2d-java default-jdk-headless
   libeigen3-dev libopencv-dev libopencv-contrib-dev libceres-dev libompl-dev
   libmsgpack-cxx-dev catch2 libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
-  nlohmann-json3-dev libcpp-httplib-dev libboost-dev libbz2-dev zlib1g-dev
+  nlohmann-json3-dev libcpp-httplib-dev libboost-dev libbz2-dev zlib1g-dev libnanoflann-dev
   iproute2 procps python3
   chromium
 )

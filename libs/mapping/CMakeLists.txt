@@ -1,5 +1,6 @@
 find_package(Ceres REQUIRED)
 find_package(msgpack REQUIRED CONFIG)
+find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)  # header-only (libnanoflann-dev): scan_to_scan_matcher.cpp
 
 cairn_library(mapping
   SOURCES
@@ -8,10 +9,11 @@ cairn_library(mapping
     precomputation_grid.cpp fast_correlative_scan_matcher.cpp
     relative_pose_cost.cpp sparse_pose_adjustment.cpp
     constraint_builder.cpp pose_graph.cpp local_slam.cpp occupancy_grid.cpp graph_slam.cpp
-    pose_graph_2d.cpp sesync_objective.cpp chordal_initialization.cpp scan_collator.cpp
+    pose_graph_2d.cpp sesync_objective.cpp chordal_initialization.cpp scan_collator.cpp scan_to_scan_matcher.cpp
     map_state.cpp map_state_decode.cpp slam_state.cpp
   DEPS cairn::core Ceres::ceres Eigen3::Eigen)
 target_link_libraries(cairn_mapping PRIVATE msgpackc-cxx)  # map_state.cpp only; the header has no msgpack
+target_include_directories(cairn_mapping PRIVATE ${NANOFLANN_INCLUDE_DIR})
 
 # Test-only helpers: a line-segment world and a simulated lidar.
 add_library(cairn_mapping_testing STATIC testing_world.cpp)
@@ -24,5 +26,5 @@ cairn_tests(mapping
     precomputation_grid_test.cpp fast_correlative_scan_matcher_test.cpp
     relative_pose_cost_test.cpp sparse_pose_adjustment_test.cpp
     local_slam_test.cpp occupancy_grid_test.cpp graph_slam_test.cpp graph_slam_options_test.cpp
-    pose_graph_2d_test.cpp scan_collator_test.cpp map_state_test.cpp pose_graph_test.cpp
+    pose_graph_2d_test.cpp scan_collator_test.cpp map_state_test.cpp pose_graph_test.cpp scan_to_scan_matcher_test.cpp
   DEPS cairn::mapping cairn_mapping_testing)

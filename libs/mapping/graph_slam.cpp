@@ -113,6 +113,7 @@ ScanResult GraphSlam::addScan(Utime utime, const RangeData& scan_base) {
   last_odometry_at_scan_ = odometryAt(utime);
   num_extra_predictions_taken_ += local.extra_prediction_taken ? 1 : 0;
   num_extra_predictions_indistinct_ += local.extra_predictions_indistinct;
+  num_scan_to_scan_rejected_ += local.scan_to_scan_rejected ? 1 : 0;
   result.T_local_base = local.T_local_base;
   result.T_map_base = snapshot->T_global_local * local.T_local_base;
   result.match_score = local.match_score;
@@ -179,6 +180,7 @@ MapperStatus GraphSlam::status() const {
   status.num_scans_without_odometry = num_scans_without_odometry_;
   status.num_extra_predictions_taken = num_extra_predictions_taken_;
   status.num_extra_predictions_indistinct = num_extra_predictions_indistinct_;
+  status.num_scan_to_scan_rejected = num_scan_to_scan_rejected_;
   status.num_nodes = static_cast<int>(nodes_.size());
   status.num_submaps = static_cast<int>(submaps_.size());
   status.num_constraints = snapshot->num_constraints;

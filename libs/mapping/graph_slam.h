@@ -72,6 +72,7 @@ class GraphSlam : public Mapper {
   int num_scans_without_odometry_ = 0;
   int num_extra_predictions_taken_ = 0;
   int num_extra_predictions_indistinct_ = 0;
+  int num_scan_to_scan_rejected_ = 0;
   std::optional<Pose2> last_odometry_at_scan_;
   // The MAP is rendered every few seconds while mapping; only the active submaps change
   // between optimisations.

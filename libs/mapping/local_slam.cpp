@@ -10,6 +10,7 @@ LocalSlam::LocalSlam(const LocalSlamOptions& options)
     : options_(options),
       real_time_matcher_(options.real_time_correlative_scan_matcher),
       ceres_matcher_(options.ceres_scan_matcher),
+      scan_to_scan_matcher_(options.scan_to_scan_matcher),
       motion_filter_(options.motion_filter),
       active_submaps_(options.submaps) {}
 
@@ -108,6 +109,18 @@ LocalSlamResult LocalSlam::addScan(Utime utime, const RangeData& scan_base, cons
   insertion.utime = utime;
   insertion.T_local_node = result.T_local_base;
   insertion.points_node = adaptiveVoxelFilter(filtered.returns, options_.loop_closure_adaptive_voxel_filter);
+  if (options_.scan_to_scan_matcher.enabled) {
+    if (last_node_) {
+      const auto matched = scan_to_scan_matcher_.match(last_node_->returns, filtered.returns,
+                                                       last_node_->T_local_node.between(result.T_local_base));
+      if (matched) {
+        insertion.T_previous_node = matched->T_reference_scan;
+      } else {
+        result.scan_to_scan_rejected = true;
+      }
+    }
+    last_node_ = NodeScan{result.T_local_base, filtered.returns};
+  }
   for (const auto& submap : active_submaps_.insert(transformRangeData(filtered, result.T_local_base))) {
     insertion.submaps.push_back(submap);
     insertion.finished.push_back(submap->finished());

@@ -6,6 +6,7 @@
 #include "mapping/motion_filter.h"
 #include "mapping/pose_graph.h"
 #include "mapping/real_time_correlative_scan_matcher.h"
+#include "mapping/scan_to_scan_matcher.h"
 #include "mapping/submap.h"
 
 namespace cairn::mapping {
@@ -70,6 +71,7 @@ struct LocalSlamOptions {
   // odometry's along-track step where the scan sees the motion (MIT CSAIL's odometry is 6%
   // short there, Intel's is stamped by arrival) and the correlative search's angle step.
   CeresScanMatcherOptions ceres_scan_matcher{1.0, 2.0, 20.0, 20};
+  ScanToScanMatcherOptions scan_to_scan_matcher;  // consecutive nodes' relative pose for the pose graph
   MotionFilterOptions motion_filter;
   SubmapOptions submaps;
   template <class V> void visit(V& v) {
@@ -83,6 +85,7 @@ struct LocalSlamOptions {
     v("extra_predictions", extra_predictions);
     v("real_time_correlative_scan_matcher", real_time_correlative_scan_matcher);
     v("ceres_scan_matcher", ceres_scan_matcher);
+    v("scan_to_scan_matcher", scan_to_scan_matcher);
     v("motion_filter", motion_filter);
     v("submaps", submaps);
   }
@@ -99,6 +102,7 @@ struct LocalSlamResult {
   double match_score = 0.0;
   bool extra_prediction_taken = false;  // an extra guess won over the prediction
   int extra_predictions_indistinct = 0;  // guesses that beat the prediction but were not distinct
+  bool scan_to_scan_rejected = false;    // a node whose scan-to-scan match was not trusted
   std::optional<NodeInsertion> insertion;  // set when the scan passed the motion filter
 };
 
@@ -117,8 +121,10 @@ class LocalSlam {
   const ActiveSubmaps& activeSubmaps() const { return active_submaps_; }
 
   // Persistence (map_state.h): local SLAM restored from a saved state, and what it saves.
-  LocalSlam(const LocalSlamOptions& options, const MotionFilterState& motion_filter, ActiveSubmaps active_submaps);
+  LocalSlam(const LocalSlamOptions& options, const MotionFilterState& motion_filter, ActiveSubmaps active_submaps,
+            std::optional<NodeScan> last_node);
   MotionFilterState motionFilterState() const { return motion_filter_.state(); }
+  const std::optional<NodeScan>& lastNode() const { return last_node_; }
 
   // Returns beyond max range become misses; misses are cut to missing_data_ray_length_m.
   RangeData filterRanges(const RangeData& scan_base) const;
@@ -131,8 +137,10 @@ class LocalSlam {
   LocalSlamOptions options_;
   RealTimeCorrelativeScanMatcher real_time_matcher_;
   CeresScanMatcher ceres_matcher_;
+  ScanToScanMatcher scan_to_scan_matcher_;
   MotionFilter motion_filter_;
   ActiveSubmaps active_submaps_;
+  std::optional<NodeScan> last_node_;  // the reference for the next node's scan-to-scan match
 };
 
 }  // namespace cairn::mapping

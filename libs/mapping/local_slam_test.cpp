@@ -63,6 +63,24 @@ TEST_CASE("local SLAM with a weak translation prior matches to within a fraction
   CHECK(std::abs(angleDiff(result.T_local_base.yaw(), truth.yaw())) < degToRad(0.3));
 }
 
+TEST_CASE("local SLAM gives each node its pose relative to the node before from their scans") {
+  const Pose2 truth(0.3, 0.1, degToRad(5.0));
+  const Pose2 predicted(0.35, 0.05, degToRad(8.0));
+  const LocalSlamResult result = matchAfterFiveViews(LocalSlamOptions{}, truth, predicted);
+  REQUIRE(result.insertion);
+  REQUIRE(result.insertion->T_previous_node);  // the node before is at the origin
+  const Pose2& scans = *result.insertion->T_previous_node;
+  CHECK((scans.translation() - truth.translation()).norm() < 0.01);
+  CHECK(std::abs(angleDiff(scans.yaw(), truth.yaw())) < degToRad(0.05));
+  CHECK_FALSE(result.scan_to_scan_rejected);
+
+  LocalSlamOptions off;
+  off.scan_to_scan_matcher.enabled = false;
+  const LocalSlamResult without = matchAfterFiveViews(off, truth, predicted);
+  REQUIRE(without.insertion);
+  CHECK_FALSE(without.insertion->T_previous_node);
+}
+
 TEST_CASE("local SLAM takes an extra guess only where the scan tells it from poses along the step") {
   const Pose2 truth(0.3, 0.1, degToRad(5.0));
   const Pose2 predicted(-0.15, 0.1, degToRad(5.0));  // 0.45 m off: outside the correlative window

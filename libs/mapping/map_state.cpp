@@ -18,14 +18,15 @@ namespace {
 //   options_yaml          the GraphSlamOptions as YAML
 //   submaps               [T_local_submap, T_global_submap, num_range_data, finished, resolution_m,
 //                          origin_x_m, origin_y_m, width, height, cells (bin, float32, 0 = unknown)]
-//   nodes                 [utime, T_local_node, T_global_node, [submap ids], points (bin, float32 x y)]
+//   nodes                 [utime, T_local_node, T_global_node, [submap ids], points (bin, float32 x y),
+//                          T_previous_node (nil or pose)]
 //   constraints           [submap, node, T_submap_node, loop_closure, translation_weight, rotation_weight]
 //                         (weights as the optimiser applies them from the options; stored for tools)
 //   samplers              [submap, num_pulses, num_samples]
 //   T_global_local, nodes_since_optimization, num_optimizations, num_loop_closure_searches,
 //   num_loop_closures_dropped,
 //   last_optimization_s, active_submaps [ids], motion_filter [has_last, last_utime, last_pose,
-//   num_passed, num_total], odometry [[utime, pose]], scans [[utime, T_local_base, nearest_node]],
+//   num_passed, num_total], last_node_scan (nil or [T_local_node, returns (bin, float32 x y)]), odometry [[utime, pose]], scans [[utime, T_local_base, nearest_node]],
 //   num_dropped_scans, num_scans_without_odometry, last_odometry_at_scan (nil or pose)
 // A pose is [x_m, y_m, yaw_rad] with yaw in [-pi, pi].
 
@@ -59,12 +60,14 @@ void packSubmap(Packer& p, const SubmapData& s) {
 }
 
 void packNode(Packer& p, const NodeData& n) {
-  p.pack_array(5);
+  p.pack_array(6);
   p.pack(n.utime);
   packPose(p, n.T_local_node);
   packPose(p, n.T_global_node);
   p.pack(n.submaps);
   packFloats(p, n.points_node.empty() ? nullptr : n.points_node.front().data(), 2 * n.points_node.size());
+  if (n.T_previous_node) packPose(p, *n.T_previous_node);
+  else p.pack_nil();
 }
 
 template <class T, class F> void packAll(Packer& p, const char* key, const std::vector<T>& records, F pack_one) {
@@ -81,7 +84,7 @@ std::string encodeMapState(const MapState& state) {
   p.pack_array(3);
   p.pack(kMapStateMagic);
   p.pack(kMapStateVersion);
-  p.pack_map(18);  // the keys below
+  p.pack_map(19);  // the keys below
   p.pack("options_yaml");
   p.pack(options::toYaml(state.options));
   const PoseGraphState& graph = state.pose_graph;
@@ -125,6 +128,14 @@ std::string encodeMapState(const MapState& state) {
   packPose(p, filter.last_pose);
   p.pack(filter.num_passed);
   p.pack(filter.num_total);
+  p.pack("last_node_scan");
+  if (const auto& last = state.local_slam.last_node) {
+    p.pack_array(2);
+    packPose(p, last->T_local_node);
+    packFloats(p, last->returns.empty() ? nullptr : last->returns.front().data(), 2 * last->returns.size());
+  } else {
+    p.pack_nil();
+  }
   packAll(p, "odometry", state.odometry, [](Packer& q, const std::pair<Utime, Pose2>& sample) {
     q.pack_array(2);
     q.pack(sample.first);

@@ -31,7 +31,7 @@ constexpr char kMapStateMagic[] = "CAIRN_MAP_STATE";
 // 2: num_scans_without_odometry. 3: num_loop_closures_dropped (and the option
 // pose_graph.max_loop_closure_residual_m in options_yaml). Other versions are refused (the options are strict YAML, so
 // a state from another build's options would not load cleanly anyway): map the log again.
-constexpr int kMapStateVersion = 3;
+constexpr int kMapStateVersion = 4;
 
 class MapStateError : public std::runtime_error {
  public:
@@ -44,6 +44,7 @@ struct NodeData {
   Pose2 T_global_node;
   PointCloud points_node;    // the loop-closure points, in the node frame
   std::vector<int> submaps;  // ids of the submaps the node went into
+  std::optional<Pose2> T_previous_node;  // the scan-to-scan relative pose, when trusted
 };
 
 struct SubmapData {
@@ -74,6 +75,7 @@ struct PoseGraphState {
 struct LocalSlamState {
   MotionFilterState motion_filter;
   std::vector<int> active_submaps;  // ids, oldest first: the last one or two submaps
+  std::optional<NodeScan> last_node;  // the next node's scan-to-scan reference
 };
 
 struct ScanData {

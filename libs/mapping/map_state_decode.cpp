@@ -113,6 +113,19 @@ class Reader {
     return values;
   }
 
+  // x y pairs (float32), each within kMaxCoordinate_m.
+  PointCloud points(const msgpack::object& o, const std::string& what) const {
+    const std::vector<float> xy = floats(o, what);
+    if (xy.size() % 2 != 0) fail(what, "an odd number of coordinates");
+    PointCloud result;
+    result.reserve(xy.size() / 2);
+    for (size_t k = 0; k < xy.size(); k += 2) {
+      if (std::abs(xy[k]) > kMaxCoordinate_m || std::abs(xy[k + 1]) > kMaxCoordinate_m) fail(what, "a point too far out");
+      result.emplace_back(xy[k], xy[k + 1]);
+    }
+    return result;
+  }
+
   template <class F> void each(const msgpack::object& body, const char* k, int fields, F read_one) const {
     const auto& records = array(key(body, k), k);
     for (uint32_t i = 0; i < records.size; ++i) {
@@ -160,7 +173,7 @@ void readSubmaps(const Reader& r, const msgpack::object& body, const GraphSlamOp
 void readGraph(const Reader& r, const msgpack::object& body, MapState* state) {
   PoseGraphState& graph = state->pose_graph;
   const size_t num_submaps = graph.submaps.size();
-  r.each(body, "nodes", 5, [&](const msgpack::object* f, const std::string& what) {
+  r.each(body, "nodes", 6, [&](const msgpack::object* f, const std::string& what) {
     NodeData node;
     node.utime = r.utime(f[0], what + ".utime");
     if (!graph.nodes.empty() && node.utime < graph.nodes.back().utime) r.fail(what + ".utime", "older than the node before");
@@ -169,12 +182,11 @@ void readGraph(const Reader& r, const msgpack::object& body, MapState* state) {
     const auto& ids = r.array(f[3], what + ".submaps");
     if (ids.size == 0) r.fail(what + ".submaps", "a node in no submap");
     for (uint32_t k = 0; k < ids.size; ++k) node.submaps.push_back(r.index(ids.ptr[k], what + ".submaps", num_submaps));
-    const std::vector<float> xy = r.floats(f[4], what + ".points");
-    if (xy.size() % 2 != 0) r.fail(what + ".points", "an odd number of coordinates");
-    for (float v : xy) {
-      if (std::abs(v) > kMaxCoordinate_m) r.fail(what + ".points", "a point too far out");
+    node.points_node = r.points(f[4], what + ".points");
+    if (f[5].type != msgpack::type::NIL) {
+      if (graph.nodes.empty()) r.fail(what + ".T_previous_node", "the first node has no node before");
+      node.T_previous_node = r.pose(f[5], what + ".T_previous_node");
     }
-    for (size_t k = 0; k < xy.size(); k += 2) node.points_node.emplace_back(xy[k], xy[k + 1]);
     graph.nodes.push_back(std::move(node));
   });
   r.each(body, "constraints", 6, [&](const msgpack::object* f, const std::string& what) {
@@ -237,6 +249,14 @@ void readLocalSlam(const Reader& r, const msgpack::object& body, MapState* state
   filter.last_pose = r.pose(f[2], "motion_filter.last_pose");
   filter.num_total = r.count(f[4], "motion_filter.num_total");
   filter.num_passed = static_cast<int>(r.integer(f[3], "motion_filter.num_passed", 0, filter.num_total));
+  const msgpack::object& last = r.key(body, "last_node_scan");
+  if (last.type != msgpack::type::NIL) {
+    const auto* l = r.array(last, "last_node_scan", 2).ptr;
+    NodeScan scan;
+    scan.T_local_node = r.pose(l[0], "last_node_scan.T_local_node");
+    scan.returns = r.points(l[1], "last_node_scan.returns");
+    state->local_slam.last_node = std::move(scan);
+  }
 }
 
 void readRecords(const Reader& r, const msgpack::object& body, MapState* state) {

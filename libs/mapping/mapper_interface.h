@@ -46,6 +46,7 @@ struct MapperStatus {
   // and guesses that beat the prediction but could not be told from poses along the step.
   int num_extra_predictions_taken = 0;
   int num_extra_predictions_indistinct = 0;
+  int num_scan_to_scan_rejected = 0;  // nodes whose scan-to-scan match was not trusted (this run)
 };
 
 // A SLAM back end fed with odometry and scans: graph SLAM now, a particle filter later.

@@ -101,7 +101,7 @@ void PoseGraph::process(Work work) {
 void PoseGraph::addNodeToGraph(NodeInsertion insertion) {
   const int node_index = static_cast<int>(nodes_.size());
   NodeState node{insertion.utime, insertion.T_local_node, T_global_local_ * insertion.T_local_node,
-                 std::move(insertion.points_node), {}};
+                 std::move(insertion.points_node), {}, insertion.T_previous_node};
   std::vector<int> newly_finished;
   for (size_t k = 0; k < insertion.submaps.size(); ++k) {
     const auto& submap = insertion.submaps[k];
@@ -215,12 +215,19 @@ SpaSummary PoseGraph::solve(int max_num_iterations) {
   for (const auto& c : constraints_) {
     constraints.push_back({c.submap, num_submaps + c.node, c.T_submap_node, c.loop_closure ? inter : intra, c.loop_closure});
   }
-  // Consecutive nodes keep their local-SLAM relative pose.
+  // Consecutive nodes keep their local-SLAM relative pose and, where their scans matched,
+  // also the scans' relative pose (by default its rotation only).
   const Eigen::Matrix3d local = weightsToSqrtInformation(options_.local_slam_pose_translation_weight,
                                                          options_.local_slam_pose_rotation_weight);
+  const Eigen::Matrix3d scan_to_scan = weightsToSqrtInformation(options_.scan_to_scan_translation_weight,
+                                                                options_.scan_to_scan_rotation_weight);
   for (size_t n = 1; n < nodes_.size(); ++n) {
     constraints.push_back({num_submaps + static_cast<int>(n) - 1, num_submaps + static_cast<int>(n),
                            nodes_[n - 1].T_local_node.between(nodes_[n].T_local_node), local, false});
+    if (nodes_[n].T_previous_node) {
+      constraints.push_back({num_submaps + static_cast<int>(n) - 1, num_submaps + static_cast<int>(n),
+                             *nodes_[n].T_previous_node, scan_to_scan, false});
+    }
   }
   SpaOptions spa = options_.optimization;
   spa.max_num_iterations = max_num_iterations;

@@ -26,6 +26,13 @@ struct PoseGraphOptions {
   double matcher_rotation_weight = 1.6e3;
   double local_slam_pose_translation_weight = 1e5;
   double local_slam_pose_rotation_weight = 1e5;
+  // Not in Cartographer: the relative pose of consecutive nodes from matching their scans
+  // (local_slam.scan_to_scan_matcher), as a second constraint between them. With equal
+  // rotation weights the rotation between them is the mean of local SLAM's and the scans'.
+  // The translation stays local SLAM's: on Intel, the scans' full relative pose put the long
+  // relations at 0.048 m against 0.026 m.
+  double scan_to_scan_translation_weight = 0.0;
+  double scan_to_scan_rotation_weight = 1e5;
   int max_num_final_iterations = 200;
   int loop_closure_threads = 2;  // searches of one node insertion run on this many threads
   // After each optimisation, loop closures whose optimised residual (the translation between
@@ -44,6 +51,8 @@ struct PoseGraphOptions {
     v("matcher_rotation_weight", matcher_rotation_weight, options::AtLeast(0.0));
     v("local_slam_pose_translation_weight", local_slam_pose_translation_weight, options::AtLeast(0.0));
     v("local_slam_pose_rotation_weight", local_slam_pose_rotation_weight, options::AtLeast(0.0));
+    v("scan_to_scan_translation_weight", scan_to_scan_translation_weight, options::AtLeast(0.0));
+    v("scan_to_scan_rotation_weight", scan_to_scan_rotation_weight, options::AtLeast(0.0));
     v("max_num_final_iterations", max_num_final_iterations, options::AtLeast(1));
     v("loop_closure_threads", loop_closure_threads, options::Range(1, 64));
     v("max_loop_closure_residual_m", max_loop_closure_residual_m, options::AtLeast(0.0));
@@ -58,6 +67,9 @@ struct NodeInsertion {
   Utime utime = 0;
   Pose2 T_local_node;
   PointCloud points_node;
+  // The node's pose relative to the node before, from matching their scans (empty: local
+  // SLAM's relative pose stands).
+  std::optional<Pose2> T_previous_node;
   std::vector<std::shared_ptr<const Submap>> submaps;
   std::vector<bool> finished;
 };
@@ -114,6 +126,7 @@ class PoseGraph {
     Pose2 T_global_node;
     PointCloud points;
     std::vector<int> submaps;
+    std::optional<Pose2> T_previous_node;
   };
   struct SubmapState {
     std::shared_ptr<const Submap> submap;

@@ -135,6 +135,9 @@ Optimized optimizeGraph(const PoseGraphState& graph, double max_loop_closure_res
   PoseGraphOptions options = testing::loopWorldSlamOptions(false).pose_graph;
   options.deterministic_lag_nodes = 0;
   options.max_loop_closure_residual_m = max_loop_closure_residual_m;
+  // Without the scan-to-scan rotations, which stiffen the chain of nodes so much that the
+  // wrong closure's pull (what this measures) is only about 2 mm.
+  options.scan_to_scan_rotation_weight = 0.0;
   PoseGraph pose_graph(options, graph, {});
   pose_graph.runFinalOptimization();
   return {pose_graph.captureState(), pose_graph.snapshot()};

@@ -31,8 +31,9 @@ void ConstraintBuilder::restoreCounters(const std::vector<SubmapSamplerCounts>& 
 }
 
 LocalSlam::LocalSlam(const LocalSlamOptions& options, const MotionFilterState& motion_filter,
-                     ActiveSubmaps active_submaps)
+                     ActiveSubmaps active_submaps, std::optional<NodeScan> last_node)
     : LocalSlam(options) {
+  last_node_ = std::move(last_node);
   motion_filter_ = MotionFilter(options.motion_filter, motion_filter);
   active_submaps_ = std::move(active_submaps);
 }
@@ -42,7 +43,7 @@ PoseGraph::PoseGraph(const PoseGraphOptions& options, const PoseGraphState& stat
     : PoseGraph(options) {
   std::lock_guard<std::mutex> lock(queue_mutex_);  // the worker reads its state only after taking this lock
   for (const NodeData& n : state.nodes) {
-    nodes_.push_back({n.utime, n.T_local_node, n.T_global_node, n.points_node, n.submaps});
+    nodes_.push_back({n.utime, n.T_local_node, n.T_global_node, n.points_node, n.submaps, n.T_previous_node});
   }
   for (const SubmapData& s : state.submaps) submaps_.push_back({s.submap, s.T_global_submap, s.submap->finished()});
   for (const auto& submap : active_submaps) submaps_[static_cast<size_t>(submap->id())].submap = submap;
@@ -64,7 +65,7 @@ PoseGraphState PoseGraph::captureState() {
   queue_changed_.wait(lock, [this] { return queue_.empty() && !busy_; });
   PoseGraphState state;
   for (const NodeState& n : nodes_) {
-    state.nodes.push_back({n.utime, n.T_local_node, n.T_global_node, n.points, n.submaps});
+    state.nodes.push_back({n.utime, n.T_local_node, n.T_global_node, n.points, n.submaps, n.T_previous_node});
   }
   for (const SubmapState& s : submaps_) state.submaps.push_back({stableCopy(s.submap), s.T_global_submap});
   for (const Constraint& c : constraints_) state.constraints.push_back({c.submap, c.node, c.T_submap_node, c.loop_closure});
@@ -94,7 +95,7 @@ ActiveSubmaps restoreActiveSubmaps(const MapState& state) {
 
 GraphSlam::GraphSlam(const MapState& state, const GraphSlamOptions& options)
     : options_(options),
-      local_slam_(options.local_slam, state.local_slam.motion_filter, restoreActiveSubmaps(state)),
+      local_slam_(options.local_slam, state.local_slam.motion_filter, restoreActiveSubmaps(state), state.local_slam.last_node),
       pose_graph_(options.pose_graph, state.pose_graph, local_slam_.activeSubmaps().submaps()),
       odometry_(state.odometry.begin(), state.odometry.end()),
       num_dropped_scans_(state.num_dropped_scans),
@@ -111,6 +112,7 @@ MapState GraphSlam::captureState() {
   state.options = options_;
   state.pose_graph = pose_graph_.captureState();
   state.local_slam.motion_filter = local_slam_.motionFilterState();
+  state.local_slam.last_node = local_slam_.lastNode();
   for (const auto& submap : local_slam_.activeSubmaps().submaps()) state.local_slam.active_submaps.push_back(submap->id());
   state.odometry.assign(odometry_.begin(), odometry_.end());
   for (const ScanRecord& scan : scans_) state.scans.push_back({scan.utime, scan.T_local_base, scan.nearest_node});

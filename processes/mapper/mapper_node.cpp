@@ -309,12 +309,12 @@ void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
   spdlog::info("mapper: {} scans, {} nodes, {} submaps, {} loop closures; local SLAM per scan median {:.2f} ms, "
                "p99 {:.2f} ms; peak RSS {:.0f} MB; beams: {} returns, {} misses, {} invalid; scans: {} out of order, "
                "{} without odometry, {} placed from an extra guess ({} indistinct guesses not taken); map rendered {} "
-               "times; {} loop closures dropped by the optimised graph",
+               "times; {} loop closures dropped by the optimised graph; {} nodes without a trusted scan-to-scan match",
                s.num_scans, s.num_nodes, s.num_submaps, s.num_loop_closures, 1e3 * percentile(state.latencies_s, 0.5),
                1e3 * percentile(state.latencies_s, 0.99), usage.ru_maxrss / 1024.0, state.beams.returns,
                state.beams.misses, state.beams.invalid, s.num_dropped_scans, s.num_scans_without_odometry,
                s.num_extra_predictions_taken, s.num_extra_predictions_indistinct, state.num_map_renders,
-               s.num_loop_closures_dropped);
+               s.num_loop_closures_dropped, s.num_scan_to_scan_rejected);
   if (state.deskew.enabled) {
     const DeskewCounts& d = state.deskew_counts;
     spdlog::info("mapper: de-skew: {} sweeps de-skewed, {} without odometry covering them (as recorded), {} without "
