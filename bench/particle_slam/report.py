@@ -11,6 +11,7 @@ import glob
 import json
 import os
 import re
+import subprocess
 import sys
 
 DATASETS = ["intel", "fr079", "mit-csail"]
@@ -59,6 +60,7 @@ def load_cells(out):
             "fallback_fraction": st["fallback_draws"] / max(1, st["fallback_draws"] + st["proposal_draws"]),
             "ms_per_step": st["ms_per_step"], "map_tiles_mb": st["map_tiles_mb"],
             "reversed_odometry": st.get("reversed_odometry"),
+            "run_at": os.path.getmtime(os.path.join(cell_dir, "eval.json")),
             # Cells run before run.sh recorded the commit (at or before 8711345, base_link poses).
             "commit": (open(os.path.join(cell_dir, "commit.txt")).read().strip()
                        if os.path.exists(os.path.join(cell_dir, "commit.txt")) else "old"),
@@ -117,8 +119,27 @@ def seed_table(all_cells):
     return "\n".join(lines) + "\n"
 
 
-def svg(cells):
-    """Two rows of panels: translation error and CPU time against particles, one column per dataset."""
+FILTER_PATHS = ["libs/particle_slam", "bench/particle_slam/bench_rbpf.cpp", "configs/mapper/rbpf.yaml",
+                "configs/mapper/rbpf_intel.yaml", "configs/mapper/rbpf_fr079.yaml", "configs/mapper/rbpf_mit-csail.yaml"]
+
+
+def same_filter(a, b):
+    """Whether cells run at commits a and b ran the same particle filter (its sources and configs)."""
+    if a == b:
+        return True
+    if a in ("old", "") or b in ("old", "") or a.endswith("+") or b.endswith("+"):
+        return False
+    try:
+        return subprocess.run(["git", "diff", "--quiet", a, b, "--"] + FILTER_PATHS,
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode == 0
+    except OSError:
+        return False
+
+
+def svg(cells, current):
+    """Two rows of panels: translation error and CPU time against particles, one column per dataset.
+    Cells that ran the newest cell's filter (same particle-filter sources and configs) are joined by lines;
+    older ones are hollow circles."""
     pw, ph, ml, mt, gap = 260, 180, 60, 40, 70
     width = ml + len(DATASETS) * (pw + gap)
     height = mt + 2 * (ph + gap) + 20
@@ -156,18 +177,21 @@ def svg(cells):
                 out.append(f'<line x1="{x0}" y1="{g:.1f}" x2="{x0 + pw}" y2="{g:.1f}" stroke="#999" stroke-dasharray="4,3"/>')
                 out.append(f'<text x="{x0 + pw - 4}" y="{g - 4:.1f}" text-anchor="end" fill="#777">GMapping 50 [K09]</text>')
             for s, color in COLORS.items():
-                pts = sorted((c["particles"], c["translation_m"]["mean"] if key == "err" else c["cpu_s"])
-                             for c in mine if c["minimum_score"] == s)
+                pts = sorted((c["particles"], c["translation_m"]["mean"] if key == "err" else c["cpu_s"],
+                              c["current"]) for c in mine if c["minimum_score"] == s)
                 if not pts:
                     continue
-                if len(pts) > 1:
-                    path = " ".join(f"{px(i, n):.1f},{py(v):.1f}" for n, v in pts)
+                now = [(n, v) for n, v, is_current in pts if is_current]
+                if len(now) > 1:
+                    path = " ".join(f"{px(i, n):.1f},{py(v):.1f}" for n, v in now)
                     out.append(f'<polyline points="{path}" fill="none" stroke="{color}" stroke-width="1.5"/>')
-                for n, v in pts:
-                    out.append(f'<circle cx="{px(i, n):.1f}" cy="{py(v):.1f}" r="3" fill="{color}"/>')
+                for n, v, is_current in pts:
+                    fill = color if is_current else "white"
+                    out.append(f'<circle cx="{px(i, n):.1f}" cy="{py(v):.1f}" r="3" fill="{fill}" stroke="{color}"/>')
     for k, (s, color) in enumerate(COLORS.items()):
         out.append(f'<circle cx="{ml + k * 130}" cy="{height - 12}" r="4" fill="{color}"/>')
         out.append(f'<text x="{ml + k * 130 + 8}" y="{height - 8}">minimum_score {s}</text>')
+    out.append(f'<text x="{ml + len(COLORS) * 130}" y="{height - 8}">filled: the filter of commit {current}; hollow: older filters</text>')
     out.append("</svg>")
     return "\n".join(out) + "\n"
 
@@ -175,6 +199,9 @@ def svg(cells):
 def main():
     out = sys.argv[1]
     all_cells = load_cells(out)
+    current = max(all_cells, key=lambda c: c["run_at"])["commit"] if all_cells else ""
+    for c in all_cells:
+        c["current"] = same_filter(c["commit"], current)
     cells = [c for c in all_cells if c["seed"] == 1]
     table = markdown(cells) + seed_table(all_cells)
     open(os.path.join(out, "study.md"), "w").write(table)
@@ -184,7 +211,7 @@ def main():
                "reference": {d: {"translation_mean_m": m, "translation_std_m": s, "source": "K09 via ../shared/data/README.md"}
                              for d, (m, s) in GMAPPING.items()},
                "cells": all_cells}, open(os.path.join(out, "study.json"), "w"), indent=2)
-    open(os.path.join(out, "study.svg"), "w").write(svg(cells))
+    open(os.path.join(out, "study.svg"), "w").write(svg(cells, current))
     print(table)
     print(f"wrote {out}/study.md, study.json, study.svg ({len(all_cells)} cells, {len(cells)} at seed 1)")
 
