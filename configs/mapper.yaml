@@ -66,7 +66,7 @@ pose_graph:
   local_slam_pose_translation_weight: 100000.0   # between consecutive nodes
   local_slam_pose_rotation_weight: 100000.0
   scan_to_scan_translation_weight: 0.0      # consecutive nodes' scan-to-scan match (local_slam.scan_to_scan_matcher):
-  scan_to_scan_rotation_weight: 100000.0    # its rotation, weighed as local SLAM's (not in Cartographer)
+  scan_to_scan_rotation_weight: 50000.0     # its rotation, at half local SLAM's weight (not in Cartographer)
   max_num_final_iterations: 200
   loop_closure_threads: 2          # searches of one node run in parallel; results keep a fixed order
   max_loop_closure_residual_m: 0.5 # loop closures the optimised graph is further than this from are

@@ -27,12 +27,14 @@ struct PoseGraphOptions {
   double local_slam_pose_translation_weight = 1e5;
   double local_slam_pose_rotation_weight = 1e5;
   // Not in Cartographer: the relative pose of consecutive nodes from matching their scans
-  // (local_slam.scan_to_scan_matcher), as a second constraint between them. With equal
-  // rotation weights the rotation between them is the mean of local SLAM's and the scans'.
-  // The translation stays local SLAM's: on Intel, the scans' full relative pose put the long
-  // relations at 0.048 m against 0.026 m.
+  // (local_slam.scan_to_scan_matcher), as a second constraint between them. At half local
+  // SLAM's rotation weight the rotation between them goes a third of the way from local
+  // SLAM's to the scans'. Intel (m / deg) at 0.5e5 / 1e5 / 2e5: 0.0210 / 0.349, 0.0217 /
+  // 0.361, 0.0252 / 0.456 (MIT CSAIL's rotation 0.356 / 0.340 / 0.345): half keeps away from
+  // where Intel breaks. The translation stays local SLAM's: on Intel, the scans' full
+  // relative pose put the long relations at 0.048 m against 0.026 m.
   double scan_to_scan_translation_weight = 0.0;
-  double scan_to_scan_rotation_weight = 1e5;
+  double scan_to_scan_rotation_weight = 5e4;
   int max_num_final_iterations = 200;
   int loop_closure_threads = 2;  // searches of one node insertion run on this many threads
   // After each optimisation, loop closures whose optimised residual (the translation between
