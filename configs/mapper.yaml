@@ -32,8 +32,8 @@ local_slam:
                                        # MIT CSAIL, mis-stamped on Intel) where the scan sees the motion
     rotation_weight: 20.0              # Cartographer's 40 holds Ceres near the correlative search's angle step
     max_num_iterations: 20
-  scan_to_scan_matcher:                # point-to-line ICP of each node's scan against the node before's;
-    enabled: true                      # the pose graph keeps that relative pose between them (not in Cartographer)
+  scan_to_scan_matcher:                # point-to-line ICP of each node's scan against the node before's; the pose
+    enabled: true                      # graph adds it beside local SLAM's (pose_graph.scan_to_scan_*; not in Cartographer)
     max_correspondence_distance_m: 0.3 # halves each stage down to the minimum
     min_correspondence_distance_m: 0.08
     iterations_per_stage: 15

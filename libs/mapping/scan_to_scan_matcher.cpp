@@ -8,6 +8,7 @@
 #include <nanoflann.hpp>
 
 #include "core/angles.h"
+#include "mapping/point_to_line.h"
 
 namespace cairn::mapping {
 namespace {
@@ -55,9 +56,7 @@ std::optional<ScanToScanMatch> ScanToScanMatcher::match(const PointCloud& refere
     bool converged = false;
     for (int it = 0; it < options_.iterations_per_stage && !converged; ++it) {
       const double c = std::cos(x[2]), s = std::sin(x[2]);
-      Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
-      Eigen::Vector3d g = Eigen::Vector3d::Zero();
-      int matched = 0;
+      PointToLineSystem system;
       for (const Eigen::Vector2f& q : scan) {
         const Eigen::Vector2d p(c * q.x() - s * q.y() + x[0], s * q.x() + c * q.y() + x[1]);
         const float query[2] = {static_cast<float>(p.x()), static_cast<float>(p.y())};
@@ -66,18 +65,13 @@ std::optional<ScanToScanMatch> ScanToScanMatcher::match(const PointCloud& refere
         if (tree.knnSearch(query, 1, &nearest, &distance_sq) != 1 || distance_sq > max_distance_sq) continue;
         const Eigen::Vector2d& n = normals[nearest];
         if (n.isZero()) continue;
-        const double e = n.dot(p - reference[nearest].cast<double>());
-        const Eigen::Vector3d J(n.x(), n.y(), n.dot(Eigen::Vector2d(-s * q.x() - c * q.y(), c * q.x() - s * q.y())));
-        const double w = std::abs(e) <= options_.huber_m ? 1.0 : options_.huber_m / std::abs(e);
-        H += w * J * J.transpose();
-        g += w * e * J;
-        ++matched;
+        system.add(q.cast<double>(), c, s, n, n.dot(p - reference[nearest].cast<double>()), options_.huber_m);
       }
-      result.matched = matched;
-      if (matched < 3) return std::nullopt;
+      result.matched = system.count;
+      if (system.count < 3) return std::nullopt;
       // The mean cost, plus the pull toward the starting translation.
-      H /= matched;
-      g /= matched;
+      Eigen::Matrix3d H = system.H / system.count;
+      Eigen::Vector3d g = system.g / system.count;
       const double lambda = options_.translation_prior_weight;
       H(0, 0) += lambda;
       H(1, 1) += lambda;
@@ -85,7 +79,6 @@ std::optional<ScanToScanMatch> ScanToScanMatcher::match(const PointCloud& refere
       const Eigen::Vector3d step = -H.ldlt().solve(g);
       if (!step.allFinite()) return std::nullopt;
       x += step;
-      ++result.iterations;
       converged = step.head<2>().norm() < 1e-6 && std::abs(step[2]) < 1e-6;
     }
     if (max_distance <= options_.min_correspondence_distance_m) break;

@@ -11,8 +11,9 @@ namespace cairn::mapping {
 // Point-to-line ICP of a node's scan against the previous node's scan. Local SLAM places
 // each scan against a 5 cm probability grid; two raw scans a few tenths of a second apart
 // fix their relative rotation more precisely (on the Kuemmerle logs' short relations,
-// 0.29-0.36 deg against local SLAM's 0.35-0.38 deg), and the pose graph keeps this
-// relative pose between consecutive nodes instead of local SLAM's.
+// 0.29-0.36 deg against local SLAM's 0.35-0.38 deg). The pose graph adds this relative pose
+// as a second constraint between consecutive nodes, beside local SLAM's
+// (pose_graph.scan_to_scan_*_weight; by default its rotation only).
 struct ScanToScanMatcherOptions {
   bool enabled = true;
   // Correspondences farther than this are ignored; the distance halves at each stage
@@ -59,7 +60,6 @@ struct NodeScan {
 struct ScanToScanMatch {
   Pose2 T_reference_scan;  // the scan's pose in the reference scan's frame
   int matched = 0;         // points with a correspondence at the last iteration
-  int iterations = 0;
 };
 
 class ScanToScanMatcher {

@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "core/angles.h"
+#include "mapping/point_to_line.h"
 
 namespace cairn::particle_slam {
 
@@ -148,9 +149,7 @@ bool ScanMatcher::refineToLines(const CowGrid& grid, const Pose2& initial, const
   Eigen::Vector3d x(initial.x(), initial.y(), initial.yaw());
   for (int iteration = 0; iteration < o.iterations; ++iteration) {
     const double c = std::cos(x.z()), s = std::sin(x.z());
-    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d b = Eigen::Vector3d::Zero();
-    int used = 0;
+    mapping::PointToLineSystem system;
     for (size_t i = 0; i < scan.ends.size(); ++i) {
       const Eigen::Vector2d& e = scan.ends[i];
       const Eigen::Vector2d& f = scan.frees[i];
@@ -197,17 +196,12 @@ bool ScanMatcher::refineToLines(const CowGrid& grid, const Pose2& initial, const
       const Eigen::Vector2d normal = eigen.eigenvectors().col(0);
       const double residual = normal.dot(hit - centroid);
       if (std::abs(residual) > o.max_residual_m) continue;
-      const double weight = std::abs(residual) <= o.huber_m ? 1.0 : o.huber_m / std::abs(residual);
-      const Eigen::Vector2d d_hit_d_yaw(-s * e.x() - c * e.y(), c * e.x() - s * e.y());
-      const Eigen::Vector3d J(normal.x(), normal.y(), normal.dot(d_hit_d_yaw));
-      H += weight * J * J.transpose();
-      b += weight * residual * J;
-      ++used;
+      system.add(e, c, s, normal, residual, o.huber_m);
     }
-    if (used < o.min_beams) return false;
+    if (system.count < o.min_beams) return false;
     // Levenberg damping: a direction no line constrains (along a corridor) stays put.
-    H.diagonal() += 1e-6 * H.trace() * Eigen::Vector3d::Ones();
-    const Eigen::Vector3d delta = -H.ldlt().solve(b);
+    system.H.diagonal() += 1e-6 * system.H.trace() * Eigen::Vector3d::Ones();
+    const Eigen::Vector3d delta = -system.H.ldlt().solve(system.g);
     if (!delta.allFinite()) return false;
     x += delta;
     if (delta.head<2>().norm() < 1e-5 && std::abs(delta.z()) < 1e-5) break;
