@@ -55,7 +55,8 @@ bool Navigator::setMap(const OccupancyGrid& grid) {
 bool Navigator::setGoal(const Eigen::Vector2d& goal_map, double tolerance_m) {
   PlanStatus check = checkEndpoints(static_costmap_, goal_map, goal_map);
   if (check == PlanStatus::kStartInCollision) check = PlanStatus::kGoalInCollision;  // start == goal here
-  if (check == PlanStatus::kSolved && !(std::isfinite(tolerance_m))) check = PlanStatus::kInvalidInput;
+  // 0 asks for the default tolerance; a negative one is a caller's mistake.
+  if (check == PlanStatus::kSolved && !(std::isfinite(tolerance_m) && tolerance_m >= 0.0)) check = PlanStatus::kInvalidInput;
   status_.plan_status = toString(check);
   if (check != PlanStatus::kSolved) {
     ++status_.goals_rejected;

@@ -69,8 +69,10 @@ TEST_CASE("the navigator rejects bad goals and stops") {
   CHECK(nav.status().plan_status == "goal_in_collision");
   CHECK_FALSE(nav.setGoal({std::nan(""), 1.0}, 0.1));
   CHECK(nav.status().plan_status == "invalid_input");
+  CHECK_FALSE(nav.setGoal({5.0, 2.0}, -0.5));  // a negative tolerance
+  CHECK(nav.status().plan_status == "invalid_input");
   CHECK(nav.status().state == "rejected");
-  CHECK(nav.status().goals_rejected == 4);
+  CHECK(nav.status().goals_rejected == 5);
   // A bad goal also cancels the one being followed.
   REQUIRE(nav.setGoal({5.0, 2.0}, 0.1));
   CHECK_FALSE(nav.setGoal({-3.0, 1.0}, 0.1));

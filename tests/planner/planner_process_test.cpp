@@ -79,8 +79,19 @@ struct Stack {
     planner = std::make_unique<testing::ChildProcess>(
         std::vector<std::string>{testing::binDir() + "/cairn-planner", "--config", "tests/planner/planner_sim.yaml", "--lcm-url", url},
         log);
-    // The planner has the map once it rejects no goal for want of one.
     REQUIRE(testing::waitUntil([this] { return collisions >= 0 && status.utime != 0; }, [this] { pump(); }, 15s));
+    // The planner has the map once a goal far outside it is refused for being outside it,
+    // not for want of a map (on a loaded machine the first MAP can arrive after the first status).
+    Utime last_probe = 0;
+    REQUIRE(testing::waitUntil([this] { return status.plan_status == "goal_outside_map"; },
+                               [&] {
+                                 if (wallUtime() - last_probe > 500'000) {
+                                   sendGoal(1000.0, 1000.0);
+                                   last_probe = wallUtime();
+                                 }
+                                 pump();
+                               },
+                               30s));
   }
 
   void pump() {
@@ -134,10 +145,10 @@ TEST_CASE("cairn-planner drives cairn-sim through a sequence of goals without to
 
 TEST_CASE("cairn-planner stops the robot with a clear PLANNER_STATUS on bad goals, an empty map and stale input") {
   Stack stack(13);
-  const auto expectRejected = [&](double x, double y, const std::string& why) {
+  const auto expectRejected = [&](double x, double y, const std::string& why, double tolerance = 0.2) {
     INFO(why);
     const int rejected = stack.status.goals_rejected;
-    stack.sendGoal(x, y);
+    stack.sendGoal(x, y, tolerance);
     REQUIRE(stack.waitFor([&] { return stack.status.goals_rejected == rejected + 1; }, 5s));
     CHECK(stack.status.state == "rejected");
     CHECK(stack.status.plan_status == why);
@@ -146,6 +157,7 @@ TEST_CASE("cairn-planner stops the robot with a clear PLANNER_STATUS on bad goal
   expectRejected(100.0, 5.0, "goal_outside_map");
   expectRejected(12.0, 8.0, "goal_in_collision");  // on the wall x = 12
   expectRejected(std::nan(""), 5.0, "invalid_input");
+  expectRejected(20.0, 5.0, "invalid_input", -1.0);  // a negative tolerance
 
   // An empty map replaces the world: no goal can be accepted until the map returns.
   stack.republish_map = false;
