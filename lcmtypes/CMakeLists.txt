@@ -31,7 +31,18 @@ add_custom_command(
   DEPENDS ${CAIRN_LCM_FILES}
   COMMENT "lcm-gen: Java jar for lcm-spy")
 
-add_custom_target(cairn_lcmtypes_gen ALL DEPENDS ${headers} ${CAIRN_LCM_JAR})
+# The .lcm texts themselves, for the bus guard and cairn-spy's text mode (libs/bus/lcm_schema.h).
+set(CAIRN_LCM_TEXTS_CPP ${CMAKE_BINARY_DIR}/lcmtypes/lcm_schema_texts.cpp CACHE INTERNAL "")
+string(REPLACE ";" "," lcm_files_arg "${CAIRN_LCM_FILES}")
+add_custom_command(
+  OUTPUT ${CAIRN_LCM_TEXTS_CPP}
+  COMMAND ${CMAKE_COMMAND} "-DOUT=${CAIRN_LCM_TEXTS_CPP}" "-DFILES=${lcm_files_arg}"
+          -P ${CMAKE_SOURCE_DIR}/cmake/EmbedLcmTexts.cmake
+  DEPENDS ${CAIRN_LCM_FILES} ${CMAKE_SOURCE_DIR}/cmake/EmbedLcmTexts.cmake
+  COMMENT "lcm schemas: embedded .lcm texts"
+  VERBATIM)
+
+add_custom_target(cairn_lcmtypes_gen ALL DEPENDS ${headers} ${CAIRN_LCM_JAR} ${CAIRN_LCM_TEXTS_CPP})
 add_library(cairn_lcmtypes INTERFACE)
 add_dependencies(cairn_lcmtypes cairn_lcmtypes_gen)
 target_include_directories(cairn_lcmtypes SYSTEM INTERFACE ${cpp_dir})

@@ -5,9 +5,13 @@
 // OfflineBus (log replay). A bus is single-threaded: handlers run inside the call that
 // pumps it.
 //
-// Bad input never escapes: bytes that do not decode as the subscribed type are counted
-// as decode errors, a handler that throws is logged and counted, and a handler can
-// reject a decoded message with countDropped().
+// Bad input never escapes. Before any typed handler decodes a message, the bus checks it
+// once (input_guard.h): malformed bytes (array counts beyond the message, bad strings)
+// count as decode errors, non-finite values and far-future stamps are rejected and
+// counted; none of them reach a typed handler. Raw subscriptions see every message. A
+// handler that throws is logged and counted, and a handler can reject a decoded message
+// with countDropped(). Counters are per message and channel, however many subscriptions
+// it reaches.
 
 #include <cstdint>
 #include <functional>
@@ -35,6 +39,10 @@ struct ChannelStats {
   int64_t decode_errors = 0;
   int64_t handler_errors = 0;
   int64_t dropped = 0;
+  int64_t rejected_non_finite = 0;
+  int64_t rejected_stamp = 0;
+  int64_t clock_jumps = 0;
+  std::string last_problem;  // the last rejection or drop, in words
   double latency_sum_s = 0.0;
   double latency_max_s = 0.0;
   int64_t latency_count = 0;
@@ -45,8 +53,8 @@ class Bus {
  public:
   using RawHandler = std::function<void(const RawMessage&)>;
 
-  virtual ~Bus() = default;
-  Bus() = default;
+  virtual ~Bus();
+  Bus();
   Bus(const Bus&) = delete;
   Bus& operator=(const Bus&) = delete;
 
@@ -65,18 +73,18 @@ class Bus {
 
   // `channel` is an LCM channel pattern (a regular expression matched in full).
   template <class Msg> void subscribe(const std::string& channel, std::function<void(const Msg&)> handler) {
-    subscribeRaw(channel, [this, handler = std::move(handler)](const RawMessage& raw) {
+    addSubscription(channel, true, [this, handler = std::move(handler)](const RawMessage& raw) {
       Msg msg;
       if (msg.decode(raw.data, 0, raw.size) != raw.size) {
-        countDecodeError(raw.channel, raw.size);
+        countDecodeError(raw.channel, raw.size, "not a " + std::string(Msg::getTypeName()));
         return;
       }
-      countLatency(raw.channel, utimeToSeconds(raw.recv_utime - msg.utime));
       handler(msg);
     });
   }
 
-  void subscribeRaw(const std::string& channel, RawHandler handler);
+  // Every message on matching channels, unchecked.
+  void subscribeRaw(const std::string& channel, RawHandler handler) { addSubscription(channel, false, std::move(handler)); }
   void publishRaw(const std::string& channel, const void* data, int size);
 
   // For handlers that reject a decoded message (NaN, stale, out of order).
@@ -86,28 +94,32 @@ class Bus {
   const ChannelStats* stats(const std::string& channel) const;
 
  protected:
-  struct Subscription {
-    std::string pattern;
-    std::regex regex;
-    RawHandler handler;
-  };
-
   virtual void sendBytes(const std::string& channel, const void* data, int size) = 0;
-  // Called once per subscription, after it is stored; LcmBus subscribes on the wire.
-  virtual void onSubscribe(Subscription& subscription) { (void)subscription; }
+  // Called after each subscription is stored; LcmBus listens on the wire for the patterns.
+  virtual void onSubscribe(const std::string& pattern) { (void)pattern; }
 
-  // Runs one subscription's handler on one message, counting what happens.
-  void deliver(Subscription& subscription, const std::string& channel, Utime recv_utime, const void* data, int size);
-  // Runs every matching subscription, in the order they were made.
+  // Checks one message once and runs every matching subscription, in the order they were made.
   void deliverToAll(const std::string& channel, Utime recv_utime, const void* data, int size);
 
  private:
+  struct Subscription {
+    std::string pattern;
+    std::regex regex;
+    bool typed;  // decodes: sees only messages that pass the input guard
+    RawHandler handler;
+  };
+  struct Channel;
+
+  void addSubscription(const std::string& channel, bool typed, RawHandler handler);
+  // Appends the subscriptions from index *matched on that match `channel`.
+  void matchNew(const std::string& channel, size_t* matched, std::vector<Subscription*>* matches) const;
+  Channel& channelFor(const std::string& channel);
   ChannelStats& statsFor(const std::string& channel);
-  void countDecodeError(const std::string& channel, int size);
-  void countLatency(const std::string& channel, double latency_s);
+  void countDecodeError(const std::string& channel, int size, const std::string& why);
+  void run(Subscription& subscription, ChannelStats& stats, const RawMessage& raw);
 
   std::vector<std::unique_ptr<Subscription>> subscriptions_;
-  std::map<std::string, ChannelStats> stats_;
+  std::map<std::string, std::unique_ptr<Channel>> channels_;
 };
 
 }  // namespace cairn::bus

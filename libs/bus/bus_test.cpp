@@ -22,7 +22,7 @@ TEST_CASE("typed messages reach every matching subscriber in order") {
   CHECK(got_exact == std::vector<double>{0, 1, 2});
   CHECK(got_pattern == got_exact);
   CHECK(bus.stats("CMD_VEL")->published == 3);
-  CHECK(bus.stats("CMD_VEL")->received == 6);
+  CHECK(bus.stats("CMD_VEL")->received == 3);  // each message once, however many subscriptions
 }
 
 TEST_CASE("patterns match whole channel names only") {

@@ -1,5 +1,6 @@
 #include "bus/lcm_bus.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -23,7 +24,10 @@ LcmBus::LcmBus(const std::string& url) {
 LcmBus::~LcmBus() = default;
 
 int LcmBus::handle(int timeout_ms) {
+  if (wire_dirty_) listen();
+  dispatching_ = true;
   const int status = lcm_->handleTimeout(timeout_ms);
+  dispatching_ = false;
   return status > 0 ? 1 : 0;
 }
 
@@ -31,15 +35,27 @@ void LcmBus::sendBytes(const std::string& channel, const void* data, int size) {
   lcm_->publish(channel, data, static_cast<unsigned int>(size));
 }
 
-void LcmBus::onSubscribe(Subscription& subscription) {
-  contexts_.push_back({this, &subscription});
-  lcm_->subscribeFunction(
-      subscription.pattern,
-      +[](const lcm::ReceiveBuffer* buffer, const std::string& channel, Context* context) {
-        context->bus->deliver(*context->subscription, channel, buffer->recv_utime, buffer->data,
-                              static_cast<int>(buffer->data_size));
+void LcmBus::onSubscribe(const std::string& pattern) {
+  if (std::find(patterns_.begin(), patterns_.end(), pattern) != patterns_.end()) return;
+  patterns_.push_back(pattern);
+  // Not from inside LCM's dispatch (a handler that subscribes): the next handle() listens.
+  wire_dirty_ = true;
+  if (!dispatching_) listen();
+}
+
+void LcmBus::listen() {
+  wire_dirty_ = false;
+  std::string all;
+  for (const std::string& p : patterns_) all += (all.empty() ? "(" : "|(") + p + ")";
+  if (wire_) lcm_->unsubscribe(wire_);
+  wire_ = lcm_->subscribeFunction(
+      all,
+      +[](const lcm::ReceiveBuffer* buffer, const std::string& channel, LcmBus* bus) {
+        bus->deliverToAll(channel, buffer->recv_utime, buffer->data, static_cast<int>(buffer->data_size));
       },
-      &contexts_.back());
+      this);
+  // LCM's default of 30 queued messages was per pattern; one subscription now serves all.
+  wire_->setQueueCapacity(static_cast<int>(30 * patterns_.size()));
 }
 
 }  // namespace cairn::bus

@@ -1,6 +1,6 @@
 #pragma once
 
-#include <list>
+#include <vector>
 #include <memory>
 #include <string>
 
@@ -8,6 +8,7 @@
 
 namespace lcm {
 class LCM;
+class Subscription;
 }
 
 namespace cairn::bus {
@@ -27,16 +28,19 @@ class LcmBus : public Bus {
 
  protected:
   void sendBytes(const std::string& channel, const void* data, int size) override;
-  void onSubscribe(Subscription& subscription) override;
+  void onSubscribe(const std::string& pattern) override;
 
  private:
-  struct Context {
-    LcmBus* bus;
-    Subscription* subscription;
-  };
+  void listen();
+
   std::string url_;
   std::unique_ptr<lcm::LCM> lcm_;
-  std::list<Context> contexts_;  // stable addresses for LCM's callbacks
+  // One wire subscription for the union of the patterns, so that LCM hands over each
+  // message once and the bus checks and counts it once, however many subscriptions match.
+  std::vector<std::string> patterns_;
+  lcm::Subscription* wire_ = nullptr;
+  bool wire_dirty_ = false;
+  bool dispatching_ = false;
 };
 
 }  // namespace cairn::bus

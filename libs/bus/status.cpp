@@ -20,6 +20,10 @@ cairn::process_status_t makeProcessStatus(const Bus& bus, const std::string& nam
     channel.decode_errors = stats.decode_errors;
     channel.handler_errors = stats.handler_errors;
     channel.dropped = stats.dropped;
+    channel.rejected_non_finite = stats.rejected_non_finite;
+    channel.rejected_stamp = stats.rejected_stamp;
+    channel.clock_jumps = stats.clock_jumps;
+    channel.last_problem = stats.last_problem;
     channel.latency_mean_s = stats.latencyMean();
     channel.latency_max_s = stats.latency_max_s;
     status.channels.push_back(channel);

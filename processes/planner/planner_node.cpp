@@ -1,7 +1,5 @@
 #include "planner_node.h"
 
-#include <cmath>
-
 #include "bus/msg_conversion.h"
 #include "cairn/pose2_stamped_t.hpp"
 #include "cairn/twist_command_t.hpp"
@@ -47,14 +45,11 @@ void PlannerNode::subscribe() {
     if (!navigator_.setGoal({msg.x_m, msg.y_m}, msg.tolerance_m)) rt_.bus().countDropped(ch.goal, navigator_.status().reason);
     publishStatusIfChanged();
   });
+  // The bus drops non-finite poses; a pose older than the last one is stale.
   if (ch.pose_type == "wheel_odometry_t") {
-    bus.subscribe<cairn::wheel_odometry_t>(ch.pose, [this](const cairn::wheel_odometry_t& msg) {
-      onPose(fromMsg(msg), std::isfinite(msg.x_m + msg.y_m + msg.yaw_rad) ? "" : "pose not finite");
-    });
+    bus.subscribe<cairn::wheel_odometry_t>(ch.pose, [this](const cairn::wheel_odometry_t& msg) { onPose(msg.utime, fromMsg(msg)); });
   } else {
-    bus.subscribe<cairn::pose2_stamped_t>(ch.pose, [this](const cairn::pose2_stamped_t& msg) {
-      onPose(bus::fromMsg(msg), std::isfinite(msg.x_m + msg.y_m + msg.yaw_rad) ? "" : "pose not finite");
-    });
+    bus.subscribe<cairn::pose2_stamped_t>(ch.pose, [this](const cairn::pose2_stamped_t& msg) { onPose(msg.utime, bus::fromMsg(msg)); });
   }
   bus.subscribe<cairn::laser_scan_t>(ch.scan, [this, ch](const cairn::laser_scan_t& msg) {
     LaserScan scan;
@@ -67,11 +62,12 @@ void PlannerNode::subscribe() {
   });
 }
 
-void PlannerNode::onPose(const Pose2& T_map_base, const std::string& reject_reason) {
-  if (!reject_reason.empty()) {
-    rt_.bus().countDropped(options_.channels.pose, reject_reason);
+void PlannerNode::onPose(Utime stamp, const Pose2& T_map_base) {
+  if (stamp < last_pose_utime_) {
+    rt_.bus().countDropped(options_.channels.pose, "older than the last pose");
     return;
   }
+  last_pose_utime_ = stamp;
   navigator_.setPose(T_map_base, seconds(rt_.now()));
 }
 
@@ -91,15 +87,21 @@ void PlannerNode::control() {
   publishStatusIfChanged();
 }
 
+namespace {
+int decisions(const planning::NavigatorStatus& s) { return s.goals_accepted + s.goals_rejected + s.maps_rejected; }
+}  // namespace
+
 void PlannerNode::publishStatusIfChanged() {
+  // A decision is news even when it repeats the last one (the same bad goal twice).
   const auto& status = navigator_.status();
-  if (status.state != last_state_ || status.reason != last_reason_) publishStatus();
+  if (status.state != last_state_ || status.reason != last_reason_ || decisions(status) != last_decisions_) publishStatus();
 }
 
 void PlannerNode::publishStatus() {
   const auto& status = navigator_.status();
   last_state_ = status.state;
   last_reason_ = status.reason;
+  last_decisions_ = decisions(status);
   rt_.setState(status.state + (status.reason.empty() ? "" : ": " + status.reason));
   rt_.bus().publish(options_.channels.status, toMsg(rt_.now(), status));
 }

@@ -24,7 +24,7 @@ class PlannerNode {
 
  private:
   void subscribe();
-  void onPose(const Pose2& T_map_base, const std::string& reject_reason);
+  void onPose(Utime stamp, const Pose2& T_map_base);
   void publishStatusIfChanged();
 
   bus::Runtime& rt_;
@@ -33,6 +33,8 @@ class PlannerNode {
   Pose2 T_base_laser_;
   bool was_active_ = false;
   std::string last_state_, last_reason_;
+  int last_decisions_ = 0;
+  Utime last_pose_utime_ = 0;  // goals accepted + rejected + maps rejected at the last publish
 };
 
 }  // namespace cairn::planner

@@ -98,15 +98,16 @@ TEST_CASE("cairn-fusion drops NaN and stale IMU messages, counts them, and never
   REQUIRE(!status.empty());
   const auto& imu = status.back().inputs[1];
   // 1999 IMU messages: every 10th NaN (199), every 25th 5 s stale (79, of which those
-  // also NaN, every 50th, count as NaN: 39).
-  CHECK(imu.rejected_invalid == 199);
+  // also NaN, every 50th, count as NaN: 39). The bus drops the NaN ones before fusion
+  // sees them (counted in STATUS_FUSION); fusion drops the stale ones.
+  CHECK(imu.rejected_invalid == 0);
   CHECK(imu.dropped_late == 79 - 39);
   CHECK(status.back().resets == 0);
   const auto heartbeats = messages<cairn::process_status_t>(out, "STATUS_FUSION");
   REQUIRE(!heartbeats.empty());
   bool counted = false;
   for (const auto& ch : heartbeats.back().channels) {
-    if (ch.channel == "IMU") counted = ch.dropped == 199 + 40;
+    if (ch.channel == "IMU") counted = ch.rejected_non_finite == 199 && ch.dropped == 40 && ch.last_problem.size() > 0;
   }
   CHECK(counted);
   for (const std::string& path : {sim, bad, out}) std::filesystem::remove(path);

@@ -170,18 +170,16 @@ TEST_CASE("cairn-localizer rejects bad initial poses and beamless scans, keeping
   REQUIRE(!status.empty());
   CHECK(status.front().state == "uninitialized");
   CHECK(status.back().algorithm == algorithm);
-  CHECK(status.back().num_rejected_initial_poses == 2);
+  CHECK(status.back().num_rejected_initial_poses == 1);  // off the map; the NaN one never gets past the bus
   CHECK(status.back().num_bad_scans >= 19);
   CHECK(status.back().num_bad_scans <= 21);
   CHECK(status.back().state == "tracking");
-  bool saw_stale = false, saw_nan_problem = false, saw_off_map = false;
+  bool saw_stale = false, saw_off_map = false;
   for (const auto& s : status) {
     saw_stale = saw_stale || s.stale;
-    saw_nan_problem = saw_nan_problem || s.problem == "initial pose rejected: not finite";
     saw_off_map = saw_off_map || s.problem == "initial pose rejected: not in the map's free space";
   }
   CHECK(saw_stale);
-  CHECK(saw_nan_problem);
   CHECK(saw_off_map);
   const auto poses = messages<cairn::pose2_stamped_t>(out, "POSE_LOCALIZED");
   REQUIRE(poses.size() > 500);  // from the good initial pose on, through the bad scans
@@ -190,11 +188,12 @@ TEST_CASE("cairn-localizer rejects bad initial poses and beamless scans, keeping
   CHECK(*std::max_element(e.end() - 100, e.end()) < 0.15);
   const auto heartbeat = messages<cairn::process_status_t>(out, "STATUS_LOCALIZER");
   REQUIRE(!heartbeat.empty());
-  int64_t dropped = 0;
+  int64_t dropped = 0, non_finite = 0;
   for (const auto& c : heartbeat.back().channels) {
-    if (c.channel == "INITIAL_POSE") dropped = c.dropped;
+    if (c.channel == "INITIAL_POSE") dropped = c.dropped, non_finite = c.rejected_non_finite;
   }
-  CHECK(dropped == 2);
+  CHECK(dropped == 1);
+  CHECK(non_finite == 1);
 }
 
 TEST_CASE("cairn-localizer with a map that does not load stays up and says why") {
@@ -238,8 +237,15 @@ TEST_CASE("cairn-localizer live next to cairn-sim: localized poses over LCM, INI
   REQUIRE(testing::waitUntil([&] { return poses >= 80; }, [&] { lcm.handle(10); }, 20s));
   CHECK(worst < 0.25);  // live: the truth read may lag the pose by a message
   CHECK(status.state == "tracking");
+  int64_t non_finite = 0;
+  lcm.subscribe<cairn::process_status_t>("STATUS_LOCALIZER", [&](const auto& msg) {
+    for (const auto& c : msg.channels) {
+      if (c.channel == "INITIAL_POSE") non_finite = c.rejected_non_finite;
+    }
+  });
   lcm.publish("INITIAL_POSE", bus::toStampedMsg(wallUtime(), "map", "base_link", Pose2(NAN, 0.0, 0.0)));
-  REQUIRE(testing::waitUntil([&] { return status.num_rejected_initial_poses == 1; }, [&] { lcm.handle(10); }, 5s));
+  REQUIRE(testing::waitUntil([&] { return non_finite == 1; }, [&] { lcm.handle(10); }, 5s));
+  CHECK(status.num_rejected_initial_poses == 0);
   CHECK(status.state == "tracking");
   simulator.signal(SIGTERM);
   localizer.signal(SIGTERM);

@@ -47,6 +47,7 @@ struct Stack {
   cairn::twist_command_t cmd{};
   int collisions = -1;
   int cmd_count = 0;
+  int64_t goal_non_finite = 0;  // GOALs the planner's bus refused as not finite
   bool touched_wall = false;
   std::shared_ptr<const sim::World> world;
   cairn::occupancy_grid_t map;
@@ -68,6 +69,11 @@ struct Stack {
     bus.subscribe<cairn::pose2_stamped_t>("GROUND_TRUTH", [this](const auto& msg) {
       truth = msg;
       if (!world->isFree({msg.x_m, msg.y_m}, 0.2)) touched_wall = true;  // the robot's footprint
+    });
+    bus.subscribe<cairn::process_status_t>("STATUS_PLANNER", [this](const auto& msg) {
+      for (const auto& c : msg.channels) {
+        if (c.channel == "GOAL") goal_non_finite = c.rejected_non_finite;
+      }
     });
     bus.subscribe<cairn::process_status_t>("STATUS_SIM", [this](const auto& msg) {
       const auto at = msg.state.find("collisions: ");
@@ -156,7 +162,9 @@ TEST_CASE("cairn-planner stops the robot with a clear PLANNER_STATUS on bad goal
   };
   expectRejected(100.0, 5.0, "goal_outside_map");
   expectRejected(12.0, 8.0, "goal_in_collision");  // on the wall x = 12
-  expectRejected(std::nan(""), 5.0, "invalid_input");
+  // A NaN goal stops at the planner's bus and is counted there.
+  stack.sendGoal(std::nan(""), 5.0);
+  REQUIRE(stack.waitFor([&] { return stack.goal_non_finite == 1; }, 5s));
   expectRejected(20.0, 5.0, "invalid_input", -1.0);  // a negative tolerance
 
   // An empty map replaces the world: no goal can be accepted until the map returns.

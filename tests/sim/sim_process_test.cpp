@@ -105,13 +105,14 @@ TEST_CASE("cairn-sim live follows CMD_VEL and counts bad commands") {
   cmd.vx_mps = 0.5;
   // Forward at 0.5 m/s until the robot has moved 0.5 m.
   REQUIRE(testing::waitUntil([&] { return truth.x_m > x0 + 0.5; }, [&] { bus.publish("CMD_VEL", cmd); pump(); }, 15s));
-  const auto dropped = [&] {
+  // The NaN command stops at the bus, the impossible speed at the simulator.
+  const auto counted = [&] {
     for (const auto& channel : status.channels) {
-      if (channel.channel == "CMD_VEL") return channel.dropped;
+      if (channel.channel == "CMD_VEL") return channel.dropped == 1 && channel.rejected_non_finite == 1;
     }
-    return int64_t{-1};
+    return false;
   };
-  REQUIRE(testing::waitUntil([&] { return dropped() == 2; }, pump, 10s));
+  REQUIRE(testing::waitUntil(counted, pump, 10s));
   sim.signal(SIGINT);
   CHECK(sim.waitFor(5s).value_or(-1) == 0);
 }
