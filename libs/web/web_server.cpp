@@ -32,6 +32,26 @@ std::string mimeType(const std::string& path) {
   return "application/octet-stream";
 }
 
+// The host name of a Host header value: "localhost:8080" -> "localhost", "[::1]:80" -> "[::1]".
+std::string hostName(const std::string& host) {
+  if (!host.empty() && host[0] == '[') return host.substr(0, host.find(']') + 1);
+  return host.substr(0, host.find(':'));
+}
+
+// The value of `key` in the query of a target ("/ws?token=abc&x=1").
+std::string queryValue(const std::string& target, const std::string& key) {
+  const auto q = target.find('?');
+  if (q == std::string::npos) return "";
+  size_t at = q + 1;
+  while (at < target.size()) {
+    const size_t end = std::min(target.find('&', at), target.size());
+    const std::string pair = target.substr(at, end - at);
+    if (pair.compare(0, key.size() + 1, key + "=") == 0) return pair.substr(key.size() + 1);
+    at = end + 1;
+  }
+  return "";
+}
+
 bool readFile(const std::string& path, std::string* out) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return false;
@@ -43,6 +63,18 @@ bool readFile(const std::string& path, std::string* out) {
 
 }  // namespace
 
+bool constantTimeEquals(const std::string& a, const std::string& b) {
+  // Every byte of the longer string is looked at, whatever matches.
+  const size_t n = std::max(a.size(), b.size());
+  unsigned char diff = a.size() == b.size() ? 0 : 1;
+  for (size_t i = 0; i < n; ++i) {
+    const unsigned char x = i < a.size() ? static_cast<unsigned char>(a[i]) : 0;
+    const unsigned char y = i < b.size() ? static_cast<unsigned char>(b[i]) : 0;
+    diff = static_cast<unsigned char>(diff | (x ^ y));
+  }
+  return diff == 0;
+}
+
 struct WebServer::Impl {
   class WsSession;
   class HttpSession;
@@ -50,11 +82,12 @@ struct WebServer::Impl {
   WebServerOptions options;
   net::io_context ioc{1};
   tcp::acceptor acceptor{ioc};
+  net::steady_timer accept_retry{ioc};
   std::thread thread;
   std::set<std::shared_ptr<WsSession>> sessions;  // I/O thread only
   std::map<std::string, std::shared_ptr<const std::string>> sticky;  // I/O thread only
   mutable std::mutex mutex;  // guards incoming and stats
-  std::vector<std::string> incoming;
+  std::vector<Incoming> incoming;
   WebServerStats stats;
 
   explicit Impl(WebServerOptions o) : options(std::move(o)) {}
@@ -71,15 +104,49 @@ struct WebServer::Impl {
 
   void accept();
   http::response<http::string_body> respond(const http::request<http::string_body>& request);
+  // Why a request may not be served, or "" when it may.
+  std::string hostProblem(const http::request<http::string_body>& request) const;
+  std::string upgradeProblem(const http::request<http::string_body>& request, bool authorized) const;
+  bool authorized(const http::request<http::string_body>& request) const {
+    return !options.token.empty() && constantTimeEquals(queryValue(std::string(request.target()), "token"), options.token);
+  }
 };
+
+std::string WebServer::Impl::hostProblem(const http::request<http::string_body>& request) const {
+  if (options.allowed_hosts.empty()) return "";
+  const std::string host = hostName(std::string(request[http::field::host]));
+  for (const std::string& allowed : options.allowed_hosts) {
+    if (host == allowed) return "";
+  }
+  return "host '" + host + "' is not allowed";
+}
+
+std::string WebServer::Impl::upgradeProblem(const http::request<http::string_body>& request, bool authorized) const {
+  const auto origin = request.find(http::field::origin);
+  if (origin != request.end()) {
+    const std::string value(origin->value());
+    bool allowed = value == "http://" + std::string(request[http::field::host]);
+    for (const std::string& o : options.allowed_origins) allowed = allowed || value == o;
+    if (!allowed) return "origin";
+  }
+  if (options.stream_needs_token && !authorized) return "token";
+  if (sessions.size() >= options.max_clients) return "clients";
+  return "";
+}
 
 class WebServer::Impl::WsSession : public std::enable_shared_from_this<WsSession> {
  public:
-  WsSession(Impl& server, tcp::socket socket) : server_(server), ws_(std::move(socket)) {}
+  WsSession(Impl& server, tcp::socket socket, bool authorized)
+      : server_(server), ws_(std::move(socket)), authorized_(authorized) {}
 
   void start(http::request<http::string_body> request) {
     ws_.binary(true);
     ws_.read_message_max(server_.options.max_message_bytes);
+    websocket::stream_base::timeout timeout = websocket::stream_base::timeout::suggested(beast::role_type::server);
+    timeout.handshake_timeout = std::chrono::seconds(10);
+    timeout.idle_timeout = std::chrono::milliseconds(static_cast<long>(server_.options.idle_timeout_s * 1000));
+    timeout.keep_alive_pings = true;
+    ws_.set_option(timeout);
     ws_.async_accept(request, [self = shared_from_this()](beast::error_code ec) {
       if (ec) return;
       self->server_.sessions.insert(self);
@@ -121,7 +188,9 @@ class WebServer::Impl::WsSession : public std::enable_shared_from_this<WsSession
       if (ec) {
         // Oversized or malformed frames (or a reset) end this client only. Beast may report
         // the reset that follows its close of a bad frame rather than the bad frame.
-        if (ec != websocket::error::closed && ec != net::error::eof && ec != net::error::operation_aborted) {
+        if (ec == beast::error::timeout) {
+          self->server_.count(&WebServerStats::idle_timeouts);
+        } else if (ec != websocket::error::closed && ec != net::error::eof && ec != net::error::operation_aborted) {
           self->server_.count(&WebServerStats::clients_dropped_on_error);
         }
         self->close();
@@ -129,7 +198,9 @@ class WebServer::Impl::WsSession : public std::enable_shared_from_this<WsSession
       }
       {
         std::lock_guard<std::mutex> lock(self->server_.mutex);
-        if (self->server_.incoming.size() < 1000) self->server_.incoming.push_back(beast::buffers_to_string(self->buffer_.data()));
+        if (self->server_.incoming.size() < 1000) {
+          self->server_.incoming.push_back({beast::buffers_to_string(self->buffer_.data()), self->authorized_});
+        }
         ++self->server_.stats.messages_received;
       }
       self->buffer_.consume(self->buffer_.size());
@@ -147,6 +218,7 @@ class WebServer::Impl::WsSession : public std::enable_shared_from_this<WsSession
   beast::flat_buffer buffer_;
   std::deque<std::shared_ptr<const std::string>> queue_;
   bool writing_ = false;
+  bool authorized_;
 };
 
 class WebServer::Impl::HttpSession : public std::enable_shared_from_this<HttpSession> {
@@ -162,11 +234,23 @@ class WebServer::Impl::HttpSession : public std::enable_shared_from_this<HttpSes
         return;
       }
       self->server_.count(&WebServerStats::http_requests);
-      if (websocket::is_upgrade(self->request_) && self->request_.target() == "/ws") {
-        stream_release(self);
-        return;
+      Impl& server = self->server_;
+      http::status refusal = http::status::ok;
+      if (!server.hostProblem(self->request_).empty()) {
+        server.count(&WebServerStats::rejected_host);
+        refusal = http::status::forbidden;
+      } else if (websocket::is_upgrade(self->request_) && self->request_.target().substr(0, 3) == "/ws" &&
+                 (self->request_.target().size() == 3 || self->request_.target()[3] == '?')) {
+        const bool authorized = server.authorized(self->request_);
+        const std::string problem = server.upgradeProblem(self->request_, authorized);
+        if (problem.empty()) return stream_release(self, authorized);
+        server.count(problem == "origin" ? &WebServerStats::rejected_origin : &WebServerStats::rejected_token);
+        refusal = problem == "origin"  ? http::status::forbidden
+                  : problem == "token" ? http::status::unauthorized
+                                       : http::status::service_unavailable;
       }
-      auto response = std::make_shared<http::response<http::string_body>>(self->server_.respond(self->request_));
+      auto response = std::make_shared<http::response<http::string_body>>(
+          refusal == http::status::ok ? server.respond(self->request_) : refuse(self->request_, refusal));
       http::async_write(self->stream_, *response, [self, response](beast::error_code write_ec, size_t) {
         if (!write_ec && response->keep_alive()) self->read();
       });
@@ -174,10 +258,20 @@ class WebServer::Impl::HttpSession : public std::enable_shared_from_this<HttpSes
   }
 
  private:
-  static void stream_release(const std::shared_ptr<HttpSession>& self) {
+  static void stream_release(const std::shared_ptr<HttpSession>& self, bool authorized) {
     self->stream_.expires_never();
-    auto ws = std::make_shared<WsSession>(self->server_, self->stream_.release_socket());
+    auto ws = std::make_shared<WsSession>(self->server_, self->stream_.release_socket(), authorized);
     ws->start(std::move(self->request_));
+  }
+
+  static http::response<http::string_body> refuse(const http::request<http::string_body>& request, http::status status) {
+    http::response<http::string_body> response{status, request.version()};
+    response.set(http::field::server, "cairn-dashboard");
+    response.set(http::field::content_type, "text/plain");
+    response.keep_alive(false);
+    response.body() = std::string(http::obsolete_reason(status)) + "\n";
+    response.prepare_payload();
+    return response;
   }
 
   Impl& server_;
@@ -223,7 +317,16 @@ http::response<http::string_body> WebServer::Impl::respond(const http::request<h
 
 void WebServer::Impl::accept() {
   acceptor.async_accept([this](beast::error_code ec, tcp::socket socket) {
-    if (ec) return;  // the acceptor was closed
+    if (ec == net::error::operation_aborted || !acceptor.is_open()) return;  // stopped
+    if (ec) {
+      // Out of descriptors (EMFILE) and the like: try again shortly, when sessions have ended.
+      count(&WebServerStats::accept_errors);
+      accept_retry.expires_after(std::chrono::milliseconds(100));
+      accept_retry.async_wait([this](beast::error_code wait_ec) {
+        if (!wait_ec) accept();
+      });
+      return;
+    }
     std::make_shared<HttpSession>(*this, std::move(socket))->read();
     accept();
   });
@@ -256,6 +359,7 @@ void WebServer::stop() {
   net::post(impl_->ioc, [this] {
     beast::error_code ec;
     impl_->acceptor.close(ec);
+    impl_->accept_retry.cancel();
     for (const auto& session : impl_->sessions) session->close();
     impl_->sessions.clear();
     impl_->ioc.stop();
@@ -275,9 +379,9 @@ void WebServer::setSticky(const std::string& key, const std::string& frame) {
   net::post(impl_->ioc, [this, key, shared] { impl_->sticky[key] = shared; });
 }
 
-std::vector<std::string> WebServer::takeIncoming() {
+std::vector<Incoming> WebServer::takeIncoming() {
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  std::vector<std::string> messages;
+  std::vector<Incoming> messages;
   messages.swap(impl_->incoming);
   return messages;
 }

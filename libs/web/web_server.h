@@ -4,6 +4,16 @@
 // are served from a folder; /ws upgrades to a WebSocket over which the server
 // broadcasts binary frames and receives the browsers' text messages. A client that
 // cannot keep up loses its oldest queued frames (counted), never the server's time.
+//
+// Who may do what:
+// - Host: every request must name an allowed host (DNS rebinding: a page of another
+//   site that resolves its own name to 127.0.0.1 still sends its own name).
+// - Origin: a browser's WebSocket upgrade must come from the page's own origin (or a
+//   configured one), so another site open in the operator's browser cannot connect.
+// - Token: a session is authorised when its upgrade (/ws?token=...) carries the token
+//   (compared in constant time); with stream_needs_token an upgrade without it is refused.
+// Accept errors (EMFILE ...) pause accepting briefly, never for good; silent WebSocket
+// peers are dropped after idle_timeout_s (pings keep live browsers connected).
 
 #include <atomic>
 #include <map>
@@ -23,7 +33,22 @@ struct WebServerOptions {
   std::map<std::string, std::string> aliases;
   size_t max_queued_frames = 64;  // per client
   size_t max_message_bytes = 64 * 1024;  // a larger browser message closes that client
+  std::vector<std::string> allowed_hosts;    // Host header names (without port); empty: any
+  std::vector<std::string> allowed_origins;  // beyond the page's own origin, e.g. "http://laptop:8080"
+  std::string token;                         // authorises sessions; "" authorises none
+  bool stream_needs_token = false;           // refuse upgrades without the token
+  double idle_timeout_s = 30.0;
+  size_t max_clients = 32;
 };
+
+// A browser message and whether its session carried the token.
+struct Incoming {
+  std::string text;
+  bool authorized = false;
+};
+
+// Equal strings in time that does not depend on where they differ.
+bool constantTimeEquals(const std::string& a, const std::string& b);
 
 struct WebServerStats {
   int clients = 0;
@@ -33,6 +58,11 @@ struct WebServerStats {
   long frames_dropped = 0;
   long messages_received = 0;
   long clients_dropped_on_error = 0;
+  long rejected_host = 0;     // requests naming a host that is not allowed
+  long rejected_origin = 0;   // upgrades from another site's page
+  long rejected_token = 0;    // upgrades without the token where the stream needs it, or over max_clients
+  long accept_errors = 0;     // accept() failures (EMFILE ...), each followed by a retry
+  long idle_timeouts = 0;
 };
 
 class WebServer {
@@ -52,7 +82,7 @@ class WebServer {
   void broadcast(const std::string& frame);
   void setSticky(const std::string& key, const std::string& frame);
   // Thread-safe: the messages browsers sent since the last call.
-  std::vector<std::string> takeIncoming();
+  std::vector<Incoming> takeIncoming();
   WebServerStats stats() const;
 
  private:

@@ -1,5 +1,6 @@
 #include "web/web_server.h"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <boost/asio.hpp>
@@ -27,12 +28,12 @@ std::string staticDir() {
   return dir.string();
 }
 
-http::response<http::string_body> get(int port, const std::string& target) {
+http::response<http::string_body> get(int port, const std::string& target, const std::string& host = "localhost") {
   net::io_context ioc;
   tcp::socket socket(ioc);
   socket.connect({net::ip::make_address("127.0.0.1"), static_cast<unsigned short>(port)});
   http::request<http::string_body> request{http::verb::get, target, 11};
-  request.set(http::field::host, "localhost");
+  request.set(http::field::host, host);
   http::write(socket, request);
   beast::flat_buffer buffer;
   http::response<http::string_body> response;
@@ -48,7 +49,159 @@ WebServerOptions testOptions() {
   return o;
 }
 
+// The HTTP status of a WebSocket upgrade with this Origin ("" for none), target and Host
+// (beast's client does not report the status of a refused upgrade).
+int upgradeStatus(int port, const std::string& origin, const std::string& target = "/ws",
+                  const std::string& host = "localhost") {
+  net::io_context ioc;
+  tcp::socket socket(ioc);
+  socket.connect({net::ip::make_address("127.0.0.1"), static_cast<unsigned short>(port)});
+  http::request<http::string_body> request{http::verb::get, target, 11};
+  request.set(http::field::host, host + ":" + std::to_string(port));
+  request.set(http::field::upgrade, "websocket");
+  request.set(http::field::connection, "Upgrade");
+  request.set(http::field::sec_websocket_key, "dGhlIHNhbXBsZSBub25jZQ==");
+  request.set(http::field::sec_websocket_version, "13");
+  if (!origin.empty()) request.set(http::field::origin, origin);
+  http::write(socket, request);
+  beast::flat_buffer buffer;
+  http::response<http::string_body> response;
+  http::response_parser<http::string_body> parser;
+  parser.skip(true);  // a 101 has no body to wait for
+  http::read_header(socket, buffer, parser);
+  return parser.get().result_int();
+}
+
+// A connected WebSocket client.
+struct Client {
+  net::io_context ioc;
+  beast::websocket::stream<tcp::socket> ws{ioc};
+  explicit Client(int port, const std::string& target = "/ws") {
+    ws.next_layer().connect({net::ip::make_address("127.0.0.1"), static_cast<unsigned short>(port)});
+    ws.handshake("localhost:" + std::to_string(port), target);
+  }
+};
+
+std::vector<Incoming> waitForIncoming(WebServer& server, size_t n) {
+  std::vector<Incoming> got;
+  for (int i = 0; i < 1000 && got.size() < n; ++i) {
+    for (auto& m : server.takeIncoming()) got.push_back(std::move(m));
+    if (got.size() < n) usleep(2000);
+  }
+  return got;
+}
+
 }  // namespace
+
+TEST_CASE("tokens compare equal only when equal, whatever the lengths") {
+  CHECK(constantTimeEquals("s3cret", "s3cret"));
+  CHECK_FALSE(constantTimeEquals("s3cret", "s3creT"));
+  CHECK_FALSE(constantTimeEquals("s3cret", "s3cret!"));
+  CHECK_FALSE(constantTimeEquals("", "x"));
+  CHECK(constantTimeEquals("", ""));
+}
+
+TEST_CASE("requests naming a host that is not allowed are refused (DNS rebinding)") {
+  WebServerOptions o = testOptions();
+  o.allowed_hosts = {"127.0.0.1", "localhost", "[::1]"};
+  WebServer server(o);
+  server.start();
+  CHECK(get(server.port(), "/", "localhost:" + std::to_string(server.port())).result() == http::status::ok);
+  CHECK(get(server.port(), "/", "[::1]:" + std::to_string(server.port())).result() == http::status::ok);
+  CHECK(get(server.port(), "/", "evil.example:" + std::to_string(server.port())).result() == http::status::forbidden);
+  CHECK(upgradeStatus(server.port(), "", "/ws", "evil.example") == 403);
+  CHECK(upgradeStatus(server.port(), "", "/ws", "localhost") == 101);
+  CHECK(server.stats().rejected_host == 2);
+}
+
+TEST_CASE("a WebSocket from another site's page is refused; the page's own origin and non-browsers connect") {
+  WebServerOptions o = testOptions();
+  o.allowed_origins = {"http://laptop:9000"};
+  WebServer server(o);
+  server.start();
+  const std::string self = "http://localhost:" + std::to_string(server.port());
+  CHECK(upgradeStatus(server.port(), "http://evil.example") == 403);
+  CHECK(upgradeStatus(server.port(), "null") == 403);
+  CHECK(upgradeStatus(server.port(), self) == 101);
+  CHECK(upgradeStatus(server.port(), "http://laptop:9000") == 101);
+  CHECK(upgradeStatus(server.port(), "") == 101);
+  CHECK(server.stats().rejected_origin == 2);
+}
+
+TEST_CASE("only sessions that carry the token are authorised, and the stream can require it") {
+  WebServerOptions o = testOptions();
+  o.token = "s3cret";
+  WebServer server(o);
+  server.start();
+  Client without(server.port()), wrong(server.port(), "/ws?token=guess"), right(server.port(), "/ws?x=1&token=s3cret");
+  for (auto* c : {&without, &wrong, &right}) {
+    c->ws.text(true);
+    c->ws.write(net::buffer(std::string(c == &right ? "right" : "other")));
+  }
+  const auto got = waitForIncoming(server, 3);
+  REQUIRE(got.size() == 3);
+  for (const Incoming& m : got) CHECK(m.authorized == (m.text == "right"));
+
+  o.stream_needs_token = true;
+  WebServer gated(o);
+  gated.start();
+  CHECK(upgradeStatus(gated.port(), "") == 401);
+  CHECK(upgradeStatus(gated.port(), "", "/ws?token=s3cre") == 401);
+  CHECK(upgradeStatus(gated.port(), "", "/ws?token=s3cret") == 101);
+  CHECK(gated.stats().rejected_token == 2);
+}
+
+TEST_CASE("more clients than max_clients are refused") {
+  WebServerOptions o = testOptions();
+  o.max_clients = 2;
+  WebServer server(o);
+  server.start();
+  Client a(server.port()), b(server.port());
+  for (int i = 0; i < 500 && server.stats().clients < 2; ++i) usleep(2000);  // both sessions registered
+  CHECK(upgradeStatus(server.port(), "") == 503);
+}
+
+TEST_CASE("a WebSocket peer that stops answering is dropped after the idle timeout") {
+  WebServerOptions o = testOptions();
+  o.idle_timeout_s = 0.4;
+  WebServer server(o);
+  server.start();
+  Client silent(server.port());  // never reads, so never answers the server's pings
+  for (int i = 0; i < 2500 && server.stats().idle_timeouts == 0; ++i) usleep(2000);
+  CHECK(server.stats().idle_timeouts == 1);
+  for (int i = 0; i < 500 && server.stats().clients > 0; ++i) usleep(2000);
+  CHECK(server.stats().clients == 0);
+}
+
+TEST_CASE("the server accepts again after running out of file descriptors") {
+  WebServer server(testOptions());
+  server.start();
+  rlimit original{};
+  REQUIRE(getrlimit(RLIMIT_NOFILE, &original) == 0);
+  // Room for a few more descriptors only, then use them up with clients.
+  const int open_now = [] {
+    int n = 0;
+    for (const auto& entry : std::filesystem::directory_iterator("/proc/self/fd")) n += entry.is_symlink() ? 1 : 0;
+    return n;
+  }();
+  rlimit low = original;
+  low.rlim_cur = static_cast<rlim_t>(open_now + 6);
+  REQUIRE(setrlimit(RLIMIT_NOFILE, &low) == 0);
+  net::io_context ioc;
+  std::vector<std::unique_ptr<tcp::socket>> clients;
+  for (int i = 0; i < 20; ++i) {
+    auto socket = std::make_unique<tcp::socket>(ioc);
+    beast::error_code ec;
+    socket->connect({net::ip::make_address("127.0.0.1"), static_cast<unsigned short>(server.port())}, ec);
+    if (ec) break;
+    clients.push_back(std::move(socket));
+  }
+  for (int i = 0; i < 1000 && server.stats().accept_errors == 0; ++i) usleep(2000);
+  CHECK(server.stats().accept_errors > 0);
+  clients.clear();
+  REQUIRE(setrlimit(RLIMIT_NOFILE, &original) == 0);
+  CHECK(get(server.port(), "/").result() == http::status::ok);
+}
 
 TEST_CASE("static files, aliases and errors over HTTP") {
   WebServer server(testOptions());
@@ -79,13 +232,14 @@ TEST_CASE("websocket clients get sticky frames, broadcasts, and can send") {
   CHECK(beast::buffers_to_string(buffer.data()) == "SCAN");
   ws.text(true);
   ws.write(net::buffer(std::string("{\"goal\":1}")));
-  std::vector<std::string> got;
+  std::vector<Incoming> got;
   for (int i = 0; i < 500 && got.empty(); ++i) {
     got = server.takeIncoming();
     if (got.empty()) usleep(2000);  // the server thread has not read it yet
   }
   REQUIRE(got.size() == 1);
-  CHECK(got[0] == "{\"goal\":1}");
+  CHECK(got[0].text == "{\"goal\":1}");
+  CHECK_FALSE(got[0].authorized);  // no token configured: nobody is
   CHECK(server.stats().clients == 1);
 }
 
@@ -131,7 +285,9 @@ TEST_CASE("an oversized or garbage frame closes that client only") {
 }
 
 TEST_CASE("many connect and disconnect cycles leave no client behind") {
-  WebServer server(testOptions());
+  WebServerOptions o = testOptions();
+  o.max_clients = 1000;  // the vanished ones are noticed asynchronously
+  WebServer server(o);
   server.start();
   net::io_context ioc;
   for (int i = 0; i < 100; ++i) {

@@ -1,6 +1,6 @@
 find_package(nlohmann_json REQUIRED)
 find_package(msgpack REQUIRED CONFIG)
-add_library(cairn_dashboard_node STATIC dashboard_node.cpp frames.cpp map_tiles.cpp channel_meter.cpp browser_commands.cpp)
+add_library(cairn_dashboard_node STATIC dashboard_node.cpp dashboard_access.cpp frames.cpp map_tiles.cpp channel_meter.cpp browser_commands.cpp)
 target_include_directories(cairn_dashboard_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cairn_dashboard_node PUBLIC cairn::bus cairn::web nlohmann_json::nlohmann_json msgpackc-cxx)
 cairn_process(dashboard SOURCES main.cpp DEPS cairn_dashboard_node)

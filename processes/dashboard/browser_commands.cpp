@@ -15,16 +15,10 @@ bool finiteNumber(const nlohmann::json& j, const char* key, double* out) {
 
 }  // namespace
 
-std::optional<BrowserRequest> parseBrowserRequest(const std::string& text, const std::string& required_token,
-                                                  std::string* error) {
+std::optional<BrowserRequest> parseBrowserRequest(const std::string& text, std::string* error) {
   const auto j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded() || !j.is_object() || !j.contains("type") || !j["type"].is_string()) {
     *error = "not a JSON object with a type";
-    return std::nullopt;
-  }
-  if (!required_token.empty() &&
-      (!j.contains("token") || !j["token"].is_string() || j["token"].get<std::string>() != required_token)) {
-    *error = "missing or wrong token";
     return std::nullopt;
   }
   const std::string type = j["type"];

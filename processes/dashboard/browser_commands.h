@@ -19,9 +19,8 @@ struct SheriffRequest {
 };
 using BrowserRequest = std::variant<GoalRequest, InitialPoseRequest, SheriffRequest>;
 
-// nullopt (with *error set) for anything malformed or unknown, and, when
-// required_token is not empty, for a request without that "token".
-std::optional<BrowserRequest> parseBrowserRequest(const std::string& text, const std::string& required_token,
-                                                  std::string* error);
+// nullopt (with *error set) for anything malformed or unknown. Whether the sender may
+// act is the session's (web::Incoming::authorized), not the message's.
+std::optional<BrowserRequest> parseBrowserRequest(const std::string& text, std::string* error);
 
 }  // namespace cairn::dashboard

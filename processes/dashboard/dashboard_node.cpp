@@ -1,13 +1,16 @@
 #include "dashboard_node.h"
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
 #include <map>
-#include <random>
 #include <memory>
 
 #include <spdlog/spdlog.h>
 
 #include "browser_commands.h"
+#include "dashboard_access.h"
 #include "bus/grid_conversion.h"
 #include "bus/msg_conversion.h"
 #include "cairn/goal_t.hpp"
@@ -29,7 +32,6 @@ struct State {
   std::map<std::string, cairn::pm_deputy_info_t> deputies;
   std::map<std::string, cairn::process_status_t> statuses;
   long bad_requests = 0;
-  std::string token;
 
   // True at most rate_hz times a second per key.
   bool due(const std::string& key, Utime now, double rate_hz) {
@@ -59,9 +61,10 @@ void onMap(bus::Runtime& rt, State& state, const cairn::occupancy_grid_t& msg) {
 }
 
 void handleRequests(bus::Runtime& rt, State& state) {
-  for (const std::string& text : state.server->takeIncoming()) {
+  for (const web::Incoming& incoming : state.server->takeIncoming()) {
     std::string error;
-    const auto request = parseBrowserRequest(text, state.token, &error);
+    const auto request = incoming.authorized ? parseBrowserRequest(incoming.text, &error) : std::nullopt;
+    if (!incoming.authorized) error = "the session has no token";
     if (!request) {
       if (++state.bad_requests <= 3) spdlog::warn("dashboard: dropped a browser message: {}", error);
       continue;
@@ -88,31 +91,24 @@ void handleRequests(bus::Runtime& rt, State& state) {
 
 }  // namespace
 
-std::string randomToken() {
-  std::random_device device;
-  char hex[33];
-  for (int i = 0; i < 32; i += 8) std::snprintf(hex + i, 9, "%08x", device());
-  return std::string(hex, 32);
-}
-
-bool isLoopback(const std::string& address) {
-  return address == "127.0.0.1" || address == "localhost" || address == "::1";
-}
-
 void attachDashboard(bus::Runtime& rt, const DashboardOptions& options) {
   auto state = std::make_shared<State>(options);
-  state->token = options.token.empty() && !isLoopback(options.bind_address) ? randomToken() : options.token;
-  web::WebServerOptions web_options;
-  web_options.bind_address = options.bind_address;
-  web_options.port = options.port;
-  web_options.static_dir = options.static_dir;
-  web_options.aliases["/vendor/msgpack.min.js"] = options.msgpack_js;
-  web_options.max_queued_frames = static_cast<size_t>(options.max_queued_frames);
-  web_options.max_message_bytes = static_cast<size_t>(options.max_message_bytes);
-  state->server = std::make_unique<web::WebServer>(web_options);
+  const char* token_env = std::getenv("CAIRN_DASHBOARD_TOKEN");
+  const Access access = resolveAccess(options, token_env ? token_env : "");
+  state->server = std::make_unique<web::WebServer>(access.web);
   state->server->start();
-  spdlog::info("dashboard: http://{}:{}/{}", options.bind_address, state->server->port(),
-               state->token.empty() ? "" : "?token=" + state->token);
+  if (access.token_source != "config" && access.token_source != "environment") {
+    writeTokenFile(access.token_source, access.token);
+    // A person at a terminal gets the link; a log (procman's pipe) does not.
+    if (isatty(STDERR_FILENO)) {
+      std::fprintf(stderr, "open http://%s:%d/?token=%s\n", options.bind_address.c_str(), state->server->port(),
+                   access.token.c_str());
+    }
+  }
+  // The token itself stays out of the log (procman keeps every line of it).
+  spdlog::info("dashboard: http://{}:{}/ ({}; control needs ?token=, from the {}{})", options.bind_address,
+               state->server->port(), access.web.stream_needs_token ? "view and control need the token" : "view open on this machine",
+               access.token_source == "config" || access.token_source == "environment" ? "" : "file ", access.token_source);
 
   rt.bus().subscribeRaw(".*", [&rt, state](const bus::RawMessage& raw) { state->meter.add(raw.channel, rt.now(), raw.size); });
   rt.bus().subscribe<cairn::laser_scan_t>("LIDAR_SCAN", [&rt, state, options](const cairn::laser_scan_t& msg) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "bus/runtime.h"
 #include "core/options.h"
@@ -17,9 +18,14 @@ struct DashboardOptions {
   int tile_size = 64;
   int max_queued_frames = 64;
   int max_message_bytes = 65536;
-  // Needed for every action when not empty; generated at start when the dashboard binds
-  // beyond loopback without one.
+  // Needed for every action (dashboard_access.h): from here, else $CAIRN_DASHBOARD_TOKEN,
+  // else generated and written to token_file.
   std::string token;
+  std::string token_file = "logs/dashboard.token";
+  std::vector<std::string> allowed_hosts;    // Host names beyond the loopback ones
+  std::vector<std::string> allowed_origins;  // pages of other origins that may connect
+  double idle_timeout_s = 30.0;
+  int max_clients = 32;
   template <class V> void visit(V& v) {
     v("bind_address", bind_address);
     v("port", port, options::Range(0, 65535));
@@ -31,6 +37,11 @@ struct DashboardOptions {
     v("max_queued_frames", max_queued_frames, options::Range(2, 10000));
     v("max_message_bytes", max_message_bytes, options::Range(256, 1 << 24));
     v("token", token);
+    v("token_file", token_file);
+    v("allowed_hosts", allowed_hosts);
+    v("allowed_origins", allowed_origins);
+    v("idle_timeout_s", idle_timeout_s, options::Range(1.0, 3600.0));
+    v("max_clients", max_clients, options::Range(1, 1000));
   }
 };
 

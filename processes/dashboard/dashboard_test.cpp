@@ -46,23 +46,18 @@ namespace cairn::dashboard {
 
 TEST_CASE("browser requests are parsed strictly") {
   std::string error;
-  auto goal = parseBrowserRequest(R"({"type":"goal","x_m":1.5,"y_m":-2})", "", &error);
+  auto goal = parseBrowserRequest(R"({"type":"goal","x_m":1.5,"y_m":-2})", &error);
   REQUIRE(goal);
   CHECK(std::get<GoalRequest>(*goal).x_m == 1.5);
-  auto sheriff = parseBrowserRequest(R"({"type":"sheriff","command":"restart sim"})", "", &error);
+  auto sheriff = parseBrowserRequest(R"({"type":"sheriff","command":"restart sim"})", &error);
   REQUIRE(sheriff);
   CHECK(std::get<SheriffRequest>(*sheriff).command == "restart sim");
-  CHECK_FALSE(parseBrowserRequest(R"({"type":"sheriff","command":"quit"})", "", &error));
-  CHECK_FALSE(parseBrowserRequest(R"({"type":"goal","x_m":"a","y_m":0})", "", &error));
+  CHECK_FALSE(parseBrowserRequest(R"({"type":"sheriff","command":"quit"})", &error));
+  CHECK_FALSE(parseBrowserRequest(R"({"type":"goal","x_m":"a","y_m":0})", &error));
   CHECK(error == "bad fields for 'goal'");
-  CHECK_FALSE(parseBrowserRequest("{not json", "", &error));
-  CHECK_FALSE(parseBrowserRequest(R"({"type":"selfdestruct"})", "", &error));
+  CHECK_FALSE(parseBrowserRequest("{not json", &error));
+  CHECK_FALSE(parseBrowserRequest(R"({"type":"selfdestruct"})", &error));
   CHECK(error == "unknown request type 'selfdestruct'");
-  // With a token, actions need it.
-  CHECK_FALSE(parseBrowserRequest(R"({"type":"goal","x_m":1,"y_m":2})", "s3cret", &error));
-  CHECK(error == "missing or wrong token");
-  CHECK_FALSE(parseBrowserRequest(R"({"type":"goal","x_m":1,"y_m":2,"token":"guess"})", "s3cret", &error));
-  CHECK(parseBrowserRequest(R"({"type":"goal","x_m":1,"y_m":2,"token":"s3cret"})", "s3cret", &error));
 }
 
 }  // namespace cairn::dashboard

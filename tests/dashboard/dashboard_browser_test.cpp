@@ -54,7 +54,8 @@ TEST_CASE("browser: five browsers watch the simulator through the dashboard and 
   // The simulator and the dashboard run under procman, so the page's process buttons act.
   const std::string source = testing::sourceDir();
   const std::string deployment = "/tmp/cairn_dashboard_test_" + std::to_string(getpid()) + ".yaml";
-  const std::string common = "env: ['LCM_DEFAULT_URL=" + url + "'], working_directory: " + source +
+  const std::string token = "browser-test-token";
+  const std::string common = "env: ['LCM_DEFAULT_URL=" + url + "', 'CAIRN_DASHBOARD_TOKEN=" + token + "'], working_directory: " + source +
                              ", auto_start: true, restart: on_failure, depends_on: [], stop_timeout_s: 3.0}\n";
   std::ofstream(deployment) << "name: dashboard_test\nhosts: [local]\ncommands:\n"
                             << "  - {name: sim, host: local, group: sim, exec: '" << testing::binDir()
@@ -70,7 +71,8 @@ TEST_CASE("browser: five browsers watch the simulator through the dashboard and 
     bus.handle(200);
   };
   setenv("PLAYWRIGHT_CORE", (source + "/processes/dashboard/web/node_modules/playwright-core").c_str(), 1);
-  testing::ChildProcess browser({"node", source + "/tests/dashboard/browser_check.mjs", "http://127.0.0.1:" + std::to_string(port) + "/",
+  testing::ChildProcess browser({"node", source + "/tests/dashboard/browser_check.mjs",
+                                 "http://127.0.0.1:" + std::to_string(port) + "/?token=" + token,
                                  testing::binDir() + "/../dashboard.png"}, log);
   // Once the page has sent its goal, change one cell of tile (2, 1).
   REQUIRE(testing::waitUntil([&] { return goal || browser.poll().has_value(); }, pump, 60s));

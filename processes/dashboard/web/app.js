@@ -11,11 +11,22 @@ const canvas = document.getElementById("map");
 const ctx = canvas.getContext("2d");
 const view = { scale: 20, cx: 15, cy: 13 };  // pixels per metre, world point at the centre
 let socket = null;
-// Actions need the token the dashboard printed, when it printed one (?token=...).
-const token = new URLSearchParams(location.search).get("token") || "";
+// Actions need the dashboard's token (the URL scripts/run.sh prints: ?token=...). It is kept
+// for this tab only and taken out of the address bar, so it ends up in no history or screenshot.
+const token = (() => {
+  const params = new URLSearchParams(location.search);
+  const given = params.get("token");
+  if (given) {
+    sessionStorage.setItem("cairn-token", given);
+    params.delete("token");
+    const rest = params.toString();
+    history.replaceState(null, "", location.pathname + (rest ? `?${rest}` : "") + location.hash);
+  }
+  return given || sessionStorage.getItem("cairn-token") || "";
+})();
 
 function connect() {
-  socket = new WebSocket(`ws://${location.host}/ws`);
+  socket = new WebSocket(`ws://${location.host}/ws` + (token ? `?token=${encodeURIComponent(token)}` : ""));
   socket.binaryType = "arraybuffer";
   socket.onopen = () => setConnection(true);
   socket.onclose = () => { setConnection(false); setTimeout(connect, 1000); };
@@ -29,7 +40,7 @@ function setConnection(ok) {
 }
 
 function send(request) {
-  if (socket && socket.readyState === WebSocket.OPEN) socket.send(JSON.stringify({ ...request, token }));
+  if (socket && socket.readyState === WebSocket.OPEN) socket.send(JSON.stringify(request));
 }
 
 const floats = (bytes) => new Float32Array(bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength));
