@@ -1,7 +1,8 @@
 #pragma once
 
 // One running child: started in its own process group (signals reach everything it
-// starts), killed with the deputy (PR_SET_PDEATHSIG), output read through a pipe.
+// starts) under a keeper that kills the whole group when the deputy dies, however it
+// dies; output read through a pipe.
 
 #include <sys/types.h>
 
@@ -41,11 +42,12 @@ class ChildProcess {
   std::optional<int> exit_code_;
 };
 
-// CPU (percent of one core since the last sample) and resident memory of a process.
+// CPU (percent of one core since the last sample) and resident memory of a child's process
+// group, its keeper (the leader) left out: a wrapper script and what it starts count together.
 class ResourceSampler {
  public:
-  // Returns false once the process is gone.
-  bool sample(pid_t pid, double now_s);
+  // Returns false once no process of the group is left.
+  bool sampleGroup(pid_t group, double now_s);
   double cpuPercent() const { return cpu_percent_; }
   long rssBytes() const { return rss_bytes_; }
 

@@ -57,10 +57,10 @@ TEST_CASE("cpu and memory of a running child can be sampled") {
   auto child = ChildProcess::start(shell("while :; do :; done"), &error);
   REQUIRE(child);
   ResourceSampler sampler;
-  REQUIRE(sampler.sample(child->pid(), testing::now()));
+  REQUIRE(sampler.sampleGroup(child->pid(), testing::now()));
   const double t0 = testing::now();
   testing::tickUntil([](double) {}, [&] { return testing::now() - t0 > 0.3; }, 1.0);
-  REQUIRE(sampler.sample(child->pid(), testing::now()));
+  REQUIRE(sampler.sampleGroup(child->pid(), testing::now()));
   CHECK(sampler.cpuPercent() > 20.0);
   CHECK(sampler.rssBytes() > 0);
 }

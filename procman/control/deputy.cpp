@@ -1,10 +1,12 @@
 #include "control/deputy.h"
 
-#include "control/monotonic_clock.h"
-
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <thread>
+
+#include "control/lcm_url.h"
+#include "control/monotonic_clock.h"
 
 namespace cairn::procman {
 Deputy::Deputy(std::string host, std::string log_dir, BackOffOptions back_off)
@@ -14,10 +16,26 @@ Deputy::Deputy(std::string host, std::string log_dir, BackOffOptions back_off)
 
 Deputy::~Deputy() { stopAll(2.0); }
 
-void Deputy::applyOrders(const std::vector<CommandOrder>& orders) {
+CommandSpec Deputy::withLcmUrl(CommandSpec spec) const {
+  const std::string url = withReceiveBuffer(commandLcmUrl(spec.env, std::getenv("LCM_DEFAULT_URL")), lcm_receive_buffer_bytes_);
+  const std::string key = "LCM_DEFAULT_URL=";
+  bool replaced = false;
+  for (std::string& entry : spec.env) {
+    if (entry.rfind(key, 0) == 0) {
+      entry = key + url;
+      replaced = true;
+    }
+  }
+  if (!replaced) spec.env.push_back(key + url);
+  return spec;
+}
+
+void Deputy::applyOrders(const std::vector<CommandOrder>& ordered) {
   for (auto& [name, entry] : commands_) entry.ordered = false;
-  for (const CommandOrder& order : orders) {
-    if (!mine(order)) continue;
+  for (const CommandOrder& given : ordered) {
+    if (!mine(given)) continue;
+    CommandOrder order = given;
+    order.spec = withLcmUrl(given.spec);
     auto it = commands_.find(order.spec.name);
     if (it == commands_.end()) {
       const std::string log = log_dir_.empty() ? "" : log_dir_ + "/" + order.spec.name + ".log";

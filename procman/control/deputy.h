@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "control/lcm_url.h"
 #include "control/managed_command.h"
 
 namespace cairn::procman {
@@ -46,6 +47,8 @@ class Deputy {
   bool stopAll(double timeout_s);
   bool anyAlive() const;
   const std::string& host() const { return host_; }
+  // The recv_buf_size every command's udpm LCM URL asks for unless it names one (lcm_url.h).
+  void setLcmReceiveBuffer(long bytes) { lcm_receive_buffer_bytes_ = bytes; }
 
  private:
   struct Entry {
@@ -54,10 +57,12 @@ class Deputy {
     bool ordered = true;  // false once the orders no longer name it: stop, then forget
   };
   bool mine(const CommandOrder& order) const { return host_ == "*" || order.host == host_; }
+  CommandSpec withLcmUrl(CommandSpec spec) const;
 
   std::string host_;
   std::string log_dir_;
   BackOffOptions back_off_;
+  long lcm_receive_buffer_bytes_ = kDefaultLcmReceiveBufferBytes;
   std::map<std::string, Entry> commands_;
 };
 

@@ -89,7 +89,13 @@ void ManagedCommand::onExit(int exit_code, double now_s) {
       break;
     case RestartTracker::Decision::kCrashLoop:
       state_ = CommandState::kCrashLoop;
-      last_error_ = "crash loop: " + std::to_string(restarts_) + " restarts; stopped restarting";
+      restart_at_s_ = now_s + tracker_.delay();
+      last_error_ = "crash loop: " + std::to_string(restarts_) + " restarts, last exit code " + std::to_string(exit_code) +
+                    "; trying again in " + std::to_string(static_cast<int>(tracker_.delay())) + " s";
+      break;
+    case RestartTracker::Decision::kConfigurationError:
+      state_ = CommandState::kExited;
+      last_error_ = "configuration error (exit code 2): not restarted; fix its config or flags, then start it";
       break;
   }
 }
@@ -109,13 +115,13 @@ void ManagedCommand::tick(double now_s) {
   if (!child_ && run_) {
     if (start_pending_) {
       start(now_s);
-    } else if (state_ == CommandState::kWaitingRestart && now_s >= restart_at_s_) {
+    } else if ((state_ == CommandState::kWaitingRestart || state_ == CommandState::kCrashLoop) && now_s >= restart_at_s_) {
       ++restarts_;
       start(now_s);
     }
   }
   if (child_ && now_s - last_sample_s_ >= 1.0) {
-    sampler_.sample(child_->pid(), now_s);
+    sampler_.sampleGroup(child_->pid(), now_s);
     last_sample_s_ = now_s;
   }
 }

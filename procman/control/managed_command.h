@@ -1,7 +1,8 @@
 #pragma once
 
 // One command under management: start when wanted, stop with SIGINT -> SIGTERM ->
-// SIGKILL, restart by policy with back-off, give up on a crash loop.
+// SIGKILL, restart by policy with back-off, rest after a crash loop and try again later,
+// never restart what exited with a configuration error (exit code 2).
 
 #include <optional>
 #include <string>

@@ -5,6 +5,7 @@
 
 #include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "control/test_clock.h"
 #include "testing/catch.h"
@@ -31,6 +32,7 @@ BackOffOptions fastBackOff() {
   o.max_delay_s = 0.2;
   o.crash_loop_restarts = 4;
   o.crash_loop_window_s = 10.0;
+  o.crash_loop_cooldown_s = 0.5;
   return o;
 }
 
@@ -68,6 +70,69 @@ TEST_CASE("on_failure restarts a failing command with back-off, then detects a c
   REQUIRE(until(c, [&] { return c.status().state == CommandState::kCrashLoop; }));
   CHECK(c.status().restarts == 3);
   CHECK(c.status().last_error.find("crash loop") == 0);
+}
+
+TEST_CASE("after a crash loop's cool-down the command is tried again") {
+  // It fails until a file appears, as a process does whose device comes back.
+  const std::string flag = "/tmp/cairn_crash_loop_" + std::to_string(getpid());
+  std::remove(flag.c_str());
+  ManagedCommand c(shell("test -e " + flag + " || exit 1; sleep 30", RestartPolicy::kOnFailure), "", fastBackOff());
+  c.setRun(true);
+  REQUIRE(until(c, [&] { return c.status().state == CommandState::kCrashLoop; }));
+  std::ofstream(flag) << "back\n";
+  REQUIRE(until(c, [&] { return c.status().state == CommandState::kRunning; }));
+  CHECK(c.status().restarts == 4);
+  std::remove(flag.c_str());
+}
+
+TEST_CASE("a command that exits with a configuration error is not restarted") {
+  ManagedCommand c(shell("exit 2", RestartPolicy::kAlways), "", fastBackOff());
+  c.setRun(true);
+  REQUIRE(until(c, [&] { return c.status().state == CommandState::kExited; }));
+  const double t0 = testing::now();
+  until(c, [&] { return testing::now() - t0 > 0.5; });  // several back-off delays
+  CHECK(c.status().state == CommandState::kExited);
+  CHECK(c.status().restarts == 0);
+  CHECK(c.status().exit_code == 2);
+  CHECK(c.status().last_error.find("configuration error") == 0);
+}
+
+TEST_CASE("the grandchildren of a wrapper script die with the deputy, even when it is killed") {
+  // A deputy stand-in that runs a wrapper script whose child outlives it, then is SIGKILLed.
+  const std::string pid_file = "/tmp/cairn_grandchild_" + std::to_string(getpid());
+  std::remove(pid_file.c_str());
+  const pid_t deputy = fork();
+  REQUIRE(deputy >= 0);
+  if (deputy == 0) {
+    ManagedCommand c(shell("sleep 300 & echo $! > " + pid_file + "; wait"), "");
+    c.setRun(true);
+    for (;;) {
+      c.tick(testing::now());
+      usleep(10000);
+    }
+  }
+  pid_t grandchild = 0;
+  REQUIRE(testing::tickUntil([&](double) { std::ifstream(pid_file) >> grandchild; }, [&] { return grandchild > 0; }, 10.0));
+  REQUIRE(::kill(grandchild, 0) == 0);
+  ::kill(deputy, SIGKILL);
+  waitpid(deputy, nullptr, 0);
+  // The grandchild is not ours to reap: it is gone once kill(pid, 0) fails (or it is a zombie of init's).
+  const auto gone = [&] {
+    if (::kill(grandchild, 0) != 0) return true;
+    std::ifstream stat("/proc/" + std::to_string(grandchild) + "/stat");
+    std::string all;
+    std::getline(stat, all);
+    return all.find(") Z ") != std::string::npos;
+  };
+  CHECK(testing::tickUntil([](double) {}, gone, 10.0));
+  std::remove(pid_file.c_str());
+}
+
+TEST_CASE("CPU and memory are those of the whole process group, wrapper scripts included") {
+  // The shell is tiny; the memory is in its child, which holds 64 MB.
+  ManagedCommand c(shell("python3 -c 'import time; b = bytearray(64 << 20); time.sleep(30)' & wait"), "");
+  c.setRun(true);
+  REQUIRE(until(c, [&] { return c.status().rss_bytes > 60L << 20; }, 20.0));
 }
 
 TEST_CASE("on_failure leaves a clean exit alone; always restarts it") {
