@@ -41,11 +41,17 @@ class OccupiedSpaceCost {
       const T y = s * T(points_[i].x()) + c * T(points_[i].y()) + pose[1];
       const T column = (x - origin_x) * inverse_resolution - 0.5;
       const T row = (y - origin_y) * inverse_resolution - 0.5;
+      // A pose so far off (or not finite) that the cell index overflows an int: no valid step.
+      if (!(std::abs(scalar(column)) < kMaxCells && std::abs(scalar(row)) < kMaxCells)) return false;
       interpolator_.Evaluate(row, column, &residual[i]);
       residual[i] = scaling_ * residual[i];
     }
     return true;
   }
+
+  static constexpr double kMaxCells = 1e8;
+  static double scalar(double v) { return v; }
+  template <class J> static double scalar(const J& jet) { return jet.a; }
 
   static ceres::CostFunction* create(double weight, const PointCloud& points, const ProbabilityGrid& grid) {
     const double scaling = weight / std::sqrt(static_cast<double>(points.size()));

@@ -4,6 +4,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "bus/admit_odometry.h"
 #include "bus/msg_conversion.h"
 #include "cairn/wheel_odometry_t.hpp"
 #include "localizer_messages.h"
@@ -19,6 +20,7 @@ struct State {
   std::unique_ptr<localization::Localizer> localizer;
   std::string map_problem;
   OdometryBuffer odometry;
+  OdometryGate odometry_gate;
   Utime last_scan_utime = 0;
   std::string last_state;
   localization::BeamCounts beams_total;
@@ -80,6 +82,7 @@ void onScan(bus::Runtime& rt, State& state, const cairn::laser_scan_t& msg) {
 }
 
 void onOdometry(bus::Runtime& rt, State& state, Utime utime, const Pose2& T_odom_base) {
+  if (!bus::admitOdometry(rt.bus(), state.odometry_gate, state.options.process.odometry_channel, utime, T_odom_base)) return;
   if (!state.odometry.add(utime, T_odom_base)) {
     rt.bus().countDropped(state.options.process.odometry_channel, "odometry not finite or out of order");
   }

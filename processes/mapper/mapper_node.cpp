@@ -13,6 +13,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "bus/admit_odometry.h"
 #include "bus/grid_conversion.h"
 #include "bus/msg_conversion.h"
 #include "core/angles.h"
@@ -61,6 +62,7 @@ struct State {
   Utime resume_after_utime = 0;               // with a loaded state: its last scan
   long num_skipped_before_state = 0;
   mapping::ScanCollator collator;
+  OdometryGate odometry_gate;
   // With deskew: the sweeps (with beam timing) waiting for odometry covering their last beam
   // before they go to the collator, and the odometry poses.
   sensors::SweepQueue<cairn::laser_scan_t> sweeps;
@@ -325,9 +327,11 @@ void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
 
 void attach(bus::Runtime& rt, const std::shared_ptr<State>& state, const Outputs& outputs) {
   rt.bus().subscribe<cairn::wheel_odometry_t>(state->process.odometry_channel, [&rt, state](const cairn::wheel_odometry_t& msg) {
-    state->slam->addOdometry(msg.utime, Pose2(msg.x_m, msg.y_m, msg.yaw_rad));
+    const Pose2 pose(msg.x_m, msg.y_m, msg.yaw_rad);
+    if (!bus::admitOdometry(rt.bus(), state->odometry_gate, state->process.odometry_channel, msg.utime, pose)) return;
+    state->slam->addOdometry(msg.utime, pose);
     if (state->deskew.enabled) {
-      state->sweeps.poses().add(msg.utime, Pose2(msg.x_m, msg.y_m, msg.yaw_rad));
+      state->sweeps.poses().add(msg.utime, pose);
       drainSweeps(rt, *state, false);
     }
     process(rt, *state, state->collator.addOdometry(msg.utime));

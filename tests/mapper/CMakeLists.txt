@@ -15,3 +15,6 @@ add_test(NAME "integration: cairn-mapper de-skews raw sweeps itself, loop closur
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties("integration: cairn-mapper de-skews raw sweeps itself, loop closures right against ground truth (99%)"
   PROPERTIES LABELS integration TIMEOUT 300)
+
+cairn_integration_test(mapper_bad_input_test SOURCES mapper_bad_input_test.cpp DEPS cairn::bus
+  NEEDS cairn-sim cairn-mapper)
