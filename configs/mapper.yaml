@@ -1,5 +1,6 @@
 # cairn-mapper, graph SLAM (libs/mapping). Defaults follow Cartographer's published 2D
 # configuration (trajectory_builder_2d.lua, pose_graph.lua); every key is required.
+algorithm: graph_slam                  # or rbpf, the particle filter (configs/mapper/rbpf.yaml)
 local_slam:
   min_range_m: 0.0
   max_range_m: 30.0

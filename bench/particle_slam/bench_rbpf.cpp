@@ -41,7 +41,7 @@ struct State {
   explicit State(const bench::RbpfMapperConfig& c)
       : config(c),
         T_base_laser(c.process.lidar_mount_xyyaw[0], c.process.lidar_mount_xyyaw[1], c.process.lidar_mount_xyyaw[2]),
-        mapper(c.rbpf),
+        mapper(c.slam.rbpf),
         collator(c.process.odometry_wait_s) {}
   bench::RbpfMapperConfig config;
   Pose2 T_base_laser;  // process.lidar_mount_xyyaw
@@ -155,7 +155,7 @@ void finish(State& state, const std::string& trajectory_out, const std::string& 
   const double log_s = trajectory.empty() ? 0.0 : utimeToSeconds(trajectory.back().utime - trajectory.front().utime);
   nlohmann::json json = {
       {"particles", s.num_particles},
-      {"minimum_score", state.config.rbpf.filter.minimum_score},
+      {"minimum_score", state.config.slam.rbpf.filter.minimum_score},
       {"scans", static_cast<int>(state.scan_utimes.size())},
       {"steps", s.num_steps},
       {"resamples", s.num_resamples},
@@ -198,9 +198,12 @@ int main(int argc, char** argv) {
       argc, argv, "bench-rbpf",
       [&](bus::Runtime& rt) {
         auto config = rt.loadOptions<bench::RbpfMapperConfig>();
-        if (particles > 0) config.rbpf.filter.num_particles = particles;
-        if (minimum_score >= 0.0) config.rbpf.filter.minimum_score = minimum_score;
-        if (seed >= 0) config.rbpf.filter.seed = seed;
+        if (config.slam.algorithm != "rbpf") {
+          throw options::Error(rt.flags().config_path + ": cairn-bench-rbpf runs the particle filter (algorithm: rbpf)");
+        }
+        if (particles > 0) config.slam.rbpf.filter.num_particles = particles;
+        if (minimum_score >= 0.0) config.slam.rbpf.filter.minimum_score = minimum_score;
+        if (seed >= 0) config.slam.rbpf.filter.seed = seed;
         auto state = std::make_shared<State>(config);
         if (!steps_out.empty()) {
           state->steps_out.open(steps_out);

@@ -4,7 +4,7 @@
 
 namespace cairn::bench {
 
-// The particle-filter config cairn-mapper reads (configs/mapper/rbpf*.yaml).
-using RbpfMapperConfig = mapper::RbpfMapperProcessOptions;
+// The particle-filter config cairn-mapper reads (configs/mapper/rbpf*.yaml, algorithm: rbpf).
+using RbpfMapperConfig = mapper::MapperProcessOptions;
 
 }  // namespace cairn::bench

@@ -75,3 +75,4 @@ process:
   trajectory_period_s: 2.0
   background_when_offline: false
   odometry_wait_s: 0.5
+  deskew: {enabled: false, max_extrapolation_s: 0.05}   # sweeps with beam timing are mapped as recorded

@@ -8,7 +8,7 @@ cairn_library(mapping
     search_window.cpp real_time_correlative_scan_matcher.cpp ceres_scan_matcher.cpp
     precomputation_grid.cpp fast_correlative_scan_matcher.cpp
     relative_pose_cost.cpp sparse_pose_adjustment.cpp
-    constraint_builder.cpp pose_graph.cpp local_slam.cpp occupancy_grid.cpp graph_slam.cpp
+    constraint_builder.cpp pose_graph.cpp local_slam.cpp occupancy_grid.cpp mapper_interface.cpp graph_slam.cpp
     pose_graph_2d.cpp sesync_objective.cpp chordal_initialization.cpp scan_collator.cpp scan_to_scan_matcher.cpp
     map_state.cpp map_state_decode.cpp slam_state.cpp
   DEPS cairn::core Ceres::ceres Eigen3::Eigen)

@@ -4,16 +4,6 @@
 
 namespace cairn::mapping {
 
-const char* toString(ScanStatus status) {
-  switch (status) {
-    case ScanStatus::kInserted: return "inserted";
-    case ScanStatus::kMotionFiltered: return "motion_filtered";
-    case ScanStatus::kNoValidPoints: return "no_valid_points";
-    case ScanStatus::kOutOfOrder: return "out_of_order";
-  }
-  return "unknown";
-}
-
 GraphSlam::GraphSlam(const GraphSlamOptions& options)
     : options_(options), local_slam_(options.local_slam), pose_graph_(options.pose_graph) {}
 

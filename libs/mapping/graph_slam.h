@@ -36,10 +36,10 @@ class GraphSlam : public Mapper {
   MapperStatus status() const override;
 
   // Persistence (map_state.h, slam_state.cpp): graph SLAM continuing from a saved state
-  // (`options` normally state.options), and the whole state, taken once the back end has
-  // processed the queued nodes (finish() first for the final optimisation).
+  // (`options` normally state.options), and the whole state (Mapper::captureState).
   GraphSlam(const MapState& state, const GraphSlamOptions& options);
-  MapState captureState();
+  bool savesState() const override { return true; }
+  MapState captureState() override;
 
  private:
   struct NodeRecord {

@@ -11,6 +11,8 @@
 
 namespace cairn::mapping {
 
+struct MapState;  // map_state.h
+
 enum class ScanStatus {
   kInserted,          // matched and added to the map as a node
   kMotionFiltered,    // matched, too close to the last node to add
@@ -47,9 +49,19 @@ struct MapperStatus {
   int num_extra_predictions_taken = 0;
   int num_extra_predictions_indistinct = 0;
   int num_scan_to_scan_rejected = 0;  // nodes whose scan-to-scan match was not trusted (this run)
+  // A particle filter's own figures (SLAM_STATUS num_particles, effective_sample_size,
+  // num_resamples); empty for graph SLAM.
+  struct ParticleFilter {
+    int num_particles = 0;
+    int num_steps = 0;
+    int num_resamples = 0;
+    double effective_sample_size = 0.0;  // after the last step, before its resampling
+  };
+  std::optional<ParticleFilter> particle_filter;
 };
 
-// A SLAM back end fed with odometry and scans: graph SLAM now, a particle filter later.
+// A SLAM back end fed with odometry and scans: graph SLAM (mapping/graph_slam.h) or the
+// particle filter (particle_slam/rbpf_mapper.h), made by slam/mapper_factory.h.
 // All calls come from one thread.
 class Mapper {
  public:
@@ -69,6 +81,13 @@ class Mapper {
   virtual std::optional<Pose2> poseAt(Utime utime) const = 0;
   virtual OccupancyGrid occupancyGrid() const = 0;
   virtual MapperStatus status() const = 0;
+
+  // Persistence (map_state.h): whether this mapper has a whole state that mapping can continue
+  // from (graph SLAM), and that state, taken once the back end has processed the queued nodes
+  // (finish() first for the final optimisation). Without one, captureState() throws
+  // std::logic_error.
+  virtual bool savesState() const { return false; }
+  virtual MapState captureState();
 };
 
 }  // namespace cairn::mapping

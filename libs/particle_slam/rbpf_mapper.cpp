@@ -251,6 +251,8 @@ mapping::MapperStatus RbpfMapper::status() const {
   s.num_scans = static_cast<int>(scans_.size()) + num_dropped_scans_;
   s.num_dropped_scans = num_dropped_scans_;
   s.num_nodes = static_cast<int>(steps_.size());
+  s.particle_filter = mapping::MapperStatus::ParticleFilter{static_cast<int>(filter_.particles().size()),
+                                                            filter_.numSteps(), filter_.numResamples(), last_neff_};
   return s;
 }
 

@@ -9,20 +9,41 @@
 #include "aruco_node.h"
 #endif
 
+namespace cairn::localizer {
+
+// `algorithm` picks the mode and so the keys: amcl or scan_to_map on a saved map
+// (localizer_options.h), aruco the marker mode (aruco_options.h; not in a build that leaves
+// out libs/markers, where `aruco` is not one of the choices).
+struct LocalizerConfig {
+  std::string algorithm = "amcl";
+  LocalizerProcessOptions scan;
+#ifdef CAIRN_LOCALIZER_ARUCO
+  ArucoLocalizerProcessOptions aruco;
+#endif
+  template <class V> void visit(V& v) {
+#ifdef CAIRN_LOCALIZER_ARUCO
+    v("algorithm", algorithm, options::OneOf{"amcl", "scan_to_map", "aruco"});
+    if (algorithm == "aruco") {
+      aruco.visit(v);
+      return;
+    }
+#endif
+    scan.visit(v);
+    algorithm = scan.localizer.algorithm;
+  }
+};
+
+}  // namespace cairn::localizer
+
 int main(int argc, char** argv) {
   return cairn::bus::runProcess(argc, argv, "localizer", [](cairn::bus::Runtime& rt) {
-    // `algorithm: aruco` selects the marker mode (its own keys); every other config is a scan localizer's.
-    const std::string& path = rt.flags().config_path;
-    const YAML::Node config = path.empty() ? YAML::Node() : cairn::options::parseYamlFile(path);
-    if (config["algorithm"] && config["algorithm"].IsScalar() && config["algorithm"].Scalar() == "aruco") {
+    const auto config = rt.loadOptions<cairn::localizer::LocalizerConfig>();
 #ifdef CAIRN_LOCALIZER_ARUCO
-      cairn::localizer::attachArucoLocalizer(
-          rt, cairn::options::loadNode<cairn::localizer::ArucoLocalizerProcessOptions>(config, path));
+    if (config.algorithm == "aruco") {
+      cairn::localizer::attachArucoLocalizer(rt, config.aruco);
       return;
-#else
-      throw cairn::options::Error(path + ": algorithm: aruco: this build left out libs/markers (CAIRN_EXCLUDE)");
-#endif
     }
-    cairn::localizer::attachLocalizer(rt, rt.loadOptions<cairn::localizer::LocalizerProcessOptions>());
+#endif
+    cairn::localizer::attachLocalizer(rt, config.scan);
   });
 }

@@ -1,4 +1,5 @@
-// cairn-mapper: graph SLAM or (`algorithm: rbpf`) the particle filter over the bus, live or over a log:
+// cairn-mapper: graph SLAM or the particle filter (`algorithm: graph_slam | rbpf`) over the bus,
+// live or over a log:
 //   cairn-mapper --config configs/mapper/intel.yaml --offline IN.lcmlog -o OUT.lcmlog --trajectory-out traj.tum
 //     [--trajectory-frame base|lidar] [--map-out map.yaml]
 //     [--save-state map.state] [--load-state earlier.state] [--constraints-out constraints.txt]
@@ -12,17 +13,7 @@ int main(int argc, char** argv) {
   return cairn::bus::runProcess(
       argc, argv, "mapper",
       [&](cairn::bus::Runtime& rt) {
-        // `algorithm: rbpf` selects the particle filter (configs/mapper/rbpf*.yaml); configs
-        // without the key are graph SLAM's.
-        const std::string& path = rt.flags().config_path;
-        const YAML::Node config = path.empty() ? YAML::Node() : cairn::options::parseYamlFile(path);
-        if (config["algorithm"] && config["algorithm"].IsScalar() && config["algorithm"].Scalar() == "rbpf") {
-          if (!load_state.empty()) throw std::runtime_error("--load-state needs graph SLAM: the particle filter saves no state");
-          cairn::mapper::attachRbpfMapper(rt, cairn::options::loadNode<cairn::mapper::RbpfMapperProcessOptions>(config, path),
-                                          outputs);
-        } else {
-          cairn::mapper::attachMapper(rt, rt.loadOptions<cairn::mapper::MapperProcessOptions>(), outputs, load_state);
-        }
+        cairn::mapper::attachMapper(rt, rt.loadOptions<cairn::mapper::MapperProcessOptions>(), outputs, load_state);
       },
       [&](CLI::App& app) {
         app.add_option("--trajectory-out", outputs.trajectory_tum, "at the end, the optimised pose at every scan stamp (TUM)");

@@ -22,10 +22,8 @@
 #include "cairn/wheel_odometry_t.hpp"
 #include "io/map_server.h"
 #include "io/tum.h"
-#include "mapping/graph_slam.h"
 #include "mapping/map_state.h"
 #include "mapping/scan_collator.h"
-#include "particle_slam/rbpf_mapper.h"
 #include "scan_conversion.h"
 #include "sensors/scan_preprocessing.h"
 #include "sensors/sweep_queue.h"
@@ -40,25 +38,16 @@ struct DeskewCounts {
 };
 
 struct State {
-  State(const ProcessOptions& p, const sensors::DeskewOptions& d, std::unique_ptr<mapping::Mapper> mapper,
-        std::string name)
-      : process(p),
-        deskew(d),
-        slam(std::move(mapper)),
-        algorithm(std::move(name)),
-        collator(p.odometry_wait_s),
-        sweeps(p.odometry_wait_s) {
+  State(const ProcessOptions& p, std::string name)
+      : process(p), algorithm(std::move(name)), collator(p.odometry_wait_s), sweeps(p.odometry_wait_s) {
     const auto& m = p.lidar_mount_xyyaw;
     T_base_laser = Pose2(m[0], m[1], m[2]);
   }
   ProcessOptions process;
-  sensors::DeskewOptions deskew;  // disabled for the particle filter
   Pose2 T_base_laser;
-  std::unique_ptr<mapping::Mapper> slam;  // graph SLAM or the particle filter
-  std::string algorithm;                  // "graph_slam" or "rbpf" (SLAM_STATUS)
-  particle_slam::RbpfMapper* rbpf = nullptr;  // set for rbpf: N_eff and resampling in SLAM_STATUS
-  mapping::GraphSlam* graph_slam = nullptr;   // set for graph SLAM: its state can be saved
-  Utime resume_after_utime = 0;               // with a loaded state: its last scan
+  std::unique_ptr<mapping::Mapper> slam;  // slam::makeMapper's: graph SLAM or the particle filter
+  std::string algorithm;                  // SLAM_STATUS
+  Utime resume_after_utime = 0;           // with a loaded state: its last scan
   long num_skipped_before_state = 0;
   mapping::ScanCollator collator;
   // With deskew: the sweeps (with beam timing) waiting for odometry covering their last beam
@@ -148,13 +137,12 @@ void publishStatus(bus::Runtime& rt, State& state) {
   msg.num_particles = 0;
   msg.effective_sample_size = 0.0;
   msg.num_resamples = 0;
-  if (state.rbpf != nullptr) {
-    const particle_slam::RbpfStatus r = state.rbpf->rbpfStatus();
-    msg.num_particles = r.num_particles;
-    msg.effective_sample_size = r.effective_sample_size;
-    msg.num_resamples = r.num_resamples;
-    rt.setState("particles " + std::to_string(r.num_particles) + ", N_eff " + std::to_string(r.effective_sample_size) +
-                ", steps " + std::to_string(r.num_steps) + ", resamples " + std::to_string(r.num_resamples));
+  if (const auto& r = s.particle_filter) {
+    msg.num_particles = r->num_particles;
+    msg.effective_sample_size = r->effective_sample_size;
+    msg.num_resamples = r->num_resamples;
+    rt.setState("particles " + std::to_string(r->num_particles) + ", N_eff " + std::to_string(r->effective_sample_size) +
+                ", steps " + std::to_string(r->num_steps) + ", resamples " + std::to_string(r->num_resamples));
   } else {
     rt.setState("nodes " + std::to_string(s.num_nodes) + ", submaps " + std::to_string(s.num_submaps) +
                 ", loop closures " + std::to_string(s.num_loop_closures));
@@ -189,7 +177,7 @@ void deskewAndCollate(bus::Runtime& rt, State& state, const cairn::laser_scan_t&
     collate(rt, state, msg);
     return;
   }
-  const sensors::DeskewResult result = sensors::deskewScan(&scan, state.sweeps.poses(), state.T_base_laser, state.deskew);
+  const sensors::DeskewResult result = sensors::deskewScan(&scan, state.sweeps.poses(), state.T_base_laser, state.process.deskew);
   if (result == sensors::DeskewResult::kDone) {
     ++state.deskew_counts.deskewed;
   } else {
@@ -214,14 +202,14 @@ void onScan(bus::Runtime& rt, State& state, const cairn::laser_scan_t& msg) {
     return;
   }
   state.last_scan_utime = msg.utime;
-  if (state.deskew.enabled && (hasBeamTiming(msg) || !state.sweeps.empty())) {
+  if (state.process.deskew.enabled && (hasBeamTiming(msg) || !state.sweeps.empty())) {
     state.sweeps.push(msg);
     drainSweeps(rt, state, false);
     return;
   }
   // Without beam timing there is nothing to de-skew: straight to the collator, as with
   // deskew off (so results on such logs do not depend on the option).
-  if (state.deskew.enabled) ++state.deskew_counts.untimed;
+  if (state.process.deskew.enabled) ++state.deskew_counts.untimed;
   collate(rt, state, msg);
 }
 
@@ -286,7 +274,7 @@ void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
   publishStatus(rt, state);
   if (!outputs.map_yaml.empty()) writeMap(currentMap(state), outputs.map_yaml);
   if (!outputs.state.empty() || !outputs.constraints.empty()) {
-    const mapping::MapState saved = state.graph_slam->captureState();
+    const mapping::MapState saved = state.slam->captureState();
     if (!outputs.state.empty()) saveState(saved, outputs.state);
     if (!outputs.constraints.empty()) writeConstraints(saved, outputs.constraints);
   }
@@ -315,7 +303,7 @@ void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
                state.beams.misses, state.beams.invalid, s.num_dropped_scans, s.num_scans_without_odometry,
                s.num_extra_predictions_taken, s.num_extra_predictions_indistinct, state.num_map_renders,
                s.num_loop_closures_dropped, s.num_scan_to_scan_rejected);
-  if (state.deskew.enabled) {
+  if (state.process.deskew.enabled) {
     const DeskewCounts& d = state.deskew_counts;
     spdlog::info("mapper: de-skew: {} sweeps de-skewed, {} without odometry covering them (as recorded), {} without "
                  "beam timing (as recorded), {} undecodable; {} odometry out of order",
@@ -326,7 +314,7 @@ void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
 void attach(bus::Runtime& rt, const std::shared_ptr<State>& state, const Outputs& outputs) {
   rt.bus().subscribe<cairn::wheel_odometry_t>(state->process.odometry_channel, [&rt, state](const cairn::wheel_odometry_t& msg) {
     state->slam->addOdometry(msg.utime, Pose2(msg.x_m, msg.y_m, msg.yaw_rad));
-    if (state->deskew.enabled) {
+    if (state->process.deskew.enabled) {
       state->sweeps.poses().add(msg.utime, Pose2(msg.x_m, msg.y_m, msg.yaw_rad));
       drainSweeps(rt, *state, false);
     }
@@ -340,17 +328,17 @@ void attach(bus::Runtime& rt, const std::shared_ptr<State>& state, const Outputs
   rt.onShutdown([&rt, state, outputs] { finish(rt, *state, outputs); });
 }
 
-// Graph SLAM continuing from a saved state, with the state's options.
-std::unique_ptr<mapping::GraphSlam> loadGraphSlam(const std::string& path, const mapping::GraphSlamOptions& config,
-                                                  State* state) {
+// The mapper continuing from a saved state, with the state's SLAM options.
+std::unique_ptr<mapping::Mapper> loadMapper(const std::string& path, slam::MapperOptions options, State* state) {
   const auto start = std::chrono::steady_clock::now();
   const mapping::MapState saved = mapping::loadMapState(path);
   mapping::GraphSlamOptions slam_options = saved.options;
-  slam_options.pose_graph.run_in_background = config.pose_graph.run_in_background;
-  if (options::toYaml(slam_options) != options::toYaml(config)) {
+  slam_options.pose_graph.run_in_background = options.graph_slam.pose_graph.run_in_background;
+  if (options::toYaml(slam_options) != options::toYaml(options.graph_slam)) {
     spdlog::warn("mapper: {} was mapped with SLAM options other than the config's; continuing with the state's", path);
   }
-  auto slam = std::make_unique<mapping::GraphSlam>(saved, slam_options);
+  options.graph_slam = slam_options;
+  auto slam = slam::makeMapper(options, saved);
   for (const mapping::ScanData& scan : saved.scans) state->scan_utimes.push_back(scan.utime);
   if (!saved.scans.empty()) state->resume_after_utime = saved.scans.back().utime;
   spdlog::info("mapper: continuing from {} ({} nodes, {} submaps, scans up to utime {}), loaded in {:.2f} s", path,
@@ -362,24 +350,15 @@ std::unique_ptr<mapping::GraphSlam> loadGraphSlam(const std::string& path, const
 }  // namespace
 
 void attachMapper(bus::Runtime& rt, MapperProcessOptions options, const Outputs& outputs, const std::string& load_state) {
-  if (rt.offline() && !options.process.background_when_offline) options.slam.pose_graph.run_in_background = false;
-  auto state = std::make_shared<State>(options.process, options.process.deskew, nullptr, "graph_slam");
-  std::unique_ptr<mapping::GraphSlam> slam = load_state.empty() ? std::make_unique<mapping::GraphSlam>(options.slam)
-                                                                : loadGraphSlam(load_state, options.slam, state.get());
-  state->graph_slam = slam.get();
-  state->slam = std::move(slam);
-  attach(rt, state, outputs);
-}
-
-void attachRbpfMapper(bus::Runtime& rt, const RbpfMapperProcessOptions& options, const Outputs& outputs) {
-  if (!outputs.state.empty()) throw std::runtime_error("--save-state needs graph SLAM: the particle filter saves no state");
-  if (!outputs.constraints.empty()) throw std::runtime_error("--constraints-out needs graph SLAM: the particle filter has no pose graph");
-  auto rbpf = std::make_unique<particle_slam::RbpfMapper>(options.rbpf);
-  auto* raw = rbpf.get();
-  sensors::DeskewOptions no_deskew;
-  no_deskew.enabled = false;
-  auto state = std::make_shared<State>(options.process, no_deskew, std::move(rbpf), "rbpf");
-  state->rbpf = raw;
+  slam::MapperOptions& slam = options.slam;
+  if (rt.offline() && !options.process.background_when_offline) slam.graph_slam.pose_graph.run_in_background = false;
+  auto state = std::make_shared<State>(options.process, slam.algorithm);
+  state->slam = load_state.empty() ? slam::makeMapper(slam) : loadMapper(load_state, slam, state.get());
+  if (!state->slam->savesState()) {
+    const std::string keeps_none = ": algorithm " + slam.algorithm + " keeps no state (graph_slam does)";
+    if (!outputs.state.empty()) throw options::Error("--save-state" + keeps_none);
+    if (!outputs.constraints.empty()) throw options::Error("--constraints-out" + keeps_none);
+  }
   attach(rt, state, outputs);
 }
 

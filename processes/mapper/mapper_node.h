@@ -15,20 +15,19 @@ struct Outputs {
   // Kuemmerle et al.'s are given in).
   std::string trajectory_frame = "base";
   std::string map_yaml;        // map_server PGM+YAML
-  std::string state;           // graph SLAM's full state (msgpack, mapping/map_state.h)
-  std::string constraints;     // graph SLAM's pose-graph constraints, one text line each
+  std::string state;           // the full state (msgpack, mapping/map_state.h; graph SLAM only)
+  std::string constraints;     // the pose-graph constraints, one text line each (graph SLAM only)
 };
 
-// Wires graph SLAM to the bus: odometry and scans in; POSE_MAP (every scan), MAP,
-// TRAJECTORY and SLAM_STATUS out. At shutdown it runs the final optimisation, publishes
-// the final map and trajectory, and writes `outputs`.
+// Wires the mapper the options name (slam::makeMapper: graph SLAM or the particle filter) to
+// the bus: odometry and scans in; POSE_MAP (every scan), MAP, TRAJECTORY and SLAM_STATUS out
+// (the particle filter's N_eff, particles and resamples too). At shutdown it runs the final
+// optimisation, publishes the final map and trajectory, and writes `outputs` (the state and
+// the constraints need a mapper that keeps a state: options::Error otherwise).
 // With `load_state`, mapping continues from that saved state (its SLAM options win over the
 // config's, except run_in_background); scans up to its last one are skipped. A state that
 // does not load throws mapping::MapStateError naming the file and the reason.
 void attachMapper(bus::Runtime& rt, MapperProcessOptions options, const Outputs& outputs,
                   const std::string& load_state = "");
-// The same wiring and outputs with the particle filter (best particle's pose, map and
-// trajectory; N_eff, particles and resamples in SLAM_STATUS).
-void attachRbpfMapper(bus::Runtime& rt, const RbpfMapperProcessOptions& options, const Outputs& outputs);
 
 }  // namespace cairn::mapper

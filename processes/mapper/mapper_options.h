@@ -4,9 +4,8 @@
 #include <vector>
 
 #include "core/options.h"
-#include "mapping/graph_slam.h"
-#include "particle_slam/rbpf_mapper.h"
 #include "sensors/scan_preprocessing.h"
+#include "slam/mapper_factory.h"
 
 namespace cairn::mapper {
 
@@ -19,6 +18,12 @@ struct ProcessOptions {
   double trajectory_period_s = 2.0;    // TRAJECTORY publishing
   bool background_when_offline = false;  // false: deterministic offline runs
   double odometry_wait_s = 0.5;  // a scan waits this long (in scan time) for odometry covering its stamp
+  // The de-skew of sweeps with per-beam stamps (libs/sensors deskewScan, the same as
+  // cairn-feature-extractor's): each sweep waits for odometry covering its last beam (or
+  // odometry_wait_s), and every beam is moved to the laser pose at the scan stamp. Sweeps whose
+  // time offsets are all zero (the imported Kuemmerle logs, SCAN_FILTERED, cairn-calibrate's
+  // de-skewed logs) pass unchanged.
+  sensors::DeskewOptions deskew;
   template <class V> void visit(V& v) {
     v("scan_channel", scan_channel);
     v("odometry_channel", odometry_channel);
@@ -28,41 +33,16 @@ struct ProcessOptions {
     v("trajectory_period_s", trajectory_period_s, options::Range(0.1, 3600.0));
     v("background_when_offline", background_when_offline);
     v("odometry_wait_s", odometry_wait_s, options::Range(0.0, 5.0));
-  }
-};
-
-// Graph SLAM's process keys: the common ones plus the de-skew of sweeps with per-beam
-// stamps (libs/sensors deskewScan, the same as cairn-feature-extractor's): each sweep waits
-// for odometry covering its last beam (or odometry_wait_s), and every beam is moved to the
-// laser pose at the scan stamp. Sweeps whose time offsets are all zero (the imported
-// Kuemmerle logs, SCAN_FILTERED, cairn-calibrate's de-skewed logs) pass unchanged.
-struct GraphProcessOptions : ProcessOptions {
-  sensors::DeskewOptions deskew;
-  template <class V> void visit(V& v) {
-    ProcessOptions::visit(v);
     v("deskew", deskew);
   }
 };
 
-// A mapper config: the graph SLAM keys of configs/mapper.yaml plus this process's.
+// A mapper config: the algorithm and its keys (slam/mapper_factory.h) plus this process's.
 struct MapperProcessOptions {
-  mapping::GraphSlamOptions slam;
-  GraphProcessOptions process;
-  template <class V> void visit(V& v) {
-    slam.visit(v);
-    v("process", process);
-  }
-};
-
-// A particle-filter config (configs/mapper/rbpf*.yaml): `algorithm: rbpf`, the filter's
-// keys under `rbpf` (libs/particle_slam), and the same `process` keys as graph SLAM's.
-struct RbpfMapperProcessOptions {
-  std::string algorithm = "rbpf";
-  particle_slam::RbpfOptions rbpf;
+  slam::MapperOptions slam;
   ProcessOptions process;
   template <class V> void visit(V& v) {
-    v("algorithm", algorithm, options::OneOf{"rbpf"});
-    v("rbpf", rbpf);
+    slam.visit(v);
     v("process", process);
   }
 };
