@@ -21,7 +21,6 @@
 #include "markers/dataset.h"
 #include "markers/localization.h"
 #include "markers/metrics.h"
-#include "markers/mlp_localizer.h"
 #include "markers/odometry_filter.h"
 #include "markers/odometry_model.h"
 #include "markers/pose_gate.h"

@@ -2,9 +2,10 @@
 # CAMERA_MARKERS (cairn-marker-detector) -> the planar fit over all corners (the most
 # accurate method, bench/markers) -> an EKF moved by wheel odometry (ODOM_WHEEL) and
 # corrected by each marker pose -> POSE_LOCALIZED and TF_MAP_ODOM at every odometry
-# message. analytical.method: fused | pnp | planar; a non-empty mlp_model (a prefix
-# written by bench-markers --save-model, relative to this file) switches to the learned
-# model, whose mlp: shape must match it. Presets: aruco_fused.yaml, aruco_markers_only.yaml.
+# message. analytical.method: fused | pnp | planar; a non-empty learned_model (a model
+# file written by cairn-bench-markers, relative to this file) switches to that learned
+# model (per-marker, concept 1, or the CNN, which reads process.image_channel instead of
+# the markers). Presets: aruco_fused.yaml, aruco_markers_only.yaml.
 extends: ../markers/setup.yaml
 algorithm: aruco
 analytical:
@@ -19,8 +20,7 @@ analytical:
   max_tilt_deg: 10.0
   corner_sigma_px: 0.5
   planar_iterations: 15
-mlp_model: ""
-mlp: {hidden_layers: 2, neurons: 64, max_epochs: 300, budget_madds: 1.0e+9, separate_outputs: false}
+learned_model: ""
 # Markers only (no odometry): a pose further from the last one than the robot could move is held back.
 gate:
   max_speed_mps: 1.0
@@ -42,6 +42,7 @@ filter:
   agree_yaw_rad: 0.1
 process:
   markers_channel: CAMERA_MARKERS
+  image_channel: CAMERA_IMAGE
   odometry_channel: ODOM_WHEEL
   odometry_type: wheel_odometry_t
   initial_pose_channel: INITIAL_POSE

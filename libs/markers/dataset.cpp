@@ -21,12 +21,12 @@ std::vector<Pose2> gridPoses(const GridSpec& g) {
   return poses;
 }
 
-std::vector<Pose2> trajectoryPoses(const GridSpec& r, int frames, const std::vector<double>& headings) {
+std::vector<Pose2> trajectoryPoses(const GridSpec& r, int frames, const std::vector<double>& headings, double phase) {
   std::vector<Pose2> poses;
   const double cx = (r.x_min_m + r.x_max_m) / 2, cy = (r.y_min_m + r.y_max_m) / 2;
   const double ax = 0.45 * (r.x_max_m - r.x_min_m), ay = 0.45 * (r.y_max_m - r.y_min_m);
   for (int k = 0; k < frames; ++k) {
-    const double t = 2.0 * M_PI * k / frames;
+    const double t = 2.0 * M_PI * k / frames + 2.0 * M_PI * phase;
     const double x = cx + ax * std::sin(t), y = cy + ay * std::sin(2.0 * t);
     const double dx = ax * std::cos(t), dy = 2.0 * ay * std::cos(2.0 * t);
     const size_t part = headings.empty() ? 0 : static_cast<size_t>(k) * headings.size() / static_cast<size_t>(frames);
@@ -36,21 +36,21 @@ std::vector<Pose2> trajectoryPoses(const GridSpec& r, int frames, const std::vec
 }
 
 std::vector<Frame> renderFrames(const std::vector<Pose2>& poses, const MarkerRenderer& renderer,
-                                const MarkerDetector& detector, const ImageEffects& effects, uint64_t seed) {
+                                const MarkerDetector& detector, const ImageEffects& effects, uint64_t seed,
+                                const CnnOptions* thumbnail) {
   std::vector<Frame> frames;
   frames.reserve(poses.size());
   for (size_t i = 0; i < poses.size(); ++i) {
-    frames.push_back({poses[i], detector.detect(renderer.render(poses[i], effects, seed * 1'000'003ULL + i))});
+    const cv::Mat image = renderer.render(poses[i], effects, seed * 1'000'003ULL + i);
+    frames.push_back({poses[i], detector.detect(image), thumbnail ? cnnThumbnail(image, *thumbnail) : cv::Mat()});
   }
   return frames;
 }
 
-std::vector<MarkerSample> samplesFrom(const std::vector<Frame>& frames) {
-  std::vector<MarkerSample> samples;
+int markerSamples(const std::vector<Frame>& frames) {
+  int samples = 0;
   for (const auto& frame : frames) {
-    for (const auto& d : frame.detection.markers) {
-      if (d.known && d.pose_valid) samples.push_back({d.id, d.rvec_camera_marker, d.tvec_camera_marker_m, frame.truth});
-    }
+    for (const auto& d : frame.detection.markers) samples += d.known && d.pose_valid ? 1 : 0;
   }
   return samples;
 }

@@ -14,7 +14,7 @@
 #include "markers/image_effects.h"
 #include "markers/marker_detector.h"
 #include "markers/marker_renderer.h"
-#include "markers/mlp_localizer.h"
+#include "markers/cnn.h"
 
 namespace cairn::markers {
 
@@ -36,18 +36,22 @@ struct GridSpec {
 std::vector<Pose2> gridPoses(const GridSpec& grid);
 // A closed smooth loop inside the grid's region (a Lissajous figure), heading along the
 // path; or, with `headings` given, the loop in as many parts, each driven (holonomically)
-// at one of them.
-std::vector<Pose2> trajectoryPoses(const GridSpec& region, int frames, const std::vector<double>& headings = {});
+// at one of them. `phase` (in turns) shifts where along the loop the frames fall.
+std::vector<Pose2> trajectoryPoses(const GridSpec& region, int frames, const std::vector<double>& headings = {},
+                                   double phase = 0.0);
 
 struct Frame {
   Pose2 truth;
   DetectionResult detection;
+  cv::Mat thumbnail;  // the CNN's input (cnnThumbnail), when asked for
 };
 
+// With `thumbnail`, each frame also keeps the CNN input of its image.
 std::vector<Frame> renderFrames(const std::vector<Pose2>& poses, const MarkerRenderer& renderer,
-                                const MarkerDetector& detector, const ImageEffects& effects, uint64_t seed);
-// One sample per detected known marker with a pose.
-std::vector<MarkerSample> samplesFrom(const std::vector<Frame>& frames);
+                                const MarkerDetector& detector, const ImageEffects& effects, uint64_t seed,
+                                const CnnOptions* thumbnail = nullptr);
+// Detected known markers with a pose, over all frames.
+int markerSamples(const std::vector<Frame>& frames);
 
 struct DatasetManifest {
   std::string name;

@@ -7,7 +7,7 @@
 //   pnp     one 6-DOF PnP over all corners of all known markers, seeded by `fused`;
 //   planar  the same reprojection error minimised over the floor pose (x, y, yaw) only,
 //           with markers whose corners do not fit rejected and the fit redone;
-//   mlp     the learned models (mlp_localizer.h).
+//   learned the learned models of the study (learned_model.h).
 
 #include <memory>
 #include <string>

@@ -32,4 +32,17 @@ RegressionMetrics regressionMetrics(const std::vector<double>& truth, const std:
   return m;
 }
 
+PoseMetrics poseMetrics(const std::vector<Pose2>& truth, const std::vector<Pose2>& predicted) {
+  std::vector<double> tx, ty, tyaw, px, py, pyaw;
+  for (size_t i = 0; i < truth.size() && i < predicted.size(); ++i) {
+    tx.push_back(truth[i].x());
+    ty.push_back(truth[i].y());
+    tyaw.push_back(truth[i].yaw());
+    px.push_back(predicted[i].x());
+    py.push_back(predicted[i].y());
+    pyaw.push_back(predicted[i].yaw());
+  }
+  return {regressionMetrics(tx, px), regressionMetrics(ty, py), regressionMetrics(tyaw, pyaw, true)};
+}
+
 }  // namespace cairn::markers

@@ -8,6 +8,7 @@
 
 #include "bus/msg_conversion.h"
 #include "cairn/camera_markers_t.hpp"
+#include "cairn/image_t.hpp"
 #include "cairn/marker_localizer_status_t.hpp"
 #include "cairn/wheel_odometry_t.hpp"
 #include "localizer_messages.h"
@@ -30,7 +31,11 @@ class ArucoNode {
  private:
   const ArucoProcessOptions& p() const { return options_.process; }
   bool withOdometry() const { return !options_.process.odometry_channel.empty(); }
+  bool fromImages() const { return model_ && model_->options().concept == "image"; }
   void onMarkers(const cairn::camera_markers_t& msg);
+  void onImage(const cairn::image_t& msg);
+  // One frame's outcome: the pose used, or why there is none.
+  void countFrame(Utime image_utime, const std::string& outcome);
   // Feeds one marker pose to the filter (or the gate); returns the frame's outcome.
   std::string usePose(Utime image_utime, const LocalizationResult& result);
   void onOdometry(Utime utime, const Pose2& T_odom_base);
@@ -41,8 +46,9 @@ class ArucoNode {
   bus::Runtime& rt_;
   ArucoLocalizerProcessOptions options_;
   markers::Setup setup_;
-  std::unique_ptr<markers::MlpModel> model_;
+  std::unique_ptr<markers::LearnedModel> model_;
   std::unique_ptr<markers::MarkerLocalizer> localizer_;
+  const markers::LearnedLocalizer* learned_ = nullptr;  // localizer_, when it is a learned model
   markers::PoseGate gate_;
   OdometryFilter filter_;
   OdometryBuffer odometry_;
@@ -62,23 +68,29 @@ ArucoNode::ArucoNode(bus::Runtime& rt, ArucoLocalizerProcessOptions options)
       gate_(options_.gate),
       filter_(options_.filter),
       odometry_(options_.process.max_odometry_gap_s) {
-  if (options_.mlp_model.empty()) {
+  if (options_.learned_model.empty()) {
     localizer_ = std::make_unique<markers::AnalyticalLocalizer>(*setup_.layout, *setup_.camera, options_.analytical);
     return;
   }
-  std::filesystem::path prefix(options_.mlp_model);
-  if (prefix.is_relative()) prefix = std::filesystem::path(rt.flags().config_path).parent_path() / prefix;
-  model_ = std::make_unique<markers::MlpModel>(*setup_.layout, options_.mlp);
+  std::filesystem::path path(options_.learned_model);
+  if (path.is_relative()) path = std::filesystem::path(rt.flags().config_path).parent_path() / path;
   try {
-    model_->load(prefix.string());
+    model_ = std::make_unique<markers::LearnedModel>(markers::LearnedModel::load(path.string(), *setup_.layout));
   } catch (const std::exception& e) {
-    throw options::Error(rt.flags().config_path + ": mlp_model: " + e.what());
+    throw options::Error(rt.flags().config_path + ": learned_model: " + e.what());
   }
-  localizer_ = std::make_unique<markers::MlpLocalizer>(*setup_.layout, *model_, options_.analytical);
+  auto learned = std::make_unique<markers::LearnedLocalizer>(*setup_.layout, *model_, options_.analytical);
+  learned_ = learned.get();
+  localizer_ = std::move(learned);
+  spdlog::info("localizer: learned model {} ({})", path.string(), localizer_->name());
 }
 
 void ArucoNode::subscribe(const std::shared_ptr<ArucoNode>& self) {
-  rt_.bus().subscribe<cairn::camera_markers_t>(p().markers_channel, [self](const auto& msg) { self->onMarkers(msg); });
+  if (fromImages()) {
+    rt_.bus().subscribe<cairn::image_t>(p().image_channel, [self](const auto& msg) { self->onImage(msg); });
+  } else {
+    rt_.bus().subscribe<cairn::camera_markers_t>(p().markers_channel, [self](const auto& msg) { self->onMarkers(msg); });
+  }
   if (!withOdometry()) return;
   if (p().odometry_type == "wheel_odometry_t") {
     rt_.bus().subscribe<cairn::wheel_odometry_t>(p().odometry_channel, [self](const cairn::wheel_odometry_t& msg) {
@@ -112,9 +124,28 @@ void ArucoNode::onMarkers(const cairn::camera_markers_t& msg) {
     outcome = result.ok() ? usePose(msg.image_utime, result)
                           : (msg.status != "ok" && msg.status != "no_markers" ? msg.status : markers::toString(result.status));
   }
+  countFrame(msg.image_utime, outcome);
+}
+
+void ArucoNode::onImage(const cairn::image_t& msg) {
+  ++frames_;
+  newest_utime_ = std::max(newest_utime_, msg.utime);
+  std::string reason, outcome;
+  const auto image = markers::fromImageMsg(msg, &reason);
+  if (!image) {
+    rt_.bus().countDropped(p().image_channel, reason);
+    outcome = "bad_message";
+  } else {
+    const LocalizationResult result = learned_->localizeImage(*image);
+    outcome = result.ok() ? usePose(msg.utime, result) : markers::toString(result.status);
+  }
+  countFrame(msg.utime, outcome);
+}
+
+void ArucoNode::countFrame(Utime image_utime, const std::string& outcome) {
   if (outcome == "ok" || outcome == "started") {
     ++used_poses_;
-    last_used_utime_ = msg.image_utime;
+    last_used_utime_ = image_utime;
   } else {
     ++without_pose_;
   }

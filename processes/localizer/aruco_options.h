@@ -2,8 +2,9 @@
 
 // cairn-localizer's ArUco mode (`algorithm: aruco`, configs/localizer/aruco*.yaml): the
 // marker field and camera (`setup`), a marker localizer (analytical `planar`, `pnp`,
-// `fused`, or a trained MLP) and, with odometry, the filter that carries the pose
-// between marker sightings (libs/markers/odometry_filter.h).
+// `fused`, or any learned model bench-markers trained: per-marker, concept 1 or the CNN)
+// and, with odometry, the filter that carries the pose between marker sightings
+// (libs/markers/odometry_filter.h).
 
 #include <string>
 #include <vector>
@@ -11,7 +12,7 @@
 #include "core/options.h"
 #include "localizer_options.h"
 #include "markers/localization.h"
-#include "markers/mlp_localizer.h"
+#include "markers/learned_model.h"
 #include "markers/odometry_filter.h"
 #include "markers/pose_gate.h"
 #include "markers/setup.h"
@@ -21,6 +22,7 @@ namespace cairn::localizer {
 // odometry_channel "" = markers only: each marker pose that passes `gate` goes out as it is.
 struct ArucoProcessOptions : LocalizerChannels {
   std::string markers_channel = "CAMERA_MARKERS";
+  std::string image_channel = "CAMERA_IMAGE";  // read instead of markers by an image (CNN) model
   std::string marker_status_channel = "MARKER_LOCALIZER_STATUS";
   std::vector<double> initial_sigma_xyyaw{0.05, 0.05, 0.1};  // for an INITIAL_POSE without covariance
   double max_odometry_gap_s = 0.5;  // a frame further than this from any odometry is dropped
@@ -28,6 +30,7 @@ struct ArucoProcessOptions : LocalizerChannels {
   double lost_std_m = 0.1;          // position sigma beyond which the pose is not trusted (lost)
   template <class V> void visit(V& v) {
     v("markers_channel", markers_channel);
+    v("image_channel", image_channel);
     visitChannels(v);
     v("marker_status_channel", marker_status_channel);
     v("initial_sigma_xyyaw", initial_sigma_xyyaw, options::Size(3));
@@ -41,8 +44,10 @@ struct ArucoLocalizerProcessOptions {
   std::string algorithm = "aruco";
   markers::SetupOptions setup;
   markers::AnalyticalOptions analytical;
-  std::string mlp_model;  // "" = analytical; else a model prefix from bench-markers (relative to the config)
-  markers::MlpOptions mlp;
+  // "" = analytical; else a model file from bench-markers (relative to the config). The
+  // file holds its own options; analytical's viewing-angle and outlier gates apply to
+  // per-marker models too.
+  std::string learned_model;
   markers::PoseGateOptions gate;          // markers only
   markers::OdometryFilterOptions filter;  // with odometry
   ArucoProcessOptions process;
@@ -50,8 +55,7 @@ struct ArucoLocalizerProcessOptions {
     v("algorithm", algorithm, options::OneOf{"aruco"});
     v("setup", setup);
     v("analytical", analytical);
-    v("mlp_model", mlp_model);
-    v("mlp", mlp);
+    v("learned_model", learned_model);
     v("gate", gate);
     v("filter", filter);
     v("process", process);

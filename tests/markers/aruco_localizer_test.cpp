@@ -12,6 +12,7 @@
 #include <csignal>
 #include <filesystem>
 #include <functional>
+#include <fstream>
 #include <map>
 
 #include "bus/lcm_bus.h"
@@ -21,6 +22,8 @@
 #include "cairn/marker_localizer_status_t.hpp"
 #include "cairn/pose2_stamped_t.hpp"
 #include "cairn/wheel_odometry_t.hpp"
+#include "markers/learned_model.h"
+#include "markers/setup.h"
 #include "support/log_messages.h"
 #include "support/process.h"
 #include "testing/catch.h"
@@ -213,6 +216,64 @@ TEST_CASE("aruco: a wrong id, unknown ids, grazing views and empty frames give a
     CHECK(status.back().frames_without_pose >= 20);
   }
   for (const std::string& path : {sim, det, bad, fused, only, tempPath("children.txt")}) std::filesystem::remove(path);
+}
+
+TEST_CASE("aruco: the localizer loads a learned model by config (a per-marker k-NN from the markers; a CNN from the images)") {
+  const std::string sim = tempPath("sim3.lcmlog"), det = tempPath("det3.lcmlog");
+  REQUIRE(runChild({bin("cairn-camera-sim"), "--config", "configs/markers/camera_sim.yaml", "--duration", "3", "-o", sim}) == 0);
+  REQUIRE(runChild({bin("cairn-marker-detector"), "--config", "configs/markers/detector.yaml", "--offline", sim,
+                    "--copy-input", "-o", det}) == 0);
+  // Training frames at the poses the log drives through (every fifth truth), rendered afresh.
+  const markers::Setup setup = markers::loadSetupFile("configs/markers/setup.yaml");
+  const markers::MarkerRenderer renderer(*setup.layout, *setup.camera, setup.render);
+  const markers::MarkerDetector detector(*setup.layout, *setup.camera);
+  std::vector<Pose2> poses;
+  int n = 0;
+  for (const auto& [utime, t] : truthIn(sim)) {
+    if (n++ % 5 == 0) poses.emplace_back(t.x_m, t.y_m, t.yaw_rad);
+  }
+  markers::CnnOptions cnn;
+  cnn.input_width = 40, cnn.input_height = 30, cnn.channels = {4, 8}, cnn.hidden = 16, cnn.epochs = 3;
+  const auto frames = markers::renderFrames(poses, renderer, detector, markers::ImageEffects{}, 5, &cnn);
+  for (const std::string concept : {"per_marker", "image"}) {
+    INFO(concept);
+    markers::LearnedModelOptions options;
+    options.concept = concept;
+    options.regressor.kind = "knn";
+    options.per_marker = {"kind", true, "marker"};
+    options.cnn = cnn;
+    markers::LearnedModel model(*setup.layout, options);
+    model.train(frames);
+    const std::string model_path = tempPath(concept + ".yml.gz"), config = tempPath(concept + ".yaml"),
+                      out = tempPath(concept + ".lcmlog");
+    model.save(model_path);
+    std::ofstream(config) << "extends: " << std::filesystem::absolute("configs/localizer/aruco_markers_only.yaml").string()
+                          << "\nlearned_model: " << model_path << "\n";
+    REQUIRE(runChild({bin("cairn-localizer"), "--config", config, "--offline", det, "-o", out}) == 0);
+    const auto status = testing::logMessages<cairn::marker_localizer_status_t>(out, "MARKER_LOCALIZER_STATUS");
+    REQUIRE(!status.empty());
+    CHECK(status.back().method == (concept == "image" ? "cnn image" : "knn per-marker"));
+    CHECK(status.back().frames == 30);
+    const auto errors = poseErrors(truthIn(sim), testing::logMessages<cairn::pose2_stamped_t>(out, "POSE_LOCALIZED"));
+    if (concept == "per_marker") {  // the k-NN saw these very poses
+      CHECK(errors.size() >= 20);
+      for (const auto& e : errors) CHECK(e.position_m < 0.02);
+    } else {  // the CNN, three epochs in, only has to give a pose for every image (the gate may hold some back)
+      CHECK(status.back().poses_published >= 1);
+      CHECK(status.back().poses_published + status.back().jumps_rejected == 30);
+    }
+    // Another field's model, or a key the localizer does not know, stops it at start with the reason.
+    std::ofstream(config, std::ios::app) << "mlp_model: old\n";
+    CHECK(runChild({bin("cairn-localizer"), "--config", config, "--offline", det, "-o", out}) != 0);
+    for (const std::string& path : {model_path, config, out}) std::filesystem::remove(path);
+  }
+  const std::string config = tempPath("missing.yaml");
+  std::ofstream(config) << "extends: " << std::filesystem::absolute("configs/localizer/aruco.yaml").string()
+                        << "\nlearned_model: " << tempPath("no_such_model.yml") << "\n";
+  CHECK(runChild({bin("cairn-localizer"), "--config", config, "--offline", det, "-o", tempPath("x.lcmlog")}) != 0);
+  const auto log = testing::readFileBytes(tempPath("children.txt"));
+  CHECK(std::string(log.begin(), log.end()).find("learned_model") != std::string::npos);
+  for (const std::string& path : {sim, det, config, tempPath("x.lcmlog"), tempPath("children.txt")}) std::filesystem::remove(path);
 }
 
 TEST_CASE("aruco: camera simulator, detector and localizer live over LCM stay near the truth through a blind stretch") {
