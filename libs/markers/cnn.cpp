@@ -13,16 +13,16 @@ namespace {
 
 using Matrix = Cnn::Matrix;
 
-// 3x3 patches with zero padding: row c * 9 + (ky + 1) * 3 + (kx + 1), column y * width + x.
-void im2col(const Matrix& in, int channels, int height, int width, Matrix* cols) {
-  cols->setZero(channels * 9, height * width);
+// Every (patch row, pixel) of 3x3 patches with zero padding: row c * 9 + (ky + 1) * 3 +
+// (kx + 1), column y * width + x, and the input pixel it reads; padding is skipped.
+template <class Visit> void forEachTap(int channels, int height, int width, Visit&& visit) {
   for (int c = 0; c < channels; ++c) {
     for (int ky = -1; ky <= 1; ++ky) {
       for (int kx = -1; kx <= 1; ++kx) {
         const int row = c * 9 + (ky + 1) * 3 + (kx + 1);
         for (int y = std::max(0, -ky); y < std::min(height, height - ky); ++y) {
           for (int x = std::max(0, -kx); x < std::min(width, width - kx); ++x) {
-            (*cols)(row, y * width + x) = in(c, (y + ky) * width + x + kx);
+            visit(row, y * width + x, c, (y + ky) * width + x + kx);
           }
         }
       }
@@ -30,20 +30,14 @@ void im2col(const Matrix& in, int channels, int height, int width, Matrix* cols)
   }
 }
 
+void im2col(const Matrix& in, int channels, int height, int width, Matrix* cols) {
+  cols->setZero(channels * 9, height * width);
+  forEachTap(channels, height, width, [&](int row, int col, int c, int at) { (*cols)(row, col) = in(c, at); });
+}
+
 void col2im(const Matrix& cols, int channels, int height, int width, Matrix* out) {
   out->setZero(channels, height * width);
-  for (int c = 0; c < channels; ++c) {
-    for (int ky = -1; ky <= 1; ++ky) {
-      for (int kx = -1; kx <= 1; ++kx) {
-        const int row = c * 9 + (ky + 1) * 3 + (kx + 1);
-        for (int y = std::max(0, -ky); y < std::min(height, height - ky); ++y) {
-          for (int x = std::max(0, -kx); x < std::min(width, width - kx); ++x) {
-            (*out)(c, (y + ky) * width + x + kx) += cols(row, y * width + x);
-          }
-        }
-      }
-    }
-  }
+  forEachTap(channels, height, width, [&](int row, int col, int c, int at) { (*out)(c, at) += cols(row, col); });
 }
 
 cv::Mat toCv(const Matrix& m) {

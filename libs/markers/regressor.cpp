@@ -46,14 +46,30 @@ class MlpRegressor : public Regressor {
     sizes.push_back(targets.cols);
     double weights = 0.0;
     for (size_t l = 1; l < sizes.size(); ++l) weights += static_cast<double>(sizes[l - 1] + 1) * sizes[l];
-    const int epochs = static_cast<int>(std::clamp(options_.budget_madds / (weights * std::max(inputs.rows, 1)), 1.0,
-                                                   static_cast<double>(options_.max_epochs)));
+    const double budget_epochs = options_.budget_madds / (weights * std::max(inputs.rows, 1));
+    const int epochs = static_cast<int>(std::clamp(budget_epochs, 1.0, static_cast<double>(options_.max_epochs)));
+    // A network too large for one epoch over every sample sees an even subset once, so
+    // that the budget still bounds it.
+    cv::Mat x = inputs, y = targets;
+    if (budget_epochs < 1.0) {
+      const int step = static_cast<int>(std::ceil(1.0 / budget_epochs));
+      x = cv::Mat(0, inputs.cols, CV_32F);
+      y = cv::Mat(0, targets.cols, CV_32F);
+      for (int r = 0; r < inputs.rows; r += step) {
+        x.push_back(inputs.row(r));
+        y.push_back(targets.row(r));
+      }
+    }
     net_ = cv::ml::ANN_MLP::create();
     net_->setLayerSizes(sizes);
-    net_->setTrainMethod(cv::ml::ANN_MLP::BACKPROP, 0.01, 0.1);
+    if (options_.train_method == "backprop") {
+      net_->setTrainMethod(cv::ml::ANN_MLP::BACKPROP, 0.01, 0.1);
+    } else {
+      net_->setTrainMethod(cv::ml::ANN_MLP::RPROP);
+    }
     net_->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, epochs, 0.0));
     net_->setActivationFunction(cv::ml::ANN_MLP::SIGMOID_SYM, 1.0, 1.0);
-    net_->train(trainData(inputs, targets), cv::ml::ANN_MLP::NO_INPUT_SCALE | cv::ml::ANN_MLP::NO_OUTPUT_SCALE);
+    net_->train(trainData(x, y), cv::ml::ANN_MLP::NO_INPUT_SCALE | cv::ml::ANN_MLP::NO_OUTPUT_SCALE);
   }
   bool trained() const override { return net_ && net_->isTrained(); }
   cv::Mat predict(const cv::Mat& inputs) const override {

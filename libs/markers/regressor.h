@@ -2,7 +2,7 @@
 
 // The learners of the marker study behind one interface: rows of features in, rows of
 // targets out (CV_32F, both already scaled by the caller). Each is OpenCV `ml` where
-// OpenCV has it: an MLP (ANN_MLP, back-propagation, compute bounded by a budget of
+// OpenCV has it: an MLP (ANN_MLP, RPROP or back-propagation, compute bounded by a budget of
 // multiply-adds so that runs are deterministic), a random forest (RTrees), an SVM
 // (epsilon-SVR, RBF kernel), k nearest neighbours (KNearest, the neighbours' targets
 // averaged) and gradient boosting, which OpenCV lacks, as boosted DTrees regression trees
@@ -21,12 +21,14 @@ struct MlpOptions {
   int hidden_layers = 2;
   int neurons = 64;
   int max_epochs = 300;
-  double budget_madds = 1e9;  // samples x weights x epochs
+  double budget_madds = 1e9;  // samples x weights x epochs; below one epoch, a subset of the samples
+  std::string train_method = "rprop";  // rprop (OpenCV's default), backprop (lr 0.01, momentum 0.1)
   template <class V> void visit(V& v) {
     v("hidden_layers", hidden_layers, options::Range(1, 11));
     v("neurons", neurons, options::Range(2, 1001));  // ANN_MLP needs two or more
     v("max_epochs", max_epochs, options::Range(1, 100000));
     v("budget_madds", budget_madds, options::Range(1e3, 1e16));
+    v("train_method", train_method, options::OneOf{"rprop", "backprop"});
   }
 };
 
