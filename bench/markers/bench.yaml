@@ -26,7 +26,7 @@ learned:
   per_marker: {id_input: one_hot, corners: false, target: field}
   regressor:
     kind: mlp
-    mlp: {hidden_layers: 2, neurons: 64, max_epochs: 300, budget_madds: 1.0e+9, train_method: rprop}
+    mlp: {hidden_layers: 2, neurons: 64, max_epochs: 300, budget_madds: 1.0e+9, train_method: backprop}
     rf: {trees: 100, max_depth: 20, min_samples: 2}
     svm: {c: 1.0, gamma: 0.05, epsilon: 0.002}
     knn: {k: 5, distance_weighted: true}

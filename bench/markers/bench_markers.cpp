@@ -7,6 +7,7 @@
 // Prints one Markdown table (every model, training time, model size, inference time) and
 // the full metrics per split; writes results.json, the models and the grid's dataset.
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -215,7 +216,9 @@ int run(const std::string& config_path, const std::string& out_dir, const std::s
     t0 = Clock::now();
     model.train(training);
     row.train_seconds = secondsSince(t0);
-    const std::string path = out_dir + "/models/" + entry.name + ".yml.gz";
+    std::string file = entry.name;
+    std::replace(file.begin(), file.end(), ' ', '_');
+    const std::string path = out_dir + "/models/" + file + ".yml.gz";
     model.save(path);
     row.size_bytes = static_cast<long>(std::filesystem::file_size(path));
     const LearnedLocalizer localizer(*setup.layout, model);

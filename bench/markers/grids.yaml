@@ -18,5 +18,5 @@ held_out_effects:
 held_out_frames: 300
 seed: 1
 folds: 5
-baseline: {hidden_layers: 2, neurons: 64, max_epochs: 300, budget_madds: 2.0e+8, train_method: rprop}
+baseline: {hidden_layers: 2, neurons: 64, max_epochs: 300, budget_madds: 2.0e+8, train_method: backprop}
 bo: {initial_points: 4, iterations: 4, min_layers: 1, max_layers: 11, min_neurons: 2, max_neurons: 1001, seed: 1}

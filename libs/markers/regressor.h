@@ -22,7 +22,9 @@ struct MlpOptions {
   int neurons = 64;
   int max_epochs = 300;
   double budget_madds = 1e9;  // samples x weights x epochs; below one epoch, a subset of the samples
-  std::string train_method = "rprop";  // rprop (OpenCV's default), backprop (lr 0.01, momentum 0.1)
+  // backprop (lr 0.01, momentum 0.1), or rprop (OpenCV's default; it diverged on the
+  // 36-sample grid of learned_test.cpp, 0.26 m off)
+  std::string train_method = "backprop";
   template <class V> void visit(V& v) {
     v("hidden_layers", hidden_layers, options::Range(1, 11));
     v("neurons", neurons, options::Range(2, 1001));  // ANN_MLP needs two or more
