@@ -4,7 +4,8 @@
 # degrees. Reporting splits, never looked at while choosing anything: the loop at other
 # points at headings 7.5 + k * 15 degrees (the farthest from any trained heading), with the
 # training's image effects and with salt and pepper, motion blur, occluders and
-# exposure changes the training never had.
+# exposure changes the training never had. (The run at 606a5bf reported on phase 0, seeds
+# 201 / 301; once those had been read, the next run reports on points and seeds not yet seen.)
 setup_file: ../../configs/markers/setup.yaml
 region: {x_min_m: 0.60, x_max_m: 0.65, y_min_m: 0.50, y_max_m: 0.55, step_m: 0.01, headings_rad: [0.0]}
 heading_step_deg: 15.0
@@ -17,8 +18,8 @@ unseen_effects:
 trajectory_frames: 240
 tuning: {name: "tuning (headings +5°)", heading_offset_deg: 5.0, phase: 0.37, effects: training, seed: 101}
 reporting:
-  - {name: "unseen headings + positions", heading_offset_deg: 7.5, phase: 0.0, effects: training, seed: 201}
-  - {name: "+ unseen image effects", heading_offset_deg: 7.5, phase: 0.0, effects: unseen, seed: 301}
+  - {name: "unseen headings + positions", heading_offset_deg: 7.5, phase: 0.71, effects: training, seed: 202}
+  - {name: "+ unseen image effects", heading_offset_deg: 7.5, phase: 0.71, effects: unseen, seed: 302}
 seed: 1
 folds: 5
 learned:
@@ -28,7 +29,7 @@ learned:
     kind: mlp
     mlp: {hidden_layers: 2, neurons: 64, max_epochs: 300, budget_madds: 1.0e+9, train_method: backprop}
     rf: {trees: 100, max_depth: 20, min_samples: 2}
-    svm: {c: 1.0, gamma: 0.05, epsilon: 0.02}
+    svm: {c: 1.0, gamma: 0.05, epsilon: 0.002}
     knn: {k: 5, distance_weighted: true}
     gb: {rounds: 200, max_depth: 4, learning_rate: 0.1, min_samples: 5}
   cnn: {input_width: 80, input_height: 60, channels: [8, 16, 32], hidden: 64, epochs: 30, batch: 16,
@@ -39,12 +40,12 @@ learned:
 models:
   - {name: mlp, concept: per_marker, learner: mlp, per_marker: {id_input: one_hot, corners: false, target: field}, tune: [16, 64], cross_validate: true}
   - {name: rf, concept: per_marker, learner: rf, per_marker: {id_input: one_hot, corners: false, target: field}, tune: [10, 20], cross_validate: true}
-  - {name: svm, concept: per_marker, learner: svm, per_marker: {id_input: one_hot, corners: false, target: field}, tune: [0.01, 0.05], cross_validate: true}
+  - {name: svm, concept: per_marker, learner: svm, per_marker: {id_input: one_hot, corners: false, target: field}, tune: [0.05, 0.2], cross_validate: true}
   - {name: knn, concept: per_marker, learner: knn, per_marker: {id_input: one_hot, corners: false, target: field}, tune: [1, 5, 15], cross_validate: true}
   - {name: gb, concept: per_marker, learner: gb, per_marker: {id_input: one_hot, corners: false, target: field}, tune: [3, 6], cross_validate: true}
   - {name: mlp marker frame, concept: per_marker, learner: mlp, per_marker: {id_input: kind, corners: true, target: marker}, tune: [16, 64], cross_validate: true}
   - {name: rf marker frame, concept: per_marker, learner: rf, per_marker: {id_input: kind, corners: true, target: marker}, tune: [10, 20], cross_validate: true}
-  - {name: svm marker frame, concept: per_marker, learner: svm, per_marker: {id_input: kind, corners: true, target: marker}, tune: [0.01, 0.05], cross_validate: true}
+  - {name: svm marker frame, concept: per_marker, learner: svm, per_marker: {id_input: kind, corners: true, target: marker}, tune: [0.05, 0.2], cross_validate: true}
   - {name: knn marker frame, concept: per_marker, learner: knn, per_marker: {id_input: kind, corners: true, target: marker}, tune: [1, 5, 15], cross_validate: true}
   - {name: gb marker frame, concept: per_marker, learner: gb, per_marker: {id_input: kind, corners: true, target: marker}, tune: [3, 6], cross_validate: true}
   - {name: concept 1 mlp, concept: frame, learner: mlp, per_marker: {id_input: one_hot, corners: false, target: field}, tune: [16, 64], cross_validate: false}
