@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include <CLI/CLI.hpp>
 
@@ -63,7 +64,9 @@ int run(const std::string& config_path, const std::string& out_dir, const std::s
   for (size_t g = 0; g < options.grid_steps_m.size(); ++g) {
     GridSpec grid = options.region;
     grid.step_m = options.grid_steps_m[g];
-    const std::string name = fixed(grid.step_m * 1e3, grid.step_m * 1e3 < 2 ? 1 : 0) + " mm";
+    std::ostringstream label;
+    label << std::lround(grid.step_m * 1e5) / 100.0 << " mm";  // 10, 5, 2.5, 1: no trailing zeros
+    const std::string name = label.str();
     auto t0 = Clock::now();
     const auto frames = renderFrames(gridPoses(grid), renderer, detector, options.training_effects, seed + g);
     std::cerr << name << ": " << frames.size() << " frames, " << markerSamples(frames) << " samples in "
