@@ -9,12 +9,14 @@ channels:
   pose: POSE_MAP
   pose_type: pose2_stamped_t # or wheel_odometry_t (ODOM_WHEEL, map in the odom frame)
   scan: LIDAR_SCAN
+  sonar: SONAR               # sonar_ranges_t, the lidar's backup (navigator.sonar)
   path: PATH
   cmd_vel: CMD_VEL
   status: PLANNER_STATUS
 navigator:
   default_goal_tolerance_m: 0.15
   path_step_m: 0.05
+  goal_yaw_tolerance_rad: 0.1   # goals with a heading: turn in place to within this
   costmap:
     robot_radius_m: 0.2
     inflation_radius_m: 0.6
@@ -74,3 +76,10 @@ navigator:
     pose_timeout_s: 0.5
     scan_timeout_s: 0.5
     require_scan: true
+  sonar:                       # echoes the lidar does not see (glass, low obstacles)
+    enabled: true
+    stop_distance_m: 0.25        # from the robot's edge
+    slow_distance_m: 1.0
+    lidar_margin_m: 0.2          # a scan point this far beyond an echo explains it
+    corridor_margin_m: 0.1       # beside the robot's width plus this: not in the way
+    timeout_s: 0.5

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <utility>
 
+#include "core/angles.h"
 #include "planning/path_smoothing.h"
 
 namespace cairn::planning {
@@ -24,7 +25,8 @@ Navigator::Navigator(const NavigatorOptions& options)
     : options_(options),
       global_(makeGlobalPlanner(options.global_planner)),
       local_(makeLocalController(options.local_planner)),
-      limiter_(options.local_planner.limits) {}
+      limiter_(options.local_planner.limits),
+      sonar_(options.sonar, options.costmap.robot_radius_m) {}
 
 Navigator::~Navigator() = default;
 
@@ -52,11 +54,12 @@ bool Navigator::setMap(const OccupancyGrid& grid) {
   return true;
 }
 
-bool Navigator::setGoal(const Eigen::Vector2d& goal_map, double tolerance_m) {
+bool Navigator::setGoal(const Eigen::Vector2d& goal_map, double tolerance_m, std::optional<double> yaw_rad) {
   PlanStatus check = checkEndpoints(static_costmap_, goal_map, goal_map);
   if (check == PlanStatus::kStartInCollision) check = PlanStatus::kGoalInCollision;  // start == goal here
   // 0 asks for the default tolerance; a negative one is a caller's mistake.
   if (check == PlanStatus::kSolved && !(std::isfinite(tolerance_m) && tolerance_m >= 0.0)) check = PlanStatus::kInvalidInput;
+  if (check == PlanStatus::kSolved && yaw_rad && !std::isfinite(*yaw_rad)) check = PlanStatus::kInvalidInput;
   status_.plan_status = toString(check);
   if (check != PlanStatus::kSolved) {
     ++status_.goals_rejected;
@@ -64,7 +67,8 @@ bool Navigator::setGoal(const Eigen::Vector2d& goal_map, double tolerance_m) {
     return false;
   }
   ++status_.goals_accepted;
-  goal_ = Goal{goal_map, tolerance_m > 0.0 ? tolerance_m : options_.default_goal_tolerance_m};
+  goal_ = Goal{goal_map, tolerance_m > 0.0 ? tolerance_m : options_.default_goal_tolerance_m, yaw_rad};
+  at_goal_position_ = false;
   path_.clear();
   tracker_ = PathTracker();
   pending_replan_ = "new goal";
@@ -185,8 +189,12 @@ Twist Navigator::step(double t_s) {
   if (const auto stale = staleInput(t_s)) return stop("stale_input", *stale);
   const Eigen::Vector2d p = T_map_base_->translation();
   status_.distance_to_goal_m = (goal_->p_map - p).norm();
-  if (status_.distance_to_goal_m <= goal_->tolerance_m) {
-    dropGoal("reached", "within tolerance of the goal");
+  // Once within tolerance the position counts as reached, also while turning to the
+  // heading (turning in place can shift the pose estimate by a few centimetres).
+  if (status_.distance_to_goal_m <= goal_->tolerance_m) at_goal_position_ = true;
+  if (at_goal_position_) {
+    if (const auto turn = turnToGoalHeading(dt)) return *turn;
+    dropGoal("reached", goal_->yaw_rad ? "at the goal and its heading" : "within tolerance of the goal");
     return Twist{};
   }
   Costmap local = static_costmap_;
@@ -194,6 +202,8 @@ Twist Navigator::step(double t_s) {
   for (const Eigen::Vector2d& q : scan_base_) {
     if (q.norm() <= options_.costmap.scan_obstacle_range_m) obstacles_map.push_back(*T_map_base_ * q);
   }
+  const std::vector<Eigen::Vector2d> unseen = sonar_.unseen(scan_base_, t_s);
+  for (const Eigen::Vector2d& q : unseen) obstacles_map.push_back(*T_map_base_ * q);
   local.addObstacles(obstacles_map);
   tracker_.update(p);
   if (const auto reason = replanReason(t_s, local)) {
@@ -207,8 +217,27 @@ Twist Navigator::step(double t_s) {
   if (tracker_.empty()) return stop(status_.state, status_.reason);
   status_.deviation_m = tracker_.deviation();
   ControlInput input{t_s, *T_map_base_, &tracker_, scan_base_};
-  const Twist cmd = limiter_.limit(local_->compute(input), dt);
+  input.obstacles_base.insert(input.obstacles_base.end(), unseen.begin(), unseen.end());
+  std::string sonar_reason;
+  const Twist wanted = sonar_.limit(local_->compute(input), unseen, &sonar_reason);
+  if (!sonar_reason.empty()) status_.reason = sonar_reason;
+  else if (status_.reason.rfind("sonar:", 0) == 0) status_.reason = "sonar clear again";
+  const Twist cmd = limiter_.limit(wanted, dt);
   status_.stopped = cmd.vx_mps == 0.0 && cmd.yaw_rate_radps == 0.0;
+  return cmd;
+}
+
+std::optional<Twist> Navigator::turnToGoalHeading(double dt) {
+  if (!goal_->yaw_rad) return std::nullopt;
+  const double error = wrapAngle(*goal_->yaw_rad - T_map_base_->yaw());
+  if (std::abs(error) <= options_.goal_yaw_tolerance_rad) return std::nullopt;
+  status_.state = "following";
+  status_.reason = "turning to the goal heading";
+  // Proportional, at least a slow turn so that the last degrees do not take forever.
+  const double max_rate = options_.local_planner.limits.max_yaw_rate_radps;
+  const double rate = std::copysign(std::clamp(2.0 * std::abs(error), 0.2, max_rate), error);
+  const Twist cmd = limiter_.limit(Twist{0.0, rate}, dt);
+  status_.stopped = cmd.yaw_rate_radps == 0.0;
   return cmd;
 }
 

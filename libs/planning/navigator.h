@@ -42,9 +42,11 @@ class Navigator {
   // False (and the old map kept) for an inconsistent grid. An empty grid clears the map.
   bool setMap(const OccupancyGrid& grid);
   // False when the goal is not finite, outside the map, in an obstacle or there is no map.
-  bool setGoal(const Eigen::Vector2d& goal_map, double tolerance_m);
+  // With a heading, the robot turns in place to it once within tolerance of the position.
+  bool setGoal(const Eigen::Vector2d& goal_map, double tolerance_m, std::optional<double> yaw_rad = std::nullopt);
   void setPose(const Pose2& T_map_base, double t_s);
   void setScan(std::vector<Eigen::Vector2d> points_base, double t_s);
+  void setSonar(std::vector<SonarEcho> echoes, double t_s) { sonar_.setEchoes(std::move(echoes), t_s); }
 
   // One control tick at time t_s: the command to send.
   Twist step(double t_s);
@@ -59,7 +61,10 @@ class Navigator {
   struct Goal {
     Eigen::Vector2d p_map;
     double tolerance_m;
+    std::optional<double> yaw_rad;
   };
+  // At the goal's position: the command that turns to its heading, or nullopt once there.
+  std::optional<Twist> turnToGoalHeading(double dt);
   Twist stop(const std::string& state, const std::string& reason);
   void dropGoal(const std::string& state, const std::string& reason);
   std::optional<std::string> staleInput(double t_s) const;
@@ -74,6 +79,7 @@ class Navigator {
   std::unique_ptr<GlobalPlanner> global_;
   std::unique_ptr<LocalController> local_;
   VelocityLimiter limiter_;
+  SonarGuard sonar_;
   OccupancyGrid grid_;
   Costmap static_costmap_;
   std::optional<Goal> goal_;
@@ -85,7 +91,8 @@ class Navigator {
   PathTracker tracker_;
   std::optional<std::string> pending_replan_;  // a new goal or map
   bool waiting_retry_ = false;
-  bool backing_off_ = false;  // the last plan failed: start in collision
+  bool backing_off_ = false;
+  bool at_goal_position_ = false;  // the last plan failed: start in collision
   double last_plan_t_s_ = -1e18;
   double last_step_t_s_ = -1.0;
   bool path_changed_ = false;

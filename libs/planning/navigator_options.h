@@ -4,6 +4,7 @@
 #include "planning/costmap.h"
 #include "planning/global_planner.h"
 #include "planning/local_controller.h"
+#include "planning/sonar_guard.h"
 
 namespace cairn::planning {
 
@@ -34,19 +35,23 @@ struct WatchdogOptions {
 struct NavigatorOptions {
   double default_goal_tolerance_m = 0.15;  // when a goal gives none
   double path_step_m = 0.05;               // densification of the followed path
+  double goal_yaw_tolerance_rad = 0.1;     // a goal with a heading: turn in place to within this
   CostmapOptions costmap;
   GlobalPlannerOptions global_planner;
   LocalControllerOptions local_planner;
   ReplanOptions replan;
   WatchdogOptions watchdog;
+  SonarGuardOptions sonar;
   template <class V> void visit(V& v) {
     v("default_goal_tolerance_m", default_goal_tolerance_m, options::Range(0.01, 10.0));
     v("path_step_m", path_step_m, options::Range(0.005, 1.0));
+    v("goal_yaw_tolerance_rad", goal_yaw_tolerance_rad, options::Range(0.001, 3.15));
     v("costmap", costmap);
     v("global_planner", global_planner);
     v("local_planner", local_planner);
     v("replan", replan);
     v("watchdog", watchdog);
+    v("sonar", sonar);
   }
 };
 

@@ -1,6 +1,9 @@
 #include "planning/navigator.h"
 
 #include <cmath>
+#include <limits>
+
+#include "core/angles.h"
 
 #include "planning/test_grids.h"
 #include "testing/catch.h"
@@ -56,6 +59,60 @@ TEST_CASE("the navigator drives to a goal around a wall and reports it reached")
     CHECK(nav.takePathChanged());
     CHECK(nav.step(t).vx_mps == 0.0);
   }
+}
+
+TEST_CASE("a goal with a heading is reached at the position and then turned to in place") {
+  NavigatorOptions options = testOptions();
+  Navigator nav(options);
+  REQUIRE(nav.setMap(test::boxGrid()));
+  REQUIRE(nav.setGoal({4.0, 2.0}, 0.15, M_PI / 2));
+  double t = 0.0;
+  const Pose2 end = drive(nav, Pose2(1.0, 2.0, 0.0), t, 60.0);
+  CHECK(nav.status().state == "reached");
+  CHECK(nav.status().reason == "at the goal and its heading");
+  CHECK((end.translation() - Eigen::Vector2d(4.0, 2.0)).norm() < 0.25);
+  CHECK(std::abs(wrapAngle(end.yaw() - M_PI / 2)) <= options.goal_yaw_tolerance_rad + 0.05);
+  // A heading that is not a number is refused like any other bad goal.
+  CHECK_FALSE(nav.setGoal({4.0, 2.0}, 0.15, std::nan("")));
+  CHECK(nav.status().plan_status == "invalid_input");
+}
+
+// A ring of eight sonars (25 degree cones on a 0.2 m ring) in front of a pane at x = glass_x.
+std::vector<SonarEcho> paneEchoes(const Pose2& T_map_base, double glass_x) {
+  std::vector<SonarEcho> echoes;
+  const double half = 12.5 * M_PI / 180.0;
+  for (int i = 0; i < 8; ++i) {
+    const double a = 2.0 * M_PI * i / 8;
+    const Eigen::Vector2d p_base(0.2 * std::cos(a), 0.2 * std::sin(a));
+    const double sensor_x = (T_map_base * p_base).x();
+    // The ray of the cone most nearly along +x in the map frame.
+    const double w = wrapAngle(T_map_base.yaw() + a);
+    const double best = std::abs(w) <= half ? 0.0 : std::abs(w) - half;
+    const double range = best < M_PI / 2 ? (glass_x - sensor_x) / std::cos(best) : std::numeric_limits<double>::infinity();
+    echoes.push_back({p_base, a, 2.0 * half, range <= 5.0 ? range : std::numeric_limits<double>::infinity()});
+  }
+  return echoes;
+}
+
+TEST_CASE("a pane only the sonar sees stops the robot short of it, and the lidar's walls do not") {
+  Navigator nav(testOptions());
+  REQUIRE(nav.setMap(test::boxGrid()));
+  REQUIRE(nav.setGoal({5.0, 2.0}, 0.1));
+  const double glass_x = 3.0;  // across the box; the map and the scan do not have it
+  Pose2 pose(1.0, 2.0, 0.0);
+  const double dt = 0.05;
+  bool reason_seen = false;
+  for (double t = 0.0; t < 30.0; t += dt) {
+    nav.setPose(pose, t);
+    nav.setScan({}, t);
+    nav.setSonar(paneEchoes(pose, glass_x), t);
+    const Twist cmd = nav.step(t);
+    reason_seen = reason_seen || nav.status().reason.rfind("sonar:", 0) == 0;
+    pose = pose * Pose2::exp({cmd.vx_mps * dt, 0.0, cmd.yaw_rate_radps * dt});
+    REQUIRE(pose.translation().x() + 0.2 < glass_x);  // the robot's edge never reaches the pane
+  }
+  CHECK(reason_seen);
+  CHECK(pose.translation().x() < glass_x - 0.2 - 0.2);  // stopped about the stop distance short
 }
 
 TEST_CASE("the navigator rejects bad goals and stops") {

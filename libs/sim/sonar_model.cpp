@@ -28,7 +28,7 @@ SonarReading SonarModel::measure(Utime utime, const World& world, const Pose2& T
     for (int k = 0; k < rays; ++k) {
       const double offset = rays == 1 ? 0.0 : (static_cast<double>(k) / (rays - 1) - 0.5) * reading.fov_rad;
       const double a = T_world_sonar.yaw() + offset;
-      if (auto hit = world.raycast(T_world_sonar.translation(), {std::cos(a), std::sin(a)}, options_.range_max_m)) {
+      if (auto hit = world.raycast(T_world_sonar.translation(), {std::cos(a), std::sin(a)}, options_.range_max_m, Ray::kSound)) {
         nearest = std::min(nearest, *hit);
       }
     }

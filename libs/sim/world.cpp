@@ -104,11 +104,13 @@ SegmentWorld::SegmentWorld(std::vector<Segment> segments, double cell_size_m)
 }
 
 std::optional<double> SegmentWorld::raycast(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
-                                            double max_range_m) const {
+                                            double max_range_m, Ray ray) const {
   double best = std::numeric_limits<double>::infinity();
   traverseGrid((origin - min_) / cell_, direction, max_range_m / cell_, nx_, ny_, [&](int ix, int iy, double t_exit) {
     for (int index : cells_[static_cast<size_t>(cellIndex(ix, iy))]) {
-      if (auto t = intersect(origin, direction, segments_[static_cast<size_t>(index)])) best = std::min(best, *t);
+      const Segment& s = segments_[static_cast<size_t>(index)];
+      if (s.glass && ray == Ray::kLight) continue;
+      if (auto t = intersect(origin, direction, s)) best = std::min(best, *t);
     }
     return best <= t_exit * cell_;  // no later cell can hold a closer hit
   });
@@ -137,7 +139,7 @@ GridWorld::GridWorld(int width, int height, double resolution_m, Eigen::Vector2d
 }
 
 std::optional<double> GridWorld::raycast(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
-                                         double max_range_m) const {
+                                         double max_range_m, Ray) const {
   std::optional<double> hit;
   double t_enter = 0.0;
   traverseGrid((origin - origin_) / resolution_, direction, max_range_m / resolution_, width_, height_,
@@ -181,13 +183,15 @@ std::vector<Segment> loadSegmentFile(const std::string& path) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     std::istringstream fields(line);
     double v[4];
-    std::string extra;
-    if (!(fields >> v[0] >> v[1] >> v[2] >> v[3]) || (fields >> extra) ||
+    std::string material, extra;
+    const bool read = static_cast<bool>(fields >> v[0] >> v[1] >> v[2] >> v[3]);
+    if (read) fields >> material;
+    if (!read || (fields >> extra) || !(material.empty() || material == "glass") ||
         !std::all_of(v, v + 4, [](double x) { return std::isfinite(x); })) {
-      throw std::runtime_error(path + ":" + std::to_string(number) + ": expected 'x1 y1 x2 y2' in metres, got '" +
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": expected 'x1 y1 x2 y2' in metres (optionally 'glass'), got '" +
                                line + "'");
     }
-    segments.push_back({{v[0], v[1]}, {v[2], v[3]}});
+    segments.push_back({{v[0], v[1]}, {v[2], v[3]}, material == "glass"});
   }
   if (segments.empty()) throw std::runtime_error(path + ": no segments");
   return segments;

@@ -12,9 +12,13 @@ namespace cairn::sim {
 struct Segment {
   Eigen::Vector2d a;
   Eigen::Vector2d b;
+  bool glass = false;  // light passes (the lidar sees through it); sound and the robot do not
 };
 
-// The static geometry lidar beams hit. Implementations accelerate ray casting with a
+// What a ray is: a lidar beam (passes glass) or a sonar's sound (reflects off it).
+enum class Ray { kLight, kSound };
+
+// The static geometry lidar beams and sonar pings hit. Implementations accelerate ray casting with a
 // uniform grid, so a cast visits only the cells along the ray.
 class World {
  public:
@@ -22,7 +26,7 @@ class World {
   // Distance from `origin` along the unit vector `direction` to the first surface, if
   // one lies within max_range_m.
   virtual std::optional<double> raycast(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
-                                        double max_range_m) const = 0;
+                                        double max_range_m, Ray ray = Ray::kLight) const = 0;
   // True if a disc of radius_m at p touches no surface.
   virtual bool isFree(const Eigen::Vector2d& p, double radius_m) const = 0;
   // Axis-aligned bounds (min, max).
@@ -34,8 +38,8 @@ class SegmentWorld : public World {
  public:
   explicit SegmentWorld(std::vector<Segment> segments, double cell_size_m = 1.0);
 
-  std::optional<double> raycast(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
-                                double max_range_m) const override;
+  std::optional<double> raycast(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction, double max_range_m,
+                                Ray ray = Ray::kLight) const override;
   bool isFree(const Eigen::Vector2d& p, double radius_m) const override;
   std::pair<Eigen::Vector2d, Eigen::Vector2d> bounds() const override { return extent_; }
   const std::vector<Segment>& segments() const { return segments_; }
@@ -58,8 +62,8 @@ class GridWorld : public World {
  public:
   GridWorld(int width, int height, double resolution_m, Eigen::Vector2d origin, std::vector<bool> occupied);
 
-  std::optional<double> raycast(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
-                                double max_range_m) const override;
+  std::optional<double> raycast(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction, double max_range_m,
+                                Ray ray = Ray::kLight) const override;
   bool isFree(const Eigen::Vector2d& p, double radius_m) const override;
   std::pair<Eigen::Vector2d, Eigen::Vector2d> bounds() const override;
 
@@ -73,7 +77,8 @@ class GridWorld : public World {
   std::vector<bool> occupied_;
 };
 
-// Segment file: one "x1 y1 x2 y2" per line (metres); '#' starts a comment.
+// Segment file: one "x1 y1 x2 y2" per line (metres), "x1 y1 x2 y2 glass" for a pane the
+// lidar sees through; '#' starts a comment.
 // Throws std::runtime_error naming the file and line of a bad line.
 std::vector<Segment> loadSegmentFile(const std::string& path);
 // A PGM (P5 or P2) with its map_server YAML (image, resolution, origin,

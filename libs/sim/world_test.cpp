@@ -64,6 +64,22 @@ TEST_CASE("free space keeps a margin from the walls") {
   CHECK_FALSE(world.isFree({5, 0.3}, 0.5));
 }
 
+TEST_CASE("a glass pane stops sound and the robot but not the lidar's light") {
+  const std::string dir = tempDir();
+  std::ofstream(dir + "/glass.world") << "0 0 10 0\n5 -1 5 1 glass  # a pane across\n";
+  const auto segments = loadSegmentFile(dir + "/glass.world");
+  REQUIRE(segments.size() == 2);
+  CHECK_FALSE(segments[0].glass);
+  CHECK(segments[1].glass);
+  SegmentWorld world(segments);
+  CHECK_FALSE(world.raycast({2, 0.5}, {1, 0}, 20).has_value());
+  CHECK(*world.raycast({2, 0.5}, {1, 0}, 20, Ray::kSound) == Approx(3));
+  CHECK_FALSE(world.isFree({5, 0.5}, 0.2));
+  std::ofstream(dir + "/bad.world") << "0 0 1 1 wood\n";
+  CHECK_THROWS_WITH(loadSegmentFile(dir + "/bad.world"), Catch::Contains("bad.world:1: expected"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("a PGM+YAML map becomes a world in map_server layout") {
   const std::string dir = tempDir();
   // 4x3 pixels, 1 m cells, origin (-1, -1); the top-right pixel is a wall.

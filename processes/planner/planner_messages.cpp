@@ -1,6 +1,9 @@
 #include "planner_messages.h"
 
 #include <cmath>
+#include <limits>
+
+#include <cmath>
 
 
 #include "bus/grid_conversion.h"
@@ -34,6 +37,19 @@ cairn::occupancy_grid_t toMsg(Utime utime, const planning::OccupancyGrid& grid, 
 }
 
 Pose2 fromMsg(const cairn::wheel_odometry_t& msg) { return Pose2(msg.x_m, msg.y_m, msg.yaw_rad); }
+
+std::vector<planning::SonarEcho> fromMsg(const cairn::sonar_ranges_t& msg) {
+  const auto n = static_cast<size_t>(std::max(0, msg.num_sonars));
+  std::vector<planning::SonarEcho> echoes;
+  if (msg.ranges_m.size() != n || msg.angle_rad.size() != n || msg.x_m.size() != n || msg.y_m.size() != n) return echoes;
+  for (size_t i = 0; i < n; ++i) {
+    const double r = msg.ranges_m[i];
+    const bool echo = std::isfinite(r) && r <= msg.range_max_m && r >= msg.range_min_m;
+    echoes.push_back({{msg.x_m[i], msg.y_m[i]}, msg.angle_rad[i], msg.fov_rad,
+                      echo ? r : std::numeric_limits<double>::infinity()});
+  }
+  return echoes;
+}
 
 cairn::path_t toMsg(Utime utime, const planning::Path2& path, const std::string& frame_id) {
   cairn::path_t msg;

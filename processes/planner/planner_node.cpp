@@ -42,7 +42,8 @@ void PlannerNode::subscribe() {
     });
   }
   bus.subscribe<cairn::goal_t>(ch.goal, [this, ch](const cairn::goal_t& msg) {
-    if (!navigator_.setGoal({msg.x_m, msg.y_m}, msg.tolerance_m)) rt_.bus().countDropped(ch.goal, navigator_.status().reason);
+    const std::optional<double> yaw = msg.has_yaw ? std::optional<double>(msg.yaw_rad) : std::nullopt;
+    if (!navigator_.setGoal({msg.x_m, msg.y_m}, msg.tolerance_m, yaw)) rt_.bus().countDropped(ch.goal, navigator_.status().reason);
     publishStatusIfChanged();
   });
   // The bus drops non-finite poses; a pose older than the last one is stale.
@@ -59,6 +60,14 @@ void PlannerNode::subscribe() {
     }
     const double range = options_.navigator.costmap.scan_obstacle_range_m;
     navigator_.setScan(planning::scanPoints(scan, T_base_laser_, range), seconds(rt_.now()));
+  });
+  bus.subscribe<cairn::sonar_ranges_t>(ch.sonar, [this, ch](const cairn::sonar_ranges_t& msg) {
+    auto echoes = fromMsg(msg);
+    if (echoes.empty() && msg.num_sonars > 0) {
+      rt_.bus().countDropped(ch.sonar, "array lengths disagree with num_sonars");
+      return;
+    }
+    navigator_.setSonar(std::move(echoes), seconds(rt_.now()));
   });
 }
 

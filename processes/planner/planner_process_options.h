@@ -16,6 +16,7 @@ struct ChannelOptions {
   // wheel_odometry_t (ODOM_WHEEL when the map is in the odom frame, e.g. the simulator)
   std::string pose_type = "pose2_stamped_t";
   std::string scan = "LIDAR_SCAN";
+  std::string sonar = "SONAR";  // sonar_ranges_t; none published: the guard stays idle
   std::string path = "PATH";
   std::string cmd_vel = "CMD_VEL";
   std::string status = "PLANNER_STATUS";
@@ -25,6 +26,7 @@ struct ChannelOptions {
     v("pose", pose);
     v("pose_type", pose_type, options::OneOf{"pose2_stamped_t", "wheel_odometry_t"});
     v("scan", scan);
+    v("sonar", sonar);
     v("path", path);
     v("cmd_vel", cmd_vel);
     v("status", status);

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 
 #include "bus/lcm_bus.h"
@@ -53,15 +54,19 @@ struct Stack {
   cairn::occupancy_grid_t map;
   Utime last_map = 0;
   bool republish_map = true;
+  std::string sonar_reason;  // the last PLANNER_STATUS reason that named the sonar
 
-  explicit Stack(int port_offset)
+  explicit Stack(int port_offset, const std::string& sim_config = kSimConfig)
       : bus("udpm://239.255.76.67:" + std::to_string(20000 + (getpid() + port_offset) % 20000) + "?ttl=0") {
-    const auto sim_options = options::loadFile<sim::SimOptions>(kSimConfig);
+    const auto sim_options = options::loadFile<sim::SimOptions>(sim_config);
     p_world_odom = {sim_options.initial_pose_xyyaw[0], sim_options.initial_pose_xyyaw[1]};
     REQUIRE(sim_options.initial_pose_xyyaw[2] == 0.0);  // the grid cannot rotate
     world = sim::loadWorld(sim_options.world);
     map = planner::toMsg(0, planner_test::worldGrid(sim_options.world.segments_file, -p_world_odom), true);
-    bus.subscribe<cairn::planner_status_t>("PLANNER_STATUS", [this](const auto& msg) { status = msg; });
+    bus.subscribe<cairn::planner_status_t>("PLANNER_STATUS", [this](const auto& msg) {
+      status = msg;
+      if (msg.reason.rfind("sonar:", 0) == 0) sonar_reason = msg.reason;
+    });
     bus.subscribe<cairn::twist_command_t>("CMD_VEL", [this](const auto& msg) {
       cmd = msg;
       ++cmd_count;
@@ -81,7 +86,7 @@ struct Stack {
     });
     const std::string url = bus.url(), log = tempPath("children.txt");
     sim = std::make_unique<testing::ChildProcess>(
-        std::vector<std::string>{testing::binDir() + "/cairn-sim", "--config", kSimConfig, "--lcm-url", url, "--speed", "2"}, log);
+        std::vector<std::string>{testing::binDir() + "/cairn-sim", "--config", sim_config, "--lcm-url", url, "--speed", "2"}, log);
     planner = std::make_unique<testing::ChildProcess>(
         std::vector<std::string>{testing::binDir() + "/cairn-planner", "--config", "tests/planner/planner_sim.yaml", "--lcm-url", url},
         log);
@@ -197,6 +202,30 @@ TEST_CASE("cairn-planner stops the robot with a clear PLANNER_STATUS on bad goal
   REQUIRE(stack.waitFor([&] { return stack.cmd_count > sent + 3; }, 3s));
   CHECK(stack.cmd.vx_mps == 0.0);
   CHECK(stack.cmd.yaw_rate_radps == 0.0);
+}
+
+TEST_CASE("a glass pane across the corridor: the lidar sees through it, the sonar stops the robot short of it") {
+  // The default world with a pane across the south corridor at x = 9, which the map (as a
+  // lidar would build it) does not have; the robot carries the sonar ring.
+  const std::string world = tempPath("glass.world"), config = tempPath("glass_sim.yaml");
+  {
+    std::ifstream in("configs/worlds/default.world");
+    std::ofstream out(world);
+    out << in.rdbuf() << "\n9 4 9 6 glass\n";
+    std::ofstream(config) << "extends: " << std::filesystem::absolute(kSimConfig).string() << "\n"
+                          << "world: {segments_file: " << world << "}\nsonar: {enabled: true}\n";
+  }
+  Stack stack(17, config);
+  stack.sendGoal(15.0, 5.0);
+  // Until the robot stands still before the pane, held there by the sonar.
+  REQUIRE(stack.waitFor([&] { return !stack.sonar_reason.empty() && stack.truth.x_m > 7.5 && stack.cmd.vx_mps == 0.0; }, 60s));
+  INFO(stack.sonar_reason);
+  CHECK(stack.truth.x_m + 0.2 < 9.0);
+  CHECK_FALSE(stack.touched_wall);
+  REQUIRE(stack.waitFor([&] { return stack.collisions >= 0; }, 2s));
+  CHECK(stack.collisions == 0);
+  std::filesystem::remove(world);
+  std::filesystem::remove(config);
 }
 
 }  // namespace cairn
