@@ -1,5 +1,7 @@
-# The full stack on the embedded simulator, on one machine (scripts/run.sh):
+# The full navigating stack on the embedded simulator, on one machine (scripts/run.sh):
 #   build/bin/cairn-procman up configs/procman/sim.yaml
+# The simulated robot drives on CMD_VEL: click a goal on the dashboard's map (drag for its
+# heading) and the planner takes it there while the mapper builds the map.
 # Paths are relative to the repo root; LCM_DEFAULT_URL is inherited from the caller.
 name: sim
 hosts: [local]
@@ -7,17 +9,27 @@ commands:
   - name: sim
     host: local
     group: simulation
-    exec: build/bin/cairn-sim --config configs/sim.yaml
+    exec: build/bin/cairn-sim --config configs/sim/commanded.yaml
     env: []
     working_directory: ""
     auto_start: true
     restart: on_failure
     depends_on: []
     stop_timeout_s: 3.0
+  - name: features
+    host: local
+    group: estimation
+    exec: build/bin/cairn-feature-extractor --config configs/feature_extractor.yaml
+    env: []
+    working_directory: ""
+    auto_start: true
+    restart: on_failure
+    depends_on: [sim]
+    stop_timeout_s: 3.0
   - name: fusion
     host: local
     group: estimation
-    exec: build/bin/cairn-fusion --config configs/fusion.yaml
+    exec: build/bin/cairn-fusion --config configs/fusion/aukf.yaml
     env: []
     working_directory: ""
     auto_start: true
@@ -34,6 +46,16 @@ commands:
     restart: on_failure
     depends_on: [sim]
     stop_timeout_s: 10.0
+  - name: planner
+    host: local
+    group: navigation
+    exec: build/bin/cairn-planner --config configs/planner/mapping.yaml
+    env: []
+    working_directory: ""
+    auto_start: true
+    restart: on_failure
+    depends_on: [mapper]
+    stop_timeout_s: 3.0
   - name: logger
     host: local
     group: logging

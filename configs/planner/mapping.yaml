@@ -1,0 +1,6 @@
+# cairn-planner while the map is being built (the default deployment): space the mapper
+# has not seen yet is plannable, obstacles come from the map and the live scan. On a
+# finished map keep configs/planner.yaml's unknown_policy: lethal.
+extends: ../planner.yaml
+navigator:
+  costmap: {unknown_policy: free}
