@@ -4,6 +4,7 @@ local_slam: {max_range_m: 12.0}
 process:
   scan_channel: LIDAR_SCAN
   odometry_channel: ODOM_WHEEL
+  odometry_type: wheel_odometry_t   # or fusion's odometry_estimate_t (ODOM_ESTIMATE), pose2_stamped_t (POSE_ODOM)
   lidar_mount_xyyaw: [0.1, 0.0, 0.0]
   map_period_s: 2.0
   map_resolution_m: 0.05

@@ -20,6 +20,7 @@
 #include "cairn/occupancy_grid_t.hpp"
 #include "cairn/slam_status_t.hpp"
 #include "cairn/trajectory_t.hpp"
+#include "cairn/odometry_estimate_t.hpp"
 #include "cairn/wheel_odometry_t.hpp"
 #include "io/map_server.h"
 #include "io/tum.h"
@@ -314,16 +315,28 @@ void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
 }
 
 void attach(bus::Runtime& rt, const std::shared_ptr<State>& state, const Outputs& outputs) {
-  rt.bus().subscribe<cairn::wheel_odometry_t>(state->process.odometry_channel, [&rt, state](const cairn::wheel_odometry_t& msg) {
-    const Pose2 pose(msg.x_m, msg.y_m, msg.yaw_rad);
-    if (!bus::admitOdometry(rt.bus(), state->odometry_gate, state->process.odometry_channel, msg.utime, pose)) return;
-    state->slam->addOdometry(msg.utime, pose);
+  // The motion prior, from the wheels or from fusion: the same handling once it is a pose.
+  const auto on_odometry = [&rt, state](Utime utime, const Pose2& pose) {
+    if (!bus::admitOdometry(rt.bus(), state->odometry_gate, state->process.odometry_channel, utime, pose)) return;
+    state->slam->addOdometry(utime, pose);
     if (state->process.deskew.enabled) {
-      state->sweeps.poses().add(msg.utime, pose);
+      state->sweeps.poses().add(utime, pose);
       drainSweeps(rt, *state, false);
     }
-    process(rt, *state, state->collator.addOdometry(msg.utime));
-  });
+    process(rt, *state, state->collator.addOdometry(utime));
+  };
+  const std::string& type = state->process.odometry_type;
+  const std::string& channel = state->process.odometry_channel;
+  if (type == "odometry_estimate_t") {
+    rt.bus().subscribe<cairn::odometry_estimate_t>(
+        channel, [on_odometry](const cairn::odometry_estimate_t& msg) { on_odometry(msg.utime, {msg.x_m, msg.y_m, msg.yaw_rad}); });
+  } else if (type == "pose2_stamped_t") {
+    rt.bus().subscribe<cairn::pose2_stamped_t>(
+        channel, [on_odometry](const cairn::pose2_stamped_t& msg) { on_odometry(msg.utime, bus::fromMsg(msg)); });
+  } else {
+    rt.bus().subscribe<cairn::wheel_odometry_t>(
+        channel, [on_odometry](const cairn::wheel_odometry_t& msg) { on_odometry(msg.utime, {msg.x_m, msg.y_m, msg.yaw_rad}); });
+  }
   rt.bus().subscribe<cairn::laser_scan_t>(state->process.scan_channel,
                                           [&rt, state](const cairn::laser_scan_t& msg) { onScan(rt, *state, msg); });
   rt.every(state->process.map_period_s, [&rt, state] { publishMap(rt, *state); });
