@@ -1,6 +1,7 @@
 #include "core/options.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -34,14 +35,54 @@ void Reader::failAt(const YAML::Mark& mark, const std::string& path, const std::
   throw Error(detail::where(file_, mark) + ": " + (path.empty() ? "<root>" : path) + ": " + reason);
 }
 
+namespace {
+
+// Throws for a key given twice in any map under `node`.
+void checkUniqueKeys(const YAML::Node& node, const std::string& file) {
+  if (node.IsSequence()) {
+    for (const auto& element : node) checkUniqueKeys(element, file);
+  } else if (node.IsMap()) {
+    std::map<std::string, YAML::Mark> seen;
+    for (const auto& entry : node) {
+      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "";
+      const auto [first, inserted] = seen.emplace(key, entry.first.Mark());
+      if (!inserted) {
+        throw Error(detail::where(file, entry.first.Mark()) + ": " + key + ": duplicate key (first at line " +
+                    std::to_string(first->second.line + 1) + ")");
+      }
+      checkUniqueKeys(entry.second, file);
+    }
+  }
+}
+
+}  // namespace
+
 YAML::Node parseYaml(const std::string& text, const std::string& file) {
+  YAML::Node node;
   try {
-    YAML::Node node = YAML::Load(text);
-    if (!node || node.IsNull()) return YAML::Node(YAML::NodeType::Map);
-    return node;
+    node = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw Error(detail::where(file, e.mark) + ": YAML syntax error: " + e.msg);
   }
+  if (!node || node.IsNull()) return YAML::Node(YAML::NodeType::Map);
+  checkUniqueKeys(node, file);
+  return node;
+}
+
+std::string readFile(const std::string& path, size_t max_bytes) {
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) throw Error(path + ": cannot open file");
+  if (!std::filesystem::is_regular_file(path, error)) throw Error(path + ": not a regular file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open file");
+  std::string text;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof(chunk)) || in.gcount() > 0) {
+    text.append(chunk, static_cast<size_t>(in.gcount()));
+    if (text.size() > max_bytes) throw Error(path + ": larger than " + std::to_string(max_bytes) + " bytes");
+  }
+  if (in.bad()) throw Error(path + ": read failed");
+  return text;
 }
 
 namespace {
@@ -59,11 +100,7 @@ YAML::Node merge(const YAML::Node& base, const YAML::Node& over) {
 }
 
 YAML::Node parseYamlFileDepth(const std::string& path, int depth) {
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot open file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  YAML::Node node = parseYaml(buffer.str(), path);
+  YAML::Node node = parseYaml(readFile(path), path);
   const YAML::Node extends = node.IsMap() ? node["extends"] : YAML::Node();
   if (!extends) return node;
   if (!extends.IsScalar()) throw Error(detail::where(path, extends.Mark()) + ": extends: expected a file name");

@@ -12,9 +12,11 @@
 //     bool isValid(std::string* error) const;  // optional cross-field check
 //   };
 //
-// Loading is strict: unknown, missing, ill-typed or out-of-range keys throw
-// options::Error naming the file, line, column, key and reason.
+// Loading is strict: unknown, missing, duplicate, ill-typed or out-of-range keys and numbers
+// that are not finite (.nan, .inf, also inside lists) throw options::Error naming the file,
+// line, column, key and reason.
 
+#include <cmath>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -140,6 +142,9 @@ class Reader {
     } else {
       if (!node.IsScalar()) failAt(node.Mark(), path, std::string("expected ") + detail::typeName<T>());
       if (!convertScalar(node, value)) failAt(node.Mark(), path, std::string("expected ") + detail::typeName<T>() + ", got '" + node.Scalar() + "'");
+      if constexpr (std::is_floating_point_v<T>) {
+        if (!std::isfinite(value)) failAt(node.Mark(), path, "expected a finite number, got '" + node.Scalar() + "'");
+      }
     }
   }
 
@@ -215,12 +220,19 @@ template <class T> T loadNode(const YAML::Node& node, const std::string& file) {
   return options;
 }
 
-// Parses `text` as YAML (errors name `file`, line and column).
+// Parses `text` as YAML (errors name `file`, line and column). A key given twice in one map
+// is an error (YAML parsers keep the first, so an override appended at the end would be
+// silently ignored).
 YAML::Node parseYaml(const std::string& text, const std::string& file);
 // Parses a file. A top-level `extends: BASE.yaml` (relative to the file) loads BASE
 // first and lays this file's keys over it, maps merging key by key: presets name only
 // what they change.
 YAML::Node parseYamlFile(const std::string& path);
+
+// The whole of a regular file of at most max_bytes (not a device, a FIFO or a folder, which
+// could block or never end). Throws Error naming the file.
+constexpr size_t kMaxFileBytes = 16 << 20;
+std::string readFile(const std::string& path, size_t max_bytes = kMaxFileBytes);
 
 template <class T> T loadFile(const std::string& path) { return loadNode<T>(parseYamlFile(path), path); }
 template <class T> T loadString(const std::string& text, const std::string& name = "<string>") {

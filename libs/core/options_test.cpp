@@ -117,6 +117,21 @@ TEST_CASE("out-of-range and invalid values stop loading") {
   CHECK(errorOf(replace(kGood, "max_speed_mps: 1.5", "max_speed_mps: -1")).find("min_speed_mps must not exceed") != std::string::npos);
 }
 
+TEST_CASE("numbers that are not finite stop loading, inside lists too") {
+  CHECK(errorOf(replace(kGood, "[0.1, 0.0, 0.0]", "[0.1, .nan, 0.0]")) ==
+        "robot.yaml:4:20: mount_xyyaw[1]: expected a finite number, got '.nan'");
+  CHECK(errorOf(replace(kGood, "[0.1, 0.0, 0.0]", "[-.inf, 0.0, 0.0]")).find("mount_xyyaw[0]: expected a finite number") !=
+        std::string::npos);
+  CHECK(errorOf(replace(kGood, "max_speed_mps: 1.5", "max_speed_mps: .NaN")).find("max_speed_mps: expected a finite number") !=
+        std::string::npos);
+}
+
+TEST_CASE("a key given twice stops loading, naming both lines") {
+  CHECK(errorOf(std::string(kGood) + "max_speed_mps: 2.0\n") == "robot.yaml:10:1: max_speed_mps: duplicate key (first at line 9)");
+  CHECK(errorOf(replace(kGood, "num_beams: 400", "num_beams: 400, num_beams: 3")).find("num_beams: duplicate key") !=
+        std::string::npos);
+}
+
 TEST_CASE("malformed YAML names the position") {
   const auto error = errorOf("name: [unclosed\nsimulate: true\n");
   CHECK(error.find("robot.yaml:") == 0);
@@ -141,6 +156,19 @@ TEST_CASE("a preset extends a base file and overrides single keys") {
 
 TEST_CASE("a missing file is a clear error") {
   CHECK_THROWS_WITH(options::loadFile<RobotOptions>("/nonexistent/robot.yaml"), "/nonexistent/robot.yaml: cannot open file");
+}
+
+TEST_CASE("a device, a folder or an oversized file is refused, not read forever") {
+  CHECK_THROWS_WITH(options::loadFile<RobotOptions>("/dev/zero"), "/dev/zero: not a regular file");
+  CHECK_THROWS_WITH(options::loadFile<RobotOptions>("/tmp"), "/tmp: not a regular file");
+  const std::string dir = "/tmp/cairn_options_test_dev_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/zero.yaml") << "extends: /dev/zero\n";
+  CHECK_THROWS_WITH(options::loadFile<RobotOptions>(dir + "/zero.yaml"), "/dev/zero: not a regular file");
+  std::ofstream(dir + "/big.yaml") << std::string(100, '#');
+  CHECK_THROWS_WITH(options::readFile(dir + "/big.yaml", 64), Catch::Contains("big.yaml: larger than 64 bytes"));
+  CHECK(options::readFile(dir + "/big.yaml", 100).size() == 100);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace cairn

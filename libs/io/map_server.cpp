@@ -7,32 +7,47 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/options.h"
+
 namespace cairn::io {
 namespace {
+
+constexpr size_t kMaxMapYamlBytes = 1 << 20;
 
 struct Pgm {
   int width = 0, height = 0, max_value = 0;
   std::vector<int> pixels;  // row-major, top row first, as stored
 };
 
-// The next header token, skipping whitespace and '#' comments.
+// The next header token, skipping whitespace and '#' comments; "" at the end of the file
+// or past kMaxHeaderBytes (a header is a few dozen bytes: no input makes this grow).
+constexpr std::streamoff kMaxHeaderBytes = 4096;
 std::string token(std::istream& in) {
   std::string t;
-  while (in && t.empty()) {
-    const int c = in.peek();
-    if (c == '#') {
-      std::string comment;
-      std::getline(in, comment);
+  while (in && in.tellg() < kMaxHeaderBytes) {
+    const int c = in.get();
+    if (c == std::char_traits<char>::eof()) break;
+    if (c == '#' && t.empty()) {
+      in.ignore(kMaxHeaderBytes, '\n');
     } else if (std::isspace(c)) {
-      in.get();
+      if (!t.empty()) {
+        in.unget();
+        return t;
+      }
     } else {
-      in >> t;
+      t.push_back(static_cast<char>(c));
     }
   }
-  return t;
+  return in.tellg() < kMaxHeaderBytes ? t : "";
 }
 
 Pgm readPgm(const std::string& path) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) {
+    throw std::runtime_error(path + (std::filesystem::exists(path, error) ? ": map image is not a regular file"
+                                                                          : ": cannot open map image"));
+  }
+  const auto file_bytes = static_cast<std::streamoff>(std::filesystem::file_size(path, error));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open map image");
   Pgm pgm;
@@ -50,10 +65,15 @@ Pgm readPgm(const std::string& path) {
     throw std::runtime_error(path + ": bad PGM size or depth");
   }
   const size_t n = static_cast<size_t>(pgm.width) * static_cast<size_t>(pgm.height);
+  const int bytes = magic == "P5" && pgm.max_value > 255 ? 2 : 1;
+  // P5 holds `bytes` per pixel, P2 at least one character: a header claiming more pixels than
+  // the file can hold is refused before anything is allocated for them.
+  if (static_cast<double>(file_bytes - in.tellg()) < static_cast<double>(n) * bytes) {
+    throw std::runtime_error(path + ": PGM pixel data is truncated");
+  }
   pgm.pixels.resize(n);
   if (magic == "P5") {
     in.get();  // the single whitespace after the header
-    const int bytes = pgm.max_value > 255 ? 2 : 1;
     std::vector<unsigned char> raw(n * static_cast<size_t>(bytes));
     if (!in.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(raw.size()))) {
       throw std::runtime_error(path + ": PGM pixel data is truncated");
@@ -72,9 +92,9 @@ Pgm readPgm(const std::string& path) {
 MapServerGrid readMapServer(const std::string& yaml_path) {
   YAML::Node yaml;
   try {
-    yaml = YAML::LoadFile(yaml_path);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(yaml_path + ": " + e.what());
+    yaml = options::parseYaml(options::readFile(yaml_path, kMaxMapYamlBytes), yaml_path);
+  } catch (const options::Error& e) {
+    throw std::runtime_error(e.what());
   }
   MapServerGrid grid;
   double occupied = 0.65, free = 0.196;

@@ -41,4 +41,22 @@ TEST_CASE("writing a grid whose cells do not match its size is refused") {
   CHECK_THROWS_WITH(writeMapServer("/tmp/cairn_bad_map.yaml", grid), Catch::Contains("not width x height"));
 }
 
+TEST_CASE("a map of a device, an endless header or more pixels than the image holds is refused at once") {
+  const auto dir = std::filesystem::temp_directory_path() / "cairn_map_server_bad_test";
+  std::filesystem::create_directories(dir);
+  const auto yaml = [&](const std::string& name, const std::string& image) {
+    std::ofstream((dir / (name + ".yaml")).string()) << "image: " << image << "\nresolution: 0.05\norigin: [0, 0, 0]\n";
+    return (dir / (name + ".yaml")).string();
+  };
+  CHECK_THROWS_WITH(readMapServer("/dev/zero"), "/dev/zero: not a regular file");
+  CHECK_THROWS_WITH(readMapServer(yaml("zero", "/dev/zero")), "/dev/zero: map image is not a regular file");
+  std::ofstream((dir / "endless.pgm").string(), std::ios::binary) << std::string(1 << 20, 'P');
+  CHECK_THROWS_WITH(readMapServer(yaml("endless", "endless.pgm")), Catch::Contains("not a PGM image"));
+  std::ofstream((dir / "claims.pgm").string(), std::ios::binary) << "P5\n10000 10000\n255\n" << std::string(100, '\xfe');
+  CHECK_THROWS_WITH(readMapServer(yaml("claims", "claims.pgm")), Catch::Contains("claims.pgm: PGM pixel data is truncated"));
+  std::ofstream((dir / "ascii.pgm").string()) << "P2\n# a comment\n3 1\n255\n0 254 205\n";
+  CHECK(readMapServer(yaml("ascii", "ascii.pgm")).cells == std::vector<int8_t>{100, 0, -1});
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace cairn::io

@@ -1,6 +1,7 @@
 #include "mapping/map_state.h"
 
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -166,6 +167,10 @@ void saveMapState(const std::string& path, const MapState& state) {
 }
 
 MapState loadMapState(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::exists(path, error) && !std::filesystem::is_regular_file(path, error)) {
+    throw MapStateError(path + ": not a regular file");  // a device or FIFO could block or never end
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw MapStateError(path + ": cannot open map state");
   std::ostringstream bytes;

@@ -195,6 +195,11 @@ TEST_CASE("a truncated map state is refused with the file name and the reason") 
   CHECK_THROWS_WITH(decodeMapState(bytes + "x", "long.state"), Catch::Contains("bytes after the end"));
 }
 
+TEST_CASE("a map state that is a device is refused, not read forever") {
+  CHECK_THROWS_WITH(loadMapState("/dev/zero"), "/dev/zero: not a regular file");
+  CHECK_FALSE(isMapStateFile("/dev/zero"));
+}
+
 TEST_CASE("a map state with flipped bytes is refused or loads consistently, never crashes") {
   const std::string& bytes = smallStateBytes();
   std::mt19937 rng(5);
