@@ -17,29 +17,17 @@ struct State {
       : options(o), odometry(o.process.max_odometry_gap_s) {}
   LocalizerProcessOptions options;
   std::unique_ptr<localization::Localizer> localizer;
-  std::string map_problem;
   OdometryBuffer odometry;
   Utime last_scan_utime = 0;
   std::string last_state;
   localization::BeamCounts beams_total;
 };
 
-std::string stateName(const State& state) {
-  if (!state.localizer) return "no_map";
-  return localization::toString(state.localizer->status().state);
-}
+std::string stateName(const State& state) { return localization::toString(state.localizer->status().state); }
 
 void publishStatus(bus::Runtime& rt, State& state) {
   const std::string& channel = state.options.process.status_channel;
   const std::string name = stateName(state);
-  if (!state.localizer) {
-    localization::LocalizerStatus none;
-    none.lost = true;
-    none.last_problem = state.map_problem;
-    rt.bus().publish(channel, toStatusMsg(rt.now(), state.options.localizer.algorithm, name, none, {}));
-    rt.setState("no map: " + state.map_problem);
-    return;
-  }
   const auto status = state.localizer->status();
   rt.bus().publish(channel, toStatusMsg(rt.now(), state.localizer->algorithm(), name, status,
                                         state.localizer->estimate()));
@@ -112,10 +100,6 @@ void start(State& state) {
 }
 
 void finish(const State& state) {
-  if (!state.localizer) {
-    spdlog::info("localizer: no map ({})", state.map_problem);
-    return;
-  }
   const auto s = state.localizer->status();
   spdlog::info("localizer: {} {}, {} scans, {} updates, {} bad scans, {} rejected initial poses, {} recoveries, "
                "{} particles, score {:.3f}; beams: {} valid, {} no return, {} invalid",
@@ -127,19 +111,15 @@ void finish(const State& state) {
 }  // namespace
 
 void attachLocalizer(bus::Runtime& rt, const LocalizerProcessOptions& options) {
-  auto state = std::make_shared<State>(options);
   localization::MapLoadResult loaded = localization::loadMap(options.process.map_file);
+  if (!loaded.map) throw options::Error(rt.flags().config_path + ": process.map_file: " + loaded.error);
+  auto state = std::make_shared<State>(options);
+  state->localizer = localization::makeLocalizer(options.localizer, std::move(*loaded.map));
   rt.every(1.0, [&rt, state] { publishStatus(rt, *state); });
   rt.onShutdown([&rt, state] {
     publishStatus(rt, *state);
     finish(*state);
   });
-  if (!loaded.map) {
-    state->map_problem = loaded.error;
-    spdlog::error("localizer: the map did not load: {}", loaded.error);
-    return;
-  }
-  state->localizer = localization::makeLocalizer(options.localizer, std::move(*loaded.map));
   start(*state);
   const auto& p = options.process;
   if (p.odometry_type == "wheel_odometry_t") {

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "bus/lcm_bus.h"
 #include "bus/log_file.h"
@@ -197,23 +198,26 @@ TEST_CASE("cairn-localizer rejects bad initial poses and beamless scans, keeping
   CHECK(dropped == 2);
 }
 
-TEST_CASE("cairn-localizer with a map that does not load stays up and says why") {
+TEST_CASE("cairn-localizer with a map that does not load stops with exit code 2, naming the file and why") {
   const SimData& sim = simData();
-  // Absent, an image cut short, and YAML that is not a map.
+  // Absent, an image cut short, YAML that is not a map, and a state cut short.
   std::ofstream(tempPath("short.pgm"), std::ios::binary) << "P5\n200 200\n255\n" << std::string(1000, '\xfe');
   std::ofstream(tempPath("short.yaml")) << "image: short.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n";
   std::ofstream(tempPath("garbage.yaml")) << "[this is: not, a map\n";
-  const std::string map = GENERATE(std::string("absent_map"), std::string("short"), std::string("garbage"));
+  std::ofstream(tempPath("cut.yaml"), std::ios::binary) << std::string("\x93\xaf" "CAIRN_MAP_STATE" "\x04", 18);
+  const std::string map = GENERATE(std::string("absent_map"), std::string("short"), std::string("garbage"),
+                                   std::string("cut"));
   INFO(map);
   const std::string out = tempPath("nomap_" + map + ".lcmlog");
+  const std::string output = tempPath("nomap_" + map + ".txt");
   const std::string cfg = config("nomap_" + map, tempPath(map + ".yaml"), "");
-  REQUIRE(runChild({bin("localizer"), "--config", cfg, "--offline", sim.log, "-o", out}) == 0);
-  const auto status = messages<cairn::localization_status_t>(out, "LOCALIZATION_STATUS");
-  REQUIRE(status.size() >= 50);
-  CHECK(status.back().state == "no_map");
-  CHECK(status.back().lost);
-  CHECK(status.back().problem.find(map == "short" ? "short.pgm" : map + ".yaml") != std::string::npos);
-  CHECK(messages<cairn::pose2_stamped_t>(out, "POSE_LOCALIZED").empty());
+  CHECK(testing::runToEnd({bin("localizer"), "--config", cfg, "--offline", sim.log, "-o", out}, output, 120s) == 2);
+  std::ifstream in(output);
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  INFO(text);
+  CHECK(text.find(cfg + ": process.map_file: ") != std::string::npos);
+  CHECK(text.find(map == "short" ? "short.pgm" : map + ".yaml") != std::string::npos);
+  CHECK((!std::filesystem::exists(out) || messages<cairn::pose2_stamped_t>(out, "POSE_LOCALIZED").empty()));
 }
 
 TEST_CASE("cairn-localizer live next to cairn-sim: localized poses over LCM, INITIAL_POSE NaN rejected") {
