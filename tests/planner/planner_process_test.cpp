@@ -47,6 +47,7 @@ struct Stack {
   cairn::twist_command_t cmd{};
   int collisions = -1;
   int cmd_count = 0;
+  int64_t goal_non_finite = 0;  // GOALs the planner's bus refused as not finite
   bool touched_wall = false;
   std::shared_ptr<const sim::World> world;
   cairn::occupancy_grid_t map;
@@ -69,6 +70,11 @@ struct Stack {
       truth = msg;
       if (!world->isFree({msg.x_m, msg.y_m}, 0.2)) touched_wall = true;  // the robot's footprint
     });
+    bus.subscribe<cairn::process_status_t>("STATUS_PLANNER", [this](const auto& msg) {
+      for (const auto& c : msg.channels) {
+        if (c.channel == "GOAL") goal_non_finite = c.rejected_non_finite;
+      }
+    });
     bus.subscribe<cairn::process_status_t>("STATUS_SIM", [this](const auto& msg) {
       const auto at = msg.state.find("collisions: ");
       if (at != std::string::npos) collisions = std::stoi(msg.state.substr(at + 12));
@@ -79,8 +85,19 @@ struct Stack {
     planner = std::make_unique<testing::ChildProcess>(
         std::vector<std::string>{testing::binDir() + "/cairn-planner", "--config", "tests/planner/planner_sim.yaml", "--lcm-url", url},
         log);
-    // The planner has the map once it rejects no goal for want of one.
     REQUIRE(testing::waitUntil([this] { return collisions >= 0 && status.utime != 0; }, [this] { pump(); }, 15s));
+    // The planner has the map once a goal far outside it is refused for being outside it,
+    // not for want of a map (on a loaded machine the first MAP can arrive after the first status).
+    Utime last_probe = 0;
+    REQUIRE(testing::waitUntil([this] { return status.plan_status == "goal_outside_map"; },
+                               [&] {
+                                 if (wallUtime() - last_probe > 500'000) {
+                                   sendGoal(1000.0, 1000.0);
+                                   last_probe = wallUtime();
+                                 }
+                                 pump();
+                               },
+                               30s));
   }
 
   void pump() {
@@ -134,10 +151,10 @@ TEST_CASE("cairn-planner drives cairn-sim through a sequence of goals without to
 
 TEST_CASE("cairn-planner stops the robot with a clear PLANNER_STATUS on bad goals, an empty map and stale input") {
   Stack stack(13);
-  const auto expectRejected = [&](double x, double y, const std::string& why) {
+  const auto expectRejected = [&](double x, double y, const std::string& why, double tolerance = 0.2) {
     INFO(why);
     const int rejected = stack.status.goals_rejected;
-    stack.sendGoal(x, y);
+    stack.sendGoal(x, y, tolerance);
     REQUIRE(stack.waitFor([&] { return stack.status.goals_rejected == rejected + 1; }, 5s));
     CHECK(stack.status.state == "rejected");
     CHECK(stack.status.plan_status == why);
@@ -145,7 +162,10 @@ TEST_CASE("cairn-planner stops the robot with a clear PLANNER_STATUS on bad goal
   };
   expectRejected(100.0, 5.0, "goal_outside_map");
   expectRejected(12.0, 8.0, "goal_in_collision");  // on the wall x = 12
-  expectRejected(std::nan(""), 5.0, "invalid_input");
+  // A NaN goal stops at the planner's bus and is counted there.
+  stack.sendGoal(std::nan(""), 5.0);
+  REQUIRE(stack.waitFor([&] { return stack.goal_non_finite == 1; }, 5s));
+  expectRejected(20.0, 5.0, "invalid_input", -1.0);  // a negative tolerance
 
   // An empty map replaces the world: no goal can be accepted until the map returns.
   stack.republish_map = false;
