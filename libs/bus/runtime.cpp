@@ -104,6 +104,10 @@ void Runtime::shutdown() {
 }
 
 int Runtime::run() {
+  // Live and offline alike, SIGINT and SIGTERM end the loop and run the shutdown hooks (the
+  // mapper saves its state there), instead of killing the process mid-log.
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
   if (!offline()) return runLive();
   return flags_.offline_input.empty() ? runGenerate() : runOffline();
 }
@@ -123,8 +127,6 @@ int Runtime::runGenerate() {
 }
 
 int Runtime::runLive() {
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
   startTimers(now());
   spdlog::info("{}: live on {}", name_, static_cast<LcmBus&>(*bus_).url());
   while (!stop_requested_ && !g_signal_stop) {

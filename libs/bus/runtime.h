@@ -1,12 +1,12 @@
 #pragma once
 
 // The frame every cairn process runs in: standard flags, options, the bus, a status
-// heartbeat once a second, timers on bus time, clean shutdown on SIGINT/SIGTERM, and
-// offline mode. Offline, the input log is read as fast as possible and its events are
-// fed in log order to the same handlers as live; everything published is written to
-// the output log. Time is the log's, so the same input gives the same output bytes.
-// A source (the simulator) runs offline without input for --duration seconds of
-// log time: its timers fire back to back.
+// heartbeat once a second, timers on bus time, clean shutdown on SIGINT/SIGTERM (live and
+// offline alike: the shutdown hooks run), and offline mode. Offline, the input log is read
+// as fast as possible and its events are fed in log order to the same handlers as live;
+// everything published is written to the output log. Time is the log's, so the same input
+// gives the same output bytes. A source (the simulator) runs offline without input for
+// --duration seconds of log time: its timers fire back to back.
 
 #include <functional>
 #include <memory>

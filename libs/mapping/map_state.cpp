@@ -7,6 +7,7 @@
 
 #include <msgpack.hpp>
 
+#include "core/atomic_file.h"
 #include "core/options.h"
 
 static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "map state blobs are little-endian float32");
@@ -160,10 +161,11 @@ std::string encodeMapState(const MapState& state) {
 
 void saveMapState(const std::string& path, const MapState& state) {
   const std::string bytes = encodeMapState(state);
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw MapStateError(path + ": cannot open for writing");
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (!out.flush()) throw MapStateError(path + ": write failed");
+  try {
+    writeFileAtomically(path, bytes);  // a crash mid-save leaves the previous state whole
+  } catch (const std::runtime_error& e) {
+    throw MapStateError(e.what());
+  }
 }
 
 MapState loadMapState(const std::string& path) {

@@ -100,6 +100,8 @@ std::string encodeMapState(const MapState& state);
 MapState decodeMapState(const std::string& bytes, const std::string& name);
 
 // Files; errors (cannot open/write, corrupt, truncated, wrong version) throw MapStateError.
+// saveMapState writes atomically (core/atomic_file.h): a crash mid-save leaves the previous
+// state file whole.
 void saveMapState(const std::string& path, const MapState& state);
 MapState loadMapState(const std::string& path);
 // True when the file starts with the state's magic (any version): how map loaders tell a

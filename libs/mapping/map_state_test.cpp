@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <random>
 
@@ -193,6 +194,21 @@ TEST_CASE("a truncated map state is refused with the file name and the reason") 
     }
   }
   CHECK_THROWS_WITH(decodeMapState(bytes + "x", "long.state"), Catch::Contains("bytes after the end"));
+}
+
+TEST_CASE("saving over a state is atomic: a reader of the old file still loads it whole") {
+  const MapState small = decodeMapState(smallStateBytes(), "small.state");
+  const std::string path = tempPath("overwrite.state");
+  saveMapState(path, small);
+  std::ifstream reader(path, std::ios::binary);  // e.g. a localizer loading the map right now
+  REQUIRE(reader);
+  saveMapState(path, MapState{});  // a state saved in place would truncate the reader's file
+  const std::string read((std::istreambuf_iterator<char>(reader)), std::istreambuf_iterator<char>());
+  CHECK(read == smallStateBytes());
+  CHECK(loadMapState(path).pose_graph.nodes.empty());
+  CHECK_FALSE(std::filesystem::exists(path + ".tmp"));
+  std::filesystem::remove(path);
+  CHECK_THROWS_WITH(saveMapState(path + "/no/such/folder.state", small), Catch::Contains("cannot open for writing"));
 }
 
 TEST_CASE("a map state that is a device is refused, not read forever") {

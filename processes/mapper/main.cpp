@@ -3,6 +3,8 @@
 //   cairn-mapper --config configs/mapper/intel.yaml --offline IN.lcmlog -o OUT.lcmlog --trajectory-out traj.tum
 //     [--trajectory-frame base|lidar] [--map-out map.yaml]
 //     [--save-state map.state] [--load-state earlier.state] [--constraints-out constraints.txt]
+//     [--checkpoint-every S]
+// A mapper that resumes after a crash: --save-state X --load-state X --checkpoint-every 30.
 
 #include "bus/runtime.h"
 #include "mapper_node.h"
@@ -24,7 +26,11 @@ int main(int argc, char** argv) {
         app.add_option("--save-state", outputs.state, "at the end (offline) or shutdown (live), graph SLAM's full state (msgpack)");
         app.add_option("--constraints-out", outputs.constraints,
                        "at the end, graph SLAM's node-to-submap constraints (loop closures and local SLAM's), one line each");
-        app.add_option("--load-state", load_state, "continue mapping from a state saved by --save-state")
-            ->check(CLI::ExistingFile);
+        app.add_option("--load-state", load_state,
+                       "continue mapping from a state saved by --save-state (the same path as --save-state: a "
+                       "fresh start while it does not exist yet)");
+        app.add_option("--checkpoint-every", outputs.checkpoint_every_s,
+                       "also write --save-state every S seconds (wall time live, log time offline), atomically")
+            ->check(CLI::PositiveNumber);
       });
 }

@@ -227,11 +227,11 @@ void writeMap(const mapping::OccupancyGrid& grid, const std::string& path) {
   spdlog::info("mapper: wrote a {}x{} map to {}", grid.width, grid.height, path);
 }
 
-void saveState(const mapping::MapState& saved, const std::string& path) {
+void saveState(const mapping::MapState& saved, const std::string& path, const char* what = "the state") {
   const auto start = std::chrono::steady_clock::now();
   mapping::saveMapState(path, saved);
-  spdlog::info("mapper: saved the state ({} nodes, {} submaps, {} constraints, {:.1f} MB) to {} in {:.2f} s",
-               saved.pose_graph.nodes.size(), saved.pose_graph.submaps.size(), saved.pose_graph.constraints.size(),
+  spdlog::info("mapper: saved {} ({} nodes, {} submaps, {} constraints, {:.1f} MB) to {} in {:.2f} s",
+               what, saved.pose_graph.nodes.size(), saved.pose_graph.submaps.size(), saved.pose_graph.constraints.size(),
                static_cast<double>(std::filesystem::file_size(path)) / 1e6, path,
                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
@@ -329,13 +329,29 @@ void attach(bus::Runtime& rt, const std::shared_ptr<State>& state, const Outputs
   rt.every(state->process.map_period_s, [&rt, state] { publishMap(rt, *state); });
   rt.every(state->process.trajectory_period_s, [&rt, state] { publishTrajectory(rt, *state); });
   rt.every(1.0, [&rt, state] { publishStatus(rt, *state); });
+  if (outputs.checkpoint_every_s > 0) {
+    // A checkpoint is the state as it stands (no final optimisation): a mapper restarted on
+    // it continues as from any saved state. A failed write is logged and retried next time.
+    rt.every(outputs.checkpoint_every_s, [state, path = outputs.state] {
+      try {
+        saveState(state->slam->captureState(), path, "a checkpoint");
+      } catch (const mapping::MapStateError& e) {
+        spdlog::error("mapper: checkpoint not written: {}", e.what());
+      }
+    });
+  }
   rt.onShutdown([&rt, state, outputs] { finish(rt, *state, outputs); });
 }
 
 // The mapper continuing from a saved state, with the state's SLAM options.
 std::unique_ptr<mapping::Mapper> loadMapper(const std::string& path, slam::MapperOptions options, State* state) {
   const auto start = std::chrono::steady_clock::now();
-  const mapping::MapState saved = mapping::loadMapState(path);
+  mapping::MapState saved;
+  try {
+    saved = mapping::loadMapState(path);
+  } catch (const mapping::MapStateError& e) {
+    throw options::Error(std::string("--load-state: ") + e.what());  // exit code 2, for procman's on_failure
+  }
   mapping::GraphSlamOptions slam_options = saved.options;
   slam_options.pose_graph.run_in_background = options.graph_slam.pose_graph.run_in_background;
   if (options::toYaml(slam_options) != options::toYaml(options.graph_slam)) {
@@ -351,13 +367,30 @@ std::unique_ptr<mapping::Mapper> loadMapper(const std::string& path, slam::Mappe
   return slam;
 }
 
+// True when `load_state` names the file --save-state writes (the resume-after-restart setup).
+bool isSaveState(const std::string& load_state, const Outputs& outputs) {
+  if (outputs.state.empty()) return false;
+  std::error_code error;
+  const auto a = std::filesystem::weakly_canonical(load_state, error);
+  const auto b = std::filesystem::weakly_canonical(outputs.state, error);
+  return !error && a == b;
+}
+
 }  // namespace
 
 void attachMapper(bus::Runtime& rt, MapperProcessOptions options, const Outputs& outputs, const std::string& load_state) {
   slam::MapperOptions& slam = options.slam;
   if (rt.offline() && !options.process.background_when_offline) slam.graph_slam.pose_graph.run_in_background = false;
+  if (outputs.checkpoint_every_s > 0 && outputs.state.empty()) {
+    throw options::Error("--checkpoint-every needs --save-state, the file the checkpoints go to");
+  }
   auto state = std::make_shared<State>(options.process, slam.algorithm);
-  state->slam = load_state.empty() ? slam::makeMapper(slam) : loadMapper(load_state, slam, state.get());
+  std::error_code error;
+  const bool resume = !load_state.empty() && (std::filesystem::exists(load_state, error) || !isSaveState(load_state, outputs));
+  if (!load_state.empty() && !resume) {
+    spdlog::info("mapper: {} does not exist yet: mapping from scratch (--save-state writes it)", load_state);
+  }
+  state->slam = resume ? loadMapper(load_state, slam, state.get()) : slam::makeMapper(slam);
   if (!state->slam->savesState()) {
     const std::string keeps_none = ": algorithm " + slam.algorithm + " keeps no state (graph_slam does)";
     if (!outputs.state.empty()) throw options::Error("--save-state" + keeps_none);

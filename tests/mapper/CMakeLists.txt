@@ -18,3 +18,9 @@ set_tests_properties("integration: cairn-mapper de-skews raw sweeps itself, loop
 
 cairn_integration_test(mapper_bad_input_test SOURCES mapper_bad_input_test.cpp DEPS cairn::bus
   NEEDS cairn-sim cairn-mapper)
+
+add_test(NAME "integration: cairn-mapper killed with SIGKILL resumes from its last checkpoint"
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mapper_resume_test.sh ${CMAKE_BINARY_DIR}/bin
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties("integration: cairn-mapper killed with SIGKILL resumes from its last checkpoint" PROPERTIES
+  LABELS integration TIMEOUT 300)
