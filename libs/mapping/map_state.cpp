@@ -1,11 +1,13 @@
 #include "mapping/map_state.h"
 
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include <msgpack.hpp>
 
+#include "core/atomic_file.h"
 #include "core/options.h"
 
 static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "map state blobs are little-endian float32");
@@ -159,13 +161,18 @@ std::string encodeMapState(const MapState& state) {
 
 void saveMapState(const std::string& path, const MapState& state) {
   const std::string bytes = encodeMapState(state);
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw MapStateError(path + ": cannot open for writing");
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (!out.flush()) throw MapStateError(path + ": write failed");
+  try {
+    writeFileAtomically(path, bytes);  // a crash mid-save leaves the previous state whole
+  } catch (const std::runtime_error& e) {
+    throw MapStateError(e.what());
+  }
 }
 
 MapState loadMapState(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::exists(path, error) && !std::filesystem::is_regular_file(path, error)) {
+    throw MapStateError(path + ": not a regular file");  // a device or FIFO could block or never end
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw MapStateError(path + ": cannot open map state");
   std::ostringstream bytes;
