@@ -39,12 +39,12 @@ commands:
   - name: mapper
     host: local
     group: mapping
-    exec: build/bin/cairn-mapper --config configs/mapper/sim.yaml
+    exec: build/bin/cairn-mapper --config configs/mapper/sim_fused.yaml
     env: []
     working_directory: ""
     auto_start: true
     restart: on_failure
-    depends_on: [sim]
+    depends_on: [fusion]
     stop_timeout_s: 10.0
   - name: planner
     host: local

@@ -92,18 +92,21 @@ TEST_CASE("the default deployment takes the robot to a goal in unmapped space, w
   goal.tolerance_m = 0.2;
   const int accepted = status.goals_accepted;
   Utime sent = 0;
-  // A GOAL sent before the planner subscribed is lost (UDP): send until it is taken.
-  REQUIRE(testing::waitUntil([&] { return status.goals_accepted > accepted || status.goals_rejected > 0; },
-                             [&] {
-                               if (wallUtime() - sent > 1'000'000) {
-                                 bus.publish("GOAL", goal);
-                                 sent = wallUtime();
-                               }
-                               pump();
-                             },
-                             20s));
+  // A GOAL sent before the planner subscribed is lost (UDP), and one sent before the
+  // mapper's first MAP reached the planner is refused as no_map, as a click would be:
+  // send again until it is taken or refused for another reason.
+  REQUIRE(testing::waitUntil(
+      [&] { return status.goals_accepted > accepted || (status.state == "rejected" && status.plan_status != "no_map"); },
+      [&] {
+        if (wallUtime() - sent > 1'000'000) {
+          bus.publish("GOAL", goal);
+          sent = wallUtime();
+        }
+        pump();
+      },
+      30s));
   INFO("planner: " << status.state << " (" << status.reason << "), plan " << status.plan_status);
-  REQUIRE(status.goals_rejected == 0);
+  REQUIRE(status.goals_accepted > accepted);
   REQUIRE(testing::waitUntil([&] { return status.state == "reached" || status.state == "failed"; }, pump, 120s));
   CHECK(status.state == "reached");
   // Judged on the simulator's truth, in its own frame: the displacement and the turn.
