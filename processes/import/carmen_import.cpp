@@ -18,8 +18,13 @@ struct StampedLaser {
 
 class CarmenImport {
  public:
+  explicit CarmenImport(ImportSink& sink) : sink_(sink) {}
+
   void add(io::CarmenRecord&& record, const std::string& where) {
     if (auto* laser = std::get_if<io::CarmenLaser>(&record)) {
+      // Before anything is derived from it (the mount, the no-return code of every line).
+      const std::string problem = implausibleLaser(*laser);
+      if (!problem.empty()) return sink_.dropImplausible(laser->rear ? "LIDAR_SCAN_REAR" : "LIDAR_SCAN", where, problem);
       if (!laser->rear && laser->has_poses && !T_base_laser_) {
         T_base_laser_ = laser->T_odom_base.inverse() * laser->T_odom_laser;
       }
@@ -44,7 +49,7 @@ class CarmenImport {
     if (odoms_.empty()) {
       for (const auto& [laser, where] : lasers_) {
         if (laser.rear || !laser.has_poses) continue;
-        sink.add("ODOM_WHEEL", odomMsg(secondsToUtime(laser.stamp.ipc_s), laser.T_odom_base, 0.0, 0.0), where);
+        sink.add("ODOM_WHEEL", odomMsg(secondsToPlausibleUtime(laser.stamp.ipc_s), laser.T_odom_base, 0.0, 0.0), where);
       }
     }
     for (const auto& [odom, where] : odoms_) sink.add("ODOM_WHEEL", odom, where);
@@ -55,6 +60,14 @@ class CarmenImport {
   }
 
  private:
+  static std::string implausibleLaser(const io::CarmenLaser& laser) {
+    std::string problem = implausibleRanges(laser.ranges_m);
+    if (problem.empty() && laser.has_poses) problem = implausiblePose("laser pose", laser.T_odom_laser);
+    if (problem.empty() && laser.has_poses) problem = implausiblePose("robot pose", laser.T_odom_base);
+    return problem;
+  }
+
+  ImportSink& sink_;
   std::vector<StampedLaser> lasers_;
   std::vector<std::pair<cairn::wheel_odometry_t, std::string>> odoms_;
   std::optional<Pose2> T_base_laser_;
@@ -66,7 +79,7 @@ class CarmenImport {
 
 void importCarmen(const std::string& path, const ImportSettings& settings, ImportSink& sink, Progress& progress) {
   io::CarmenReader reader(path);
-  CarmenImport carmen;
+  CarmenImport carmen(sink);
   while (auto record = reader.next()) {
     carmen.add(std::move(*record), io::atLine(path, reader.lineNumber()));
     progress.update(reader.bytesRead());

@@ -20,6 +20,9 @@ constexpr int32_t kTicksPerRevolution = 2000;
 void addRecord(const io::MinesRecord& record, ImportSink& sink, const std::string& where) {
   std::vector<double> ranges_m(record.ranges_mm.size());
   for (size_t i = 0; i < ranges_m.size(); ++i) ranges_m[i] = record.ranges_mm[i] * 1e-3;
+  if (const std::string problem = implausibleRanges(ranges_m); !problem.empty()) {
+    return sink.dropImplausible("LIDAR_SCAN", where, problem);
+  }
   const double step = kFovRad / static_cast<double>(ranges_m.size() - 1);
   sink.add("LIDAR_SCAN", makeScan(record.utime, "laser", ranges_m, -kFovRad / 2, step, kRangeMinM, kRangeMaxM), where);
 

@@ -20,7 +20,8 @@ std::string summary(const std::string& input, const ImportSink& sink, double inp
     out += format("  %-18s %10lld %20.6f %20.6f\n", channel.c_str(), static_cast<long long>(stats.messages),
                   utimeToSeconds(stats.first), utimeToSeconds(stats.last));
     if (stats.reordered > 0) {
-      out += format("  %-18s %10lld stamps out of order (up to %.3f s back, within the %.3f s window): reordered\n",
+      out += format("  %-18s %10lld stamps out of order (up to %.3f s off their neighbours, within the %.3f s "
+                    "window): reordered\n",
                     "", static_cast<long long>(stats.reordered), utimeToSeconds(stats.max_reorder_us),
                     utimeToSeconds(sink.reorderWindow()));
     }
@@ -36,7 +37,8 @@ std::string summary(const std::string& input, const ImportSink& sink, double inp
   for (const auto& [what, n] : sink.notImported().byReason()) {
     out += format("  not imported: %lld %s\n", static_cast<long long>(n), what.c_str());
   }
-  out += format("  skipped %lld records\n", static_cast<long long>(sink.skips().total()));
+  out += format("  skipped %lld records (%lld with implausible values)\n", static_cast<long long>(sink.skips().total()),
+                static_cast<long long>(sink.implausibleCount()));
   for (const auto& [reason, n] : sink.skips().byReason()) {
     out += format("    %8lld  %s\n", static_cast<long long>(n), reason.c_str());
   }

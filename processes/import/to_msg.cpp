@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "plausible.h"
+
 namespace cairn::import {
 namespace {
 
@@ -107,7 +109,7 @@ cairn::laser_scan_t makeScan(Utime utime, const std::string& frame_id, const std
 }
 
 cairn::laser_scan_t toMsg(const io::CarmenLaser& laser, float range_max_m) {
-  return makeScan(secondsToUtime(laser.stamp.ipc_s), laser.rear ? "laser_rear" : "laser", laser.ranges_m,
+  return makeScan(secondsToPlausibleUtime(laser.stamp.ipc_s), laser.rear ? "laser_rear" : "laser", laser.ranges_m,
                   laser.start_angle_rad, laser.angular_resolution_rad, 0.0f, range_max_m);
 }
 
@@ -125,7 +127,7 @@ cairn::wheel_odometry_t odomMsg(Utime utime, const Pose2& T_odom_base, double vx
 }
 
 cairn::wheel_odometry_t toMsg(const io::CarmenOdom& odom) {
-  return odomMsg(secondsToUtime(odom.stamp.ipc_s), odom.T_odom_base, odom.tv_mps, odom.rv_radps);
+  return odomMsg(secondsToPlausibleUtime(odom.stamp.ipc_s), odom.T_odom_base, odom.tv_mps, odom.rv_radps);
 }
 
 cairn::static_transform_t mountMsg(const std::string& frame_id, const std::string& child_frame_id,
