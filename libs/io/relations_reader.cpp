@@ -1,5 +1,6 @@
 #include "io/relations_reader.h"
 
+#include "io/plausibility.h"
 #include "io/text_records.h"
 #include "io/tokens.h"
 
@@ -13,6 +14,10 @@ RelationsReadResult readRelations(const std::string& path) {
       result.skips.add("bad relation line", where, "expected 8 numbers 't1 t2 x y z roll pitch yaw'");
       return;
     }
+    const bool plausible = plausibleStamp(v[0]) && plausibleStamp(v[1]) && plausibleCoordinate(v[2]) &&
+                           plausibleCoordinate(v[3]) && plausibleCoordinate(v[4]) && plausibleAngle(v[5]) &&
+                           plausibleAngle(v[6]) && plausibleAngle(v[7]);
+    if (!plausible) return result.skips.add("bad relation values", where, "a stamp, coordinate or angle out of any range");
     result.relations.push_back({secondsToUtime(v[0]), secondsToUtime(v[1]), Pose2(v[2], v[3], v[7])});
   });
   return result;

@@ -21,7 +21,7 @@ struct Relation {
 
 struct RelationsReadResult {
   std::vector<Relation> relations;
-  Skips skips;
+  Skips skips;  // "bad relation line" (does not parse), "bad relation values" (absurd, plausibility.h)
 };
 
 // Throws std::runtime_error naming the file when it cannot be opened.

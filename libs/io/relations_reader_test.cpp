@@ -20,3 +20,12 @@ TEST_CASE("relations lines give microsecond stamps and the relative pose") {
   CHECK(result.skips.count("bad relation line") == 2);
   CHECK_THAT(result.skips.examples().at(0), Catch::Contains("r.relations: line 2"));
 }
+
+TEST_CASE("relations with absurd values are bad, with their line") {
+  const auto path = writeTempFile("absurd.relations", std::string("1 2 1e308 0 0 0 0 0\n1e308 2 1 0 0 0 0 0\n"
+                                                                   "1 2 1 0 0 0 0 1e300\n1 2 1 0 0 0 0 0.5\n"));
+  const auto result = readRelations(path);
+  CHECK(result.relations.size() == 1);
+  CHECK(result.skips.count("bad relation values") == 3);
+  CHECK_THAT(result.skips.examples().at(0), Catch::Contains("absurd.relations: line 1"));
+}

@@ -25,6 +25,14 @@ int64_t Skips::count(const std::string& reason) const {
   return it == by_reason_.end() ? 0 : it->second;
 }
 
+int64_t Skips::countStartingWith(const std::string& prefix) const {
+  int64_t n = 0;
+  for (const auto& [reason, count] : by_reason_) {
+    if (reason.rfind(prefix, 0) == 0) n += count;
+  }
+  return n;
+}
+
 std::string atLine(const std::string& file, int64_t line) { return file + ": line " + std::to_string(line); }
 std::string atByte(const std::string& file, int64_t offset) { return file + ": byte " + std::to_string(offset); }
 

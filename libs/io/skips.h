@@ -21,6 +21,8 @@ class Skips {
 
   int64_t total() const { return total_; }
   int64_t count(const std::string& reason) const;
+  // Added up over the reasons that start with `prefix` (readers name damaged lines "bad ...").
+  int64_t countStartingWith(const std::string& prefix) const;
   const std::map<std::string, int64_t>& byReason() const { return by_reason_; }
   // "where: reason (detail)" for the first place of each reason, for up to kMaxExamples reasons.
   const std::vector<std::string>& examples() const { return examples_; }

@@ -12,7 +12,10 @@ namespace cairn::io {
 
 struct TumReadResult {
   Trajectory trajectory;
-  Skips skips;  // bad lines and stamps that go backwards
+  // Lines that do not parse ("bad TUM line"), absurd values or a quaternion that is not
+  // a rotation ("bad TUM pose"), stamps off the file's time line ("non-monotonic
+  // timestamp", io/time_line.h: one corrupt stamp loses only its own line).
+  Skips skips;
 };
 
 // Throws std::runtime_error naming the file when it cannot be opened.

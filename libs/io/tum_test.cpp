@@ -1,5 +1,6 @@
 #include "io/tum.h"
 
+#include "core/angles.h"
 #include "io/test_support.h"
 #include "testing/catch.h"
 
@@ -27,4 +28,28 @@ TEST_CASE("TUM lines that are bad or go back in time are skipped") {
   CHECK(result.trajectory.size() == 2);
   CHECK(result.skips.count("non-monotonic timestamp") == 1);
   CHECK(result.skips.count("bad TUM line") == 1);
+}
+
+TEST_CASE("TUM lines with absurd values or a quaternion that is not a rotation are bad, with their line") {
+  const auto path = writeTempFile("absurd.tum", std::string("1.0 0 0 0 0 0 0 1\n"
+                                                             "2.0 1e308 0 0 0 0 0 1\n"
+                                                             "3.0 0 0 0 0 0 0 0\n"
+                                                             "1e308 0 0 0 0 0 0 1\n"
+                                                             "4.0 0 0 0 0 0 0.70710678 0.70710678\n"));
+  const auto result = readTum(path);
+  REQUIRE(result.trajectory.size() == 2);
+  CHECK(result.trajectory[1].pose.yaw() == Approx(cairn::kPi / 2));
+  CHECK(result.skips.count("bad TUM pose") == 3);
+  REQUIRE(result.skips.examples().size() == 1);
+  CHECK_THAT(result.skips.examples()[0], Catch::Contains("absurd.tum: line 2"));
+}
+
+TEST_CASE("one TUM stamp far in the future loses only its own line") {
+  const auto path = writeTempFile("future.tum", std::string("1.0 0 0 0 0 0 0 1\n9e8 5 0 0 0 0 0 1\n"
+                                                             "2.0 1 0 0 0 0 0 1\n3.0 2 0 0 0 0 0 1\n"));
+  const auto result = readTum(path);
+  REQUIRE(result.trajectory.size() == 3);
+  CHECK(result.trajectory.back().pose.x() == 2);
+  CHECK(result.skips.count("non-monotonic timestamp") == 1);
+  CHECK_THAT(result.skips.examples().at(0), Catch::Contains("future.tum: line 2"));
 }

@@ -5,9 +5,13 @@
 //
 // Poses are looked up by stamp: the nearest within --tolerance (default 1 ms), or
 // --lookup interpolate between neighbours that are both within it. Stamps without a
-// pose are reported as missing, never filled in.
+// pose are reported as missing, never filled in. A file with a bad line (one that does
+// not parse, an absurd value, a quaternion that is not a rotation) is refused (exit 1)
+// with the line named: a metric over part of a file would look like a result.
 
+#include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -33,10 +37,26 @@ void addCommon(CLI::App* sub, Common* c) {
   sub->add_flag("--json", c->json, "print JSON instead of text");
 }
 
+// Warns of every skipped line; throws when any of them was bad.
+void checkSkips(const std::string& path, const cairn::io::Skips& skips) {
+  for (const auto& example : skips.examples()) spdlog::warn("{}", example);
+  const int64_t bad = skips.countStartingWith("bad ");
+  if (bad > 0) throw std::runtime_error(path + ": " + std::to_string(bad) + " bad lines (named above); refusing to evaluate");
+}
+
 cairn::io::Trajectory loadTum(const std::string& path) {
   auto tum = cairn::io::readTum(path);
-  for (const auto& example : tum.skips.examples()) spdlog::warn("{}", example);
+  checkSkips(path, tum.skips);
   return tum.trajectory;
+}
+
+// The last line of defence: a metric that is not a number is an error, never a result.
+void checkFinite(const nlohmann::json& json) {
+  if (json.is_structured()) {
+    for (const auto& item : json) checkFinite(item);
+  } else if (json.is_number_float() && !std::isfinite(json.get<double>())) {
+    throw std::runtime_error("the metric is not finite");
+  }
 }
 
 void print(const Common& c, const cairn::eval::LookupOptions& lookup, nlohmann::json json, const std::string& text) {
@@ -71,15 +91,17 @@ int main(int argc, char** argv) {
     const auto trajectory = loadTum(common.trajectory);
     if (relations->parsed()) {
       const auto file = cairn::io::readRelations(relations_path);
-      for (const auto& example : file.skips.examples()) spdlog::warn("{}", example);
+      checkSkips(relations_path, file.skips);
       const auto result = cairn::eval::evaluateRelations(trajectory, file.relations, lookup);
       auto json = cairn::evaltool::toJson(result);
+      checkFinite(json);
       json["relations"] = relations_path;
       print(common, lookup, json, cairn::evaltool::toText(result));
       return result.used > 0 ? 0 : 1;
     }
     const auto result = cairn::eval::evaluateAte(trajectory, loadTum(ground_truth_path), lookup);
     auto json = cairn::evaltool::toJson(result);
+    checkFinite(json);
     json["ground_truth"] = ground_truth_path;
     print(common, lookup, json, cairn::evaltool::toText(result));
     return result.used > 1 ? 0 : 1;
