@@ -1,7 +1,11 @@
 #include "io/pose_graph_reader.h"
 
 #include <algorithm>
+#include <cmath>
 
+#include <Eigen/Eigenvalues>
+
+#include "io/plausibility.h"
 #include "io/text_records.h"
 #include "io/tokens.h"
 
@@ -44,6 +48,26 @@ Eigen::Matrix3d information(PoseGraphFormat format, const std::vector<double>& v
   return m;
 }
 
+// What makes an edge unusable, or "": an information matrix that is not symmetric positive
+// definite has no square root for the solver (a zero or negative weight, or noise); one
+// beyond 1e18 (a nanometre's standard deviation: no sensor) overflows the solver's cost.
+// The largest in the benchmark graphs of ../shared/data is 2.7e12 (Carlone's INTEL).
+std::string badInformation(const Eigen::Matrix3d& information) {
+  if (!information.allFinite()) return "information matrix is not finite";
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(information, Eigen::EigenvaluesOnly);
+  if (solver.info() != Eigen::Success || !solver.eigenvalues().allFinite()) return "information matrix has no eigenvalues";
+  const double smallest = solver.eigenvalues().minCoeff();
+  if (!(smallest > 0.0)) {
+    return "information matrix is not positive definite (smallest eigenvalue " + std::to_string(smallest) + ")";
+  }
+  if (solver.eigenvalues().maxCoeff() > 1e18) return "information matrix beyond any sensor's (eigenvalue above 1e18)";
+  return "";
+}
+
+bool plausiblePose(const std::vector<double>& v) {
+  return plausibleCoordinate(v[0]) && plausibleCoordinate(v[1]) && plausibleAngle(v[2]);
+}
+
 bool readIds(const std::vector<std::string_view>& tokens, size_t n, int64_t* ids) {
   for (size_t i = 0; i < n; ++i) {
     const auto id = parseInteger(tokens[1 + i]);
@@ -75,17 +99,20 @@ PoseGraphReadResult readPoseGraph(const std::string& path, PoseGraphFormat forma
     const size_t num_ids = is_vertex ? 1 : 2;
     const size_t num_values = is_vertex ? 3 : 9;
     int64_t ids[2] = {0, 0};
+    const std::string bad = "bad " + std::string(tokens[0]) + " line";
     if (tokens.size() < 1 + num_ids + num_values || !readIds(tokens, num_ids, ids) ||
         !parseFiniteRange(tokens, 1 + num_ids, num_values, &values)) {
-      return result.skips.add("bad " + std::string(tokens[0]) + " line", where, "too few fields, bad id or NaN");
+      return result.skips.add(bad, where, "too few fields, bad id or NaN");
     }
+    if (!plausiblePose(values)) return result.skips.add(bad, where, "a coordinate beyond 1,000 km or an absurd angle");
     const Pose2 pose(values[0], values[1], values[2]);
     if (is_vertex) {
       result.graph.vertices[ids[0]] = pose;
-    } else {
-      const std::vector<double> info(values.begin() + 3, values.end());
-      result.graph.edges.push_back({ids[0], ids[1], pose, information(format, info)});
+      return;
     }
+    const Eigen::Matrix3d info = information(format, std::vector<double>(values.begin() + 3, values.end()));
+    if (const std::string problem = badInformation(info); !problem.empty()) return result.skips.add(bad, where, problem);
+    result.graph.edges.push_back({ids[0], ids[1], pose, info});
   });
   return result;
 }

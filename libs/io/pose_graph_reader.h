@@ -5,8 +5,9 @@
 //   TORO  VERTEX2 id x y th;     EDGE2 i j dx dy dth  Ixx Ixy Iyy Itt Ixt Iyt
 //   iSAM  ODOMETRY|EDGE2 i j dx dy dth  R11 R12 R13 R22 R23 R33  (square-root
 //         information R, upper triangular, information = R^T R)
-// Other lines (landmarks, FIX, blank) are skipped and counted; lines that do not parse
-// are skipped with their line number.
+// Other lines (landmarks, FIX, blank) are skipped and counted; lines that do not parse,
+// hold absurd values (plausibility.h) or an information matrix that is not positive
+// definite are skipped as "bad TAG line" with their line number.
 
 #include <optional>
 #include <string>

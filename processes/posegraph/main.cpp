@@ -7,7 +7,8 @@
 // solver's iterations and the time. --init file keeps the file's vertex guesses (vertices
 // it lacks are composed from edges); odometry composes all of them along a spanning tree
 // from the first vertex; chordal uses the chordal relaxation (Carlone et al. 2015).
-// A file with lines that do not parse is refused (exit 1) unless --skip-bad-lines.
+// A file with bad lines (that do not parse, absurd values, an information matrix that is
+// not positive definite) is refused (exit 1) with each line named, unless --skip-bad-lines.
 
 #include <chrono>
 #include <cstdio>
@@ -40,15 +41,6 @@ cairn::io::PoseGraph toPoseGraph(const cairn::mapping::Graph2d& graph) {
   return file;
 }
 
-// Lines of a known record type that did not parse (as opposed to other record types).
-int64_t badLines(const cairn::io::Skips& skips) {
-  int64_t n = 0;
-  for (const auto& [reason, count] : skips.byReason()) {
-    if (reason.rfind("bad ", 0) == 0) n += count;
-  }
-  return n;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -75,13 +67,13 @@ int main(int argc, char** argv) {
     }
     const auto file = cairn::io::readPoseGraph(input, *format);
     for (const auto& example : file.skips.examples()) spdlog::warn("{}", example);
-    const int64_t bad = badLines(file.skips);
+    const int64_t bad = file.skips.countStartingWith("bad ");
     std::printf("%s: %zu vertices, %zu edges, %lld lines skipped (%lld did not parse)\n", input.c_str(),
                 file.graph.vertices.size(), file.graph.edges.size(), static_cast<long long>(file.skips.total()),
                 static_cast<long long>(bad));
     if (bad > 0 && !skip_bad_lines) {
-      spdlog::error("{}: {} lines did not parse; refusing to optimise a partial graph (--skip-bad-lines to force)",
-                    input, bad);
+      spdlog::error("{}: {} lines did not parse or are unusable; refusing to optimise a partial graph "
+                    "(--skip-bad-lines to force)", input, bad);
       return 1;
     }
     if (file.graph.edges.empty()) {
