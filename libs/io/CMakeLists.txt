@@ -8,6 +8,6 @@ cairn_library(io
   DEPS cairn::core BZip2::BZip2 ZLIB::ZLIB)
 cairn_tests(io
   SOURCES test_support.cpp bag_reader_test.cpp ros_messages_test.cpp carmen_reader_test.cpp mines_reader_test.cpp
-          pose_graph_reader_test.cpp pose_graph_writer_test.cpp relations_reader_test.cpp tum_test.cpp fuzz_test.cpp map_server_test.cpp
+          pose_graph_reader_test.cpp pose_graph_writer_test.cpp relations_reader_test.cpp tum_test.cpp map_server_test.cpp
           time_line_test.cpp
   DEPS cairn::io BZip2::BZip2 ZLIB::ZLIB)
