@@ -40,12 +40,20 @@ bool gridCells(const cairn::occupancy_grid_t& msg, std::vector<int8_t>* cells, s
     *error = "grid too large";
     return false;
   }
+  // Checked before the cells are allocated, so that a message of a few bytes claiming a
+  // huge grid costs nothing: raw cells must all be there, and deflate cannot inflate by
+  // more than 1032:1 (zlib's limit), so the zlib data must be large enough for n cells.
+  if (msg.compression == 0 && msg.data.size() != n) {
+    *error = "cell count does not match width * height";
+    return false;
+  }
+  if (msg.compression == 1 && n / 1032 > msg.data.size()) {
+    *error = "zlib data of " + std::to_string(msg.data.size()) + " bytes cannot inflate to width * height = " +
+             std::to_string(n) + " cells";
+    return false;
+  }
   cells->assign(n, -1);
   if (msg.compression == 0) {
-    if (msg.data.size() != n) {
-      *error = "cell count does not match width * height";
-      return false;
-    }
     std::copy(msg.data.begin(), msg.data.end(), reinterpret_cast<uint8_t*>(cells->data()));
     return true;
   }

@@ -31,4 +31,30 @@ TEST_CASE("grid cells survive the message, compressed or not, and bad data is re
   CHECK_FALSE(gridCells(msg, &back, &error));
 }
 
+TEST_CASE("a grid message of a few bytes claiming 4e8 cells is refused before the cells are allocated") {
+  GridHeader header;
+  header.width = 2000;
+  header.height = 2000;
+  // The most compressible grid there is (all unknown) still inflates within deflate's 1032:1.
+  const std::vector<int8_t> unknown(4'000'000, -1);
+  auto msg = toGridMsg(header, unknown, true);
+  std::vector<int8_t> back;
+  std::string error;
+  REQUIRE(gridCells(msg, &back, &error));
+  CHECK(back == unknown);
+
+  back.clear();
+  back.shrink_to_fit();
+  for (int8_t compression : {1, 0}) {
+    msg = toGridMsg(GridHeader{}, {}, compression == 1);
+    msg.compression = compression;
+    msg.width = 20'000;
+    msg.height = 20'000;
+    msg.data = {0x78, 0x9c, 0x03, 0x00, 0x00, 0x00, 0x00, 0x01};
+    msg.num_bytes = static_cast<int32_t>(msg.data.size());
+    CHECK_FALSE(gridCells(msg, &back, &error));
+    CHECK(back.capacity() == 0);
+  }
+}
+
 }  // namespace cairn::bus
