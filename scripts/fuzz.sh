@@ -2,7 +2,9 @@
 # scripts/fuzz.sh [SECONDS_PER_TARGET [TARGET...]]: builds the libFuzzer targets of tests/fuzz
 # (clang, ASan + UBSan) into build-fuzz/, makes seed corpora from small slices of
 # ../shared/data (CAIRN_DATA to use another folder), runs each target for SECONDS_PER_TARGET
-# (default 60) and prints a table of executions, coverage and crashes. Found inputs stay in
+# (default 60) and prints a table of executions, coverage and crashes. FUZZ_KEEP_GOING=1 (the
+# long runs of bench/fuzz/run.sh) fuzzes on past a crash (libFuzzer's -fork=1), so one run
+# collects every crash of a target instead of its first. Found inputs stay in
 # build-fuzz/fuzz/corpus/ for the next run; a crash, hang or unbounded allocation leaves its
 # input in build-fuzz/fuzz/crashes/TARGET/ and makes the script fail: fix the reader and copy
 # the input to tests/fuzz/regressions/TARGET/, which ctest replays in the normal build.
@@ -15,7 +17,7 @@ shift $(($# > 0 ? 1 : 0))
 fuzz_build=${FUZZ_BUILD_DIR:-build-fuzz}
 build=${BUILD_DIR:-build}
 data=${CAIRN_DATA:-../shared/data}
-all_targets=(bag carmen mines pose_graph tum relations map_server map_state options log_file lcm_message)
+all_targets=(bag carmen mines pose_graph tum relations map_server map_state options log_file lcm_message log_messages)
 [[ $# -gt 0 ]] && targets=("$@") || targets=("${all_targets[@]}")
 
 # --- build ------------------------------------------------------------------------------
@@ -88,6 +90,7 @@ if [[ -d $data ]]; then
       [[ -s $log ]] || continue
       head -c 32768 "$log" >"$seeds/log_file/$(basename "$log")"
       "$tool" lcm-events "$log" "$seeds/lcm_message" 2
+      "$tool" log-slice "$log" "$seeds/log_messages/$(basename "$log")" 3
     done
     # The mapper's state after the first seconds of MIT CSAIL, on 0.5 m cells to keep it small.
     head -n 33 "$data/slameval-mit-csail/mit-csail.clf" >"$tmp/csail30.clf"
@@ -96,6 +99,10 @@ if [[ -d $data ]]; then
     if "$build/bin/cairn-import" "$tmp/csail30.clf" -o "$tmp/csail30.lcmlog" >/dev/null 2>&1; then
       "$build/bin/cairn-mapper" --config "$tmp/coarse.yaml" --offline "$tmp/csail30.lcmlog" -o "$tmp/csail30_out.lcmlog" \
         --save-state "$seeds/map_state/csail30.state" >"$tmp/mapper.txt" 2>&1 || echo "fuzz: no map state seed: $(tail -1 "$tmp/mapper.txt")"
+      # Its MAP and pose channels, as cairn-map-export and cairn-trajectory read them from a log.
+      if [[ -s $tmp/csail30_out.lcmlog ]]; then
+        "$tool" log-slice "$tmp/csail30_out.lcmlog" "$seeds/log_messages/csail30_out.lcmlog" 2
+      fi
     fi
   fi
 else
@@ -105,22 +112,28 @@ fi
 # --- run --------------------------------------------------------------------------------
 max_len() {
   case $1 in
-    bag) echo 131072 ;; map_state) echo 1048576 ;; log_file | options) echo 65536 ;;
+    bag) echo 131072 ;; map_state) echo 1048576 ;; log_file | log_messages | options) echo 65536 ;;
     mines | lcm_message) echo 32768 ;; carmen) echo 16384 ;; *) echo 4096 ;;
   esac
 }
+keep_going=()
+if [[ ${FUZZ_KEEP_GOING:-0} == 1 ]]; then keep_going=(-fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1); fi
 failed=0
 rows=()
+# Crash reports with file:line (setup.sh installs llvm-14 for its symbolizer).
+if [[ -x /usr/lib/llvm-14/bin/llvm-symbolizer ]]; then export ASAN_SYMBOLIZER_PATH=/usr/lib/llvm-14/bin/llvm-symbolizer; fi
 # The targets write each input to a file for the readers: on tmpfs where there is one.
 if [[ -d /dev/shm ]]; then export TMPDIR=/dev/shm; fi
 for t in "${targets[@]}"; do
   log=$work/logs/$t.txt
   before=$(find "$work/crashes/$t" -type f | wc -l)
-  "$fuzz_build/bin/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=256 \
+  "$fuzz_build/bin/fuzz_$t" "${keep_going[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=256 \
     -max_len="$(max_len "$t")" -print_final_stats=1 -artifact_prefix="$work/crashes/$t/" \
     "$work/corpus/$t" "$seeds/$t" tests/fuzz/regressions/$t >"$log" 2>&1 || true
   crashes=$(($(find "$work/crashes/$t" -type f | wc -l) - before))
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  # -fork=1 prints no final stats: its last status line "#EXECS: cov: ..." has the count.
+  [[ -n $execs ]] || execs=$(sed -n 's/^#\([0-9]*\): cov:.*/\1/p' "$log" | tail -1)
   cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)
   ft=$(grep -o 'ft: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)
   corpus=$(find "$work/corpus/$t" -type f | wc -l)

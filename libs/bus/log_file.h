@@ -14,6 +14,10 @@
 #include <string>
 #include <vector>
 
+#include <limits>
+
+#include "bus/lcm_schema.h"
+#include "bus/lcm_walker.h"
 #include "core/time.h"
 
 namespace cairn::bus {
@@ -24,6 +28,18 @@ struct LogEvent {
   std::string channel;
   std::vector<uint8_t> data;
 };
+
+// Decodes the message of an event read straight from a log (a map, poses or scans a tool
+// reads from a file, not through a bus subscription), with the input guard's schema walk
+// first, as Bus does before every typed handler: the generated decode sizes an array by its
+// count before it looks at the bytes, so a 42-byte laser_scan_t claiming 10^8 beams would
+// allocate 400 MB. False when the bytes are not exactly one well-formed Msg.
+template <class Msg> bool decodeEvent(const std::vector<uint8_t>& data, Msg* msg) {
+  if (data.size() > static_cast<size_t>(std::numeric_limits<int>::max())) return false;
+  if (walkLcm(LcmSchemas::cairn(), data.data(), data.size()).malformed) return false;
+  const int size = static_cast<int>(data.size());
+  return msg->decode(data.data(), 0, size) == size;
+}
 
 class LogReader {
  public:

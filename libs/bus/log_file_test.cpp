@@ -4,6 +4,8 @@
 #include <fstream>
 #include <iterator>
 
+#include "cairn/laser_scan_t.hpp"
+#include "cairn/pose2_stamped_t.hpp"
 #include "testing/catch.h"
 #include "testing/read_file.h"
 
@@ -112,6 +114,38 @@ TEST_CASE("random damage never crashes the reader") {
 
 TEST_CASE("a missing log is a clear error") {
   CHECK_THROWS_WITH(LogReader("/nonexistent/x.lcmlog"), Catch::Contains("/nonexistent/x.lcmlog: cannot open log"));
+}
+
+TEST_CASE("an event decodes only when it is exactly one well-formed message, whatever its counts claim") {
+  cairn::laser_scan_t scan{};
+  scan.utime = 5;
+  scan.num_beams = 2;
+  scan.ranges_m = {1.0f, 2.0f};
+  scan.angles_rad = {0.0f, 0.1f};
+  scan.time_offset_s = {0.0f, 0.0f};
+  scan.intensities = {0.0f, 0.0f};
+  std::vector<uint8_t> bytes(static_cast<size_t>(scan.getEncodedSize()));
+  scan.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+
+  cairn::laser_scan_t decoded{};
+  REQUIRE(decodeEvent(bytes, &decoded));
+  CHECK(decoded.ranges_m == scan.ranges_m);
+
+  cairn::pose2_stamped_t other{};
+  CHECK_FALSE(decodeEvent(bytes, &other));  // another type's fingerprint
+  bytes.push_back(0);
+  CHECK_FALSE(decodeEvent(bytes, &decoded));  // a trailing byte
+  bytes.pop_back();
+
+  // The same scan claiming 10^8 beams: the generated decode would allocate 1.6 GB for the
+  // four arrays before finding the bytes missing; the schema walk refuses it first.
+  cairn::laser_scan_t empty{};
+  std::vector<uint8_t> claim(static_cast<size_t>(empty.getEncodedSize()));
+  empty.encode(claim.data(), 0, static_cast<int>(claim.size()));
+  const uint32_t beams = 100'000'000;
+  for (int i = 0; i < 4; ++i) claim[claim.size() - 4 + static_cast<size_t>(i)] = static_cast<uint8_t>(beams >> (24 - 8 * i));
+  CHECK_FALSE(decodeEvent(claim, &decoded));
+  CHECK(decoded.ranges_m.capacity() < 1000);
 }
 
 }  // namespace cairn::bus

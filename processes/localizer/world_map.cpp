@@ -53,8 +53,7 @@ localization::LocalizationMap lastMapInLog(const std::string& log_path, const st
   while (auto event = reader.next()) {
     if (event->channel != channel) continue;
     cairn::occupancy_grid_t msg;
-    const int size = static_cast<int>(event->data.size());
-    if (msg.decode(event->data.data(), 0, size) == size) last = std::move(msg);
+    if (bus::decodeEvent(event->data, &msg)) last = std::move(msg);
   }
   if (!last) throw std::runtime_error(log_path + ": no " + channel + " message");
   std::vector<int8_t> cells;

@@ -17,9 +17,7 @@ bool messageUtime(const std::vector<uint8_t>& data, Utime* utime) {
   return true;
 }
 
-template <class Msg> bool decodeAs(const std::vector<uint8_t>& data, Msg* msg) {
-  return msg->decode(data.data(), 0, static_cast<int>(data.size())) >= 0;
-}
+template <class Msg> bool decodeAs(const std::vector<uint8_t>& data, Msg* msg) { return bus::decodeEvent(data, msg); }
 
 bool decodePose(const std::vector<uint8_t>& data, io::StampedPose* out, std::string* type) {
   cairn::pose2_stamped_t stamped;

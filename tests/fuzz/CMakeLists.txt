@@ -41,6 +41,7 @@ function(cairn_fuzz_target name)
     set_tests_properties("fuzz regressions: ${name}" PROPERTIES LABELS unit TIMEOUT 60)
   endif()
   target_link_libraries(${target} PRIVATE cairn_fuzz_files ${ARGN})
+  set(fuzz_${name}_target ${target} PARENT_SCOPE)
 endfunction()
 
 cairn_fuzz_target(bag cairn::io)
@@ -54,6 +55,10 @@ cairn_fuzz_target(map_state cairn::mapping)
 cairn_fuzz_target(options cairn::mapping)
 cairn_fuzz_target(log_file cairn::bus)
 cairn_fuzz_target(lcm_message cairn::bus)
+# The tools that decode messages straight from a log: cairn-map-export, cairn-trajectory.
+cairn_fuzz_target(log_messages cairn::localizer_maps cairn::eval)
+target_sources(${fuzz_log_messages_target} PRIVATE ${CMAKE_SOURCE_DIR}/processes/trajectory/pose_log.cpp)
+target_include_directories(${fuzz_log_messages_target} PRIVATE ${CMAKE_SOURCE_DIR}/processes/trajectory)
 
 # pending/TARGET/: inputs that crash a reader whose fix is on another branch, not yet on this
 # one (see pending/README.md). Their tests are DISABLED (ctest lists them as "Not Run

@@ -1,6 +1,7 @@
 // Seeds for the fuzz targets that the recordings cannot give directly (scripts/fuzz.sh):
 //   fuzz_seeds lcm-types DIR           one encoded message of every cairn LCM type
 //   fuzz_seeds lcm-events LOG DIR N    the data of the first N events of each channel of an LCM log
+//   fuzz_seeds log-slice LOG OUT N     the first N events of each channel of an LCM log, as a log
 //   fuzz_seeds bag IN.bag OUT N COMP   the first N messages of each connection of a bag, as a
 //                                      small whole bag (COMP: none or bz2)
 
@@ -45,6 +46,16 @@ int lcmEvents(const std::string& log, const std::string& dir, int per_channel) {
   return 0;
 }
 
+int logSlice(const std::string& log, const std::string& out, int per_channel) {
+  cairn::bus::LogReader reader(log);
+  cairn::bus::LogWriter writer(out);
+  std::map<std::string, int> count;
+  while (auto event = reader.next()) {
+    if (count[event->channel]++ < per_channel) writer.write(event->utime, event->channel, event->data.data(), event->data.size());
+  }
+  return 0;
+}
+
 int bag(const std::string& in, const std::string& out, int per_connection, const std::string& compression) {
   cairn::io::BagReader reader(in);
   std::vector<cairn::io::testing::BagMessageSpec> messages;
@@ -67,11 +78,12 @@ int main(int argc, char** argv) {
   try {
     if (args.size() == 2 && args[0] == "lcm-types") return lcmTypes(args[1]);
     if (args.size() == 4 && args[0] == "lcm-events") return lcmEvents(args[1], args[2], std::stoi(args[3]));
+    if (args.size() == 4 && args[0] == "log-slice") return logSlice(args[1], args[2], std::stoi(args[3]));
     if (args.size() == 5 && args[0] == "bag") return bag(args[1], args[2], std::stoi(args[3]), args[4]);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fuzz_seeds: %s\n", e.what());
     return 1;
   }
-  std::fprintf(stderr, "usage: fuzz_seeds lcm-types DIR | lcm-events LOG DIR N | bag IN.bag OUT N none|bz2\n");
+  std::fprintf(stderr, "usage: fuzz_seeds lcm-types DIR | lcm-events LOG DIR N | log-slice LOG OUT N | bag IN.bag OUT N none|bz2\n");
   return 2;
 }
