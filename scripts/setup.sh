@@ -12,7 +12,7 @@ packages=(
   libmsgpack-cxx-dev catch2 libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
   nlohmann-json3-dev libcpp-httplib-dev libboost-dev libbz2-dev zlib1g-dev libnanoflann-dev
   iproute2 procps python3
-  clang-14 libclang-rt-14-dev
+  clang-14 libclang-rt-14-dev llvm-14
   chromium
 )
 
