@@ -59,17 +59,3 @@ cairn_fuzz_target(lcm_message cairn::bus)
 cairn_fuzz_target(log_messages cairn::localizer_maps cairn::eval)
 target_sources(${fuzz_log_messages_target} PRIVATE ${CMAKE_SOURCE_DIR}/processes/trajectory/pose_log.cpp)
 target_include_directories(${fuzz_log_messages_target} PRIVATE ${CMAKE_SOURCE_DIR}/processes/trajectory)
-
-# pending/TARGET/: inputs that crash a reader whose fix is on another branch, not yet on this
-# one (see pending/README.md). Their tests are DISABLED (ctest lists them as "Not Run
-# (Disabled)"); once the fix is merged, move the inputs to regressions/TARGET/ and this goes.
-if(NOT CAIRN_FUZZ)
-  file(GLOB pending_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/pending/*)
-  foreach(dir ${pending_dirs})
-    if(IS_DIRECTORY ${dir})
-      get_filename_component(name ${dir} NAME)
-      add_test(NAME "fuzz regressions pending: ${name}" COMMAND fuzz_${name}_replay ${dir})
-      set_tests_properties("fuzz regressions pending: ${name}" PROPERTIES LABELS unit TIMEOUT 60 DISABLED TRUE)
-    endif()
-  endforeach()
-endif()
