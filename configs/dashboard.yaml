@@ -4,8 +4,7 @@
 # prints the URL), else generated into token_file (mode 0600). It is never written to the log.
 bind_address: 127.0.0.1
 port: 8080
-static_dir: processes/dashboard/web
-msgpack_js: processes/dashboard/web/node_modules/@msgpack/msgpack/dist.umd/msgpack.min.js
+static_dir: processes/dashboard/web   # the server refuses to start when a file the page needs is missing
 max_scan_rate_hz: 10.0
 max_pose_rate_hz: 20.0
 tile_size: 64
@@ -17,3 +16,14 @@ allowed_hosts: []      # Host names users type beyond 127.0.0.1/localhost (e.g. 
 allowed_origins: []    # other origins whose pages may connect, e.g. "http://laptop:8080"
 idle_timeout_s: 30.0   # a WebSocket that answers no ping for this long is dropped
 max_clients: 32
+goal_tolerance_m: 0.2  # sent with every goal clicked on the map
+logger_command: logger # the procman command behind the record button (its row gives the button's state)
+max_plot_series: 8     # per page
+teleop:                # manual driving from the page (arrow keys or the pad; released = stop)
+  channel: CMD_VEL_TELEOP
+  max_speed_mps: 0.3
+  max_yaw_rate_radps: 1.0
+  timeout_s: 0.3       # a page that drove and went silent this long gets one stop from the server
+playback:              # LCM logs played back in the page, never onto the live bus
+  logs_dir: logs
+  max_sessions: 4

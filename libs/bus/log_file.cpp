@@ -1,5 +1,6 @@
 #include "bus/log_file.h"
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <stdexcept>
@@ -41,6 +42,11 @@ bool LogReader::readExact(void* out, size_t n) {
   const size_t got = std::fread(out, 1, n, file_);
   offset_ += static_cast<int64_t>(got);
   return got == n;
+}
+
+void LogReader::seek(int64_t offset) {
+  offset_ = std::clamp<int64_t>(offset, 0, file_size_);
+  std::fseek(file_, static_cast<long>(offset_), SEEK_SET);
 }
 
 void LogReader::problem(int64_t at, const std::string& what) {

@@ -35,6 +35,8 @@ class LogReader {
 
   // The next intact event, or nullopt at the end of the file.
   std::optional<LogEvent> next();
+  // Reads on from a byte offset, e.g. one that offset() gave before a next() (log playback).
+  void seek(int64_t offset);
 
   const std::string& path() const { return path_; }
   int64_t offset() const { return offset_; }

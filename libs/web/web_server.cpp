@@ -85,9 +85,12 @@ struct WebServer::Impl {
   net::steady_timer accept_retry{ioc};
   std::thread thread;
   std::set<std::shared_ptr<WsSession>> sessions;  // I/O thread only
-  std::map<std::string, std::shared_ptr<const std::string>> sticky;  // I/O thread only
-  mutable std::mutex mutex;  // guards incoming and stats
+  // Per room, the sticky frames by key; I/O thread only.
+  std::map<std::string, std::map<std::string, std::shared_ptr<const std::string>>> sticky;
+  uint64_t next_session = 1;  // I/O thread only
+  mutable std::mutex mutex;  // guards incoming, events and stats
   std::vector<Incoming> incoming;
+  std::vector<SessionEvent> events;
   WebServerStats stats;
 
   explicit Impl(WebServerOptions o) : options(std::move(o)) {}
@@ -101,6 +104,14 @@ struct WebServer::Impl {
     std::lock_guard<std::mutex> lock(mutex);
     stats.clients = static_cast<int>(sessions.size());
   }
+
+  // Sessions come and go at most max_clients at a time, so their events need no cap.
+  void sessionEvent(uint64_t session, bool opened, bool authorized) {
+    std::lock_guard<std::mutex> lock(mutex);
+    events.push_back({session, opened, authorized});
+  }
+
+  std::shared_ptr<WsSession> find(uint64_t id) const;
 
   void accept();
   http::response<http::string_body> respond(const http::request<http::string_body>& request);
@@ -137,7 +148,16 @@ std::string WebServer::Impl::upgradeProblem(const http::request<http::string_bod
 class WebServer::Impl::WsSession : public std::enable_shared_from_this<WsSession> {
  public:
   WsSession(Impl& server, tcp::socket socket, bool authorized)
-      : server_(server), ws_(std::move(socket)), authorized_(authorized) {}
+      : server_(server), ws_(std::move(socket)), authorized_(authorized), id_(server.next_session++) {}
+
+  uint64_t id() const { return id_; }
+  const std::string& room() const { return room_; }
+  void join(const std::string& room) {
+    room_ = room;
+    const auto frames = server_.sticky.find(room);
+    if (frames == server_.sticky.end()) return;
+    for (const auto& [key, frame] : frames->second) send(frame);
+  }
 
   void start(http::request<http::string_body> request) {
     ws_.binary(true);
@@ -151,7 +171,8 @@ class WebServer::Impl::WsSession : public std::enable_shared_from_this<WsSession
       if (ec) return;
       self->server_.sessions.insert(self);
       self->server_.updateClients();
-      for (const auto& [key, frame] : self->server_.sticky) self->send(frame);
+      self->server_.sessionEvent(self->id_, true, self->authorized_);
+      self->join("");
       self->read();
     });
   }
@@ -199,7 +220,7 @@ class WebServer::Impl::WsSession : public std::enable_shared_from_this<WsSession
       {
         std::lock_guard<std::mutex> lock(self->server_.mutex);
         if (self->server_.incoming.size() < 1000) {
-          self->server_.incoming.push_back({beast::buffers_to_string(self->buffer_.data()), self->authorized_});
+          self->server_.incoming.push_back({beast::buffers_to_string(self->buffer_.data()), self->authorized_, self->id_});
         }
         ++self->server_.stats.messages_received;
       }
@@ -209,8 +230,9 @@ class WebServer::Impl::WsSession : public std::enable_shared_from_this<WsSession
   }
 
   void drop() {
-    server_.sessions.erase(shared_from_this());
+    if (server_.sessions.erase(shared_from_this()) == 0) return;  // a write and a read may both fail
     server_.updateClients();
+    server_.sessionEvent(id_, false, authorized_);
   }
 
   Impl& server_;
@@ -219,7 +241,16 @@ class WebServer::Impl::WsSession : public std::enable_shared_from_this<WsSession
   std::deque<std::shared_ptr<const std::string>> queue_;
   bool writing_ = false;
   bool authorized_;
+  uint64_t id_;
+  std::string room_;
 };
+
+std::shared_ptr<WebServer::Impl::WsSession> WebServer::Impl::find(uint64_t id) const {
+  for (const auto& session : sessions) {
+    if (session->id() == id) return session;
+  }
+  return nullptr;
+}
 
 class WebServer::Impl::HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
@@ -367,16 +398,35 @@ void WebServer::stop() {
   impl_->thread.join();
 }
 
-void WebServer::broadcast(const std::string& frame) {
+void WebServer::broadcast(const std::string& frame, const std::string& room) {
   auto shared = std::make_shared<const std::string>(frame);
-  net::post(impl_->ioc, [this, shared] {
-    for (const auto& session : impl_->sessions) session->send(shared);
+  net::post(impl_->ioc, [this, shared, room] {
+    for (const auto& session : impl_->sessions) {
+      if (session->room() == room) session->send(shared);
+    }
   });
 }
 
-void WebServer::setSticky(const std::string& key, const std::string& frame) {
+void WebServer::setSticky(const std::string& key, const std::string& frame, const std::string& room) {
   auto shared = std::make_shared<const std::string>(frame);
-  net::post(impl_->ioc, [this, key, shared] { impl_->sticky[key] = shared; });
+  net::post(impl_->ioc, [this, key, shared, room] { impl_->sticky[room][key] = shared; });
+}
+
+void WebServer::sendTo(uint64_t session, const std::string& frame) {
+  auto shared = std::make_shared<const std::string>(frame);
+  net::post(impl_->ioc, [this, session, shared] {
+    if (auto s = impl_->find(session)) s->send(shared);
+  });
+}
+
+void WebServer::joinRoom(uint64_t session, const std::string& room) {
+  net::post(impl_->ioc, [this, session, room] {
+    if (auto s = impl_->find(session)) s->join(room);
+  });
+}
+
+void WebServer::clearRoom(const std::string& room) {
+  net::post(impl_->ioc, [this, room] { impl_->sticky.erase(room); });
 }
 
 std::vector<Incoming> WebServer::takeIncoming() {
@@ -384,6 +434,13 @@ std::vector<Incoming> WebServer::takeIncoming() {
   std::vector<Incoming> messages;
   messages.swap(impl_->incoming);
   return messages;
+}
+
+std::vector<SessionEvent> WebServer::takeSessionEvents() {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  std::vector<SessionEvent> events;
+  events.swap(impl_->events);
+  return events;
 }
 
 WebServerStats WebServer::stats() const {

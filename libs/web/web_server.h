@@ -14,8 +14,13 @@
 //   (compared in constant time); with stream_needs_token an upgrade without it is refused.
 // Accept errors (EMFILE ...) pause accepting briefly, never for good; silent WebSocket
 // peers are dropped after idle_timeout_s (pings keep live browsers connected).
+//
+// Rooms: every session is in one room ("" until moved). A broadcast or sticky frame goes
+// to one room, so several views (the live bus, a log played back for one browser) share
+// one server; a session moved to another room gets that room's sticky frames first.
 
 #include <atomic>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -41,9 +46,17 @@ struct WebServerOptions {
   size_t max_clients = 32;
 };
 
-// A browser message and whether its session carried the token.
+// A browser message, its session and whether that session carried the token.
 struct Incoming {
   std::string text;
+  bool authorized = false;
+  uint64_t session = 0;
+};
+
+// A session that connected (opened) or went away.
+struct SessionEvent {
+  uint64_t session = 0;
+  bool opened = false;
   bool authorized = false;
 };
 
@@ -77,12 +90,21 @@ class WebServer {
   void stop();
   int port() const { return port_; }
 
-  // Thread-safe. A frame for every client; a sticky frame (by key) is also kept and
-  // sent to every client that connects later (the latest map, the latest scan ...).
-  void broadcast(const std::string& frame);
-  void setSticky(const std::string& key, const std::string& frame);
+  // Thread-safe. A frame for every client of a room; a sticky frame (by key) is also kept
+  // and sent to every client that joins the room later (the latest map, scan ...).
+  void broadcast(const std::string& frame, const std::string& room = "");
+  void setSticky(const std::string& key, const std::string& frame, const std::string& room = "");
+  // Thread-safe. A frame for one session (dropped when it has gone).
+  void sendTo(uint64_t session, const std::string& frame);
+  // Thread-safe. Moves a session to a room; it gets the room's sticky frames, in order
+  // after anything sent to it before.
+  void joinRoom(uint64_t session, const std::string& room);
+  // Thread-safe. Forgets a room's sticky frames.
+  void clearRoom(const std::string& room);
   // Thread-safe: the messages browsers sent since the last call.
   std::vector<Incoming> takeIncoming();
+  // Thread-safe: sessions opened and closed since the last call, in order.
+  std::vector<SessionEvent> takeSessionEvents();
   WebServerStats stats() const;
 
  private:

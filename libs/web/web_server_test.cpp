@@ -243,6 +243,58 @@ TEST_CASE("websocket clients get sticky frames, broadcasts, and can send") {
   CHECK(server.stats().clients == 1);
 }
 
+TEST_CASE("rooms keep their own broadcasts and sticky frames; sessions are named in messages and events") {
+  WebServer server(testOptions());
+  server.start();
+  server.setSticky("map", "LIVE MAP");
+  server.setSticky("map", "LOG MAP", "log");
+  Client a(server.port()), b(server.port());
+  beast::flat_buffer buffer;
+  const auto next = [&buffer](Client& c) {
+    buffer.consume(buffer.size());
+    c.ws.read(buffer);
+    return beast::buffers_to_string(buffer.data());
+  };
+  CHECK(next(a) == "LIVE MAP");
+  CHECK(next(b) == "LIVE MAP");
+  std::vector<SessionEvent> opened;
+  for (int i = 0; i < 500 && opened.size() < 2; ++i) {
+    for (const auto& e : server.takeSessionEvents()) opened.push_back(e);
+    if (opened.size() < 2) usleep(2000);
+  }
+  REQUIRE(opened.size() == 2);
+  CHECK(opened[0].opened);
+  CHECK(opened[0].session != opened[1].session);
+  // Which session is b? The one that sends "from b".
+  b.ws.text(true);
+  b.ws.write(net::buffer(std::string("from b")));
+  const auto got = waitForIncoming(server, 1);
+  REQUIRE(got.size() == 1);
+  const uint64_t session_b = got[0].session;
+  CHECK((session_b == opened[0].session || session_b == opened[1].session));
+  server.sendTo(session_b, "RESET");
+  server.joinRoom(session_b, "log");
+  CHECK(next(b) == "RESET");
+  CHECK(next(b) == "LOG MAP");
+  server.broadcast("LIVE SCAN");
+  server.broadcast("LOG SCAN", "log");
+  CHECK(next(a) == "LIVE SCAN");
+  CHECK(next(b) == "LOG SCAN");
+  server.clearRoom("log");
+  server.joinRoom(session_b, "log");  // nothing sticky left there
+  server.joinRoom(session_b, "");
+  CHECK(next(b) == "LIVE MAP");
+  b.ws.close(beast::websocket::close_code::normal);
+  std::vector<SessionEvent> closed;
+  for (int i = 0; i < 500 && closed.empty(); ++i) {
+    closed = server.takeSessionEvents();
+    if (closed.empty()) usleep(2000);
+  }
+  REQUIRE(closed.size() == 1);
+  CHECK_FALSE(closed[0].opened);
+  CHECK(closed[0].session == session_b);
+}
+
 TEST_CASE("an oversized or garbage frame closes that client only") {
   WebServerOptions o = testOptions();
   o.max_message_bytes = 1024;

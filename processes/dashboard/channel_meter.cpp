@@ -2,9 +2,10 @@
 
 namespace cairn::dashboard {
 
-void ChannelMeter::add(const std::string& channel, Utime utime, int bytes) {
+void ChannelMeter::add(const std::string& channel, Utime utime, int bytes, const std::string& type) {
   Channel& c = channels_[channel];
   ++c.count;
+  c.type = type;
   c.last = utime;
   c.recent.push_back({utime, bytes});
   while (!c.recent.empty() && c.recent.front().utime < utime - window_us_) c.recent.pop_front();
@@ -16,6 +17,7 @@ std::vector<ChannelRow> ChannelMeter::rows(Utime now) const {
   for (const auto& [name, c] : channels_) {
     ChannelRow row;
     row.channel = name;
+    row.type = c.type;
     row.count = c.count;
     row.age_s = utimeToSeconds(now - c.last);
     long bytes = 0, n = 0;

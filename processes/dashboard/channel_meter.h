@@ -14,6 +14,7 @@ namespace cairn::dashboard {
 
 struct ChannelRow {
   std::string channel;
+  std::string type;  // the cairn type of its last message, "" when not one
   long count = 0;
   double rate_hz = 0.0;
   double bandwidth_kbps = 0.0;
@@ -23,8 +24,12 @@ struct ChannelRow {
 class ChannelMeter {
  public:
   explicit ChannelMeter(double window_s = 2.0) : window_us_(secondsToUtime(window_s)) {}
-  void add(const std::string& channel, Utime utime, int bytes);
+  void add(const std::string& channel, Utime utime, int bytes, const std::string& type = "");
   std::vector<ChannelRow> rows(Utime now) const;
+  std::string typeOf(const std::string& channel) const {
+    const auto c = channels_.find(channel);
+    return c == channels_.end() ? "" : c->second.type;
+  }
 
  private:
   struct Sample {
@@ -34,6 +39,7 @@ class ChannelMeter {
   struct Channel {
     long count = 0;
     Utime last = 0;
+    std::string type;
     std::deque<Sample> recent;
   };
   Utime window_us_;

@@ -10,7 +10,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "dashboard_node.h"
+#include "dashboard_options.h"
 
 namespace cairn::dashboard {
 
@@ -56,7 +56,6 @@ Access resolveAccess(const DashboardOptions& options, const std::string& token_e
   web.bind_address = options.bind_address;
   web.port = options.port;
   web.static_dir = options.static_dir;
-  web.aliases["/vendor/msgpack.min.js"] = options.msgpack_js;
   web.max_queued_frames = static_cast<size_t>(options.max_queued_frames);
   web.max_message_bytes = static_cast<size_t>(options.max_message_bytes);
   web.token = access.token;

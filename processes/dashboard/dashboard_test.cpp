@@ -60,4 +60,39 @@ TEST_CASE("browser requests are parsed strictly") {
   CHECK(error == "unknown request type 'selfdestruct'");
 }
 
+TEST_CASE("a goal dragged from its position carries the heading; teleop stays within [-1, 1]") {
+  std::string error;
+  const auto plain = parseBrowserRequest(R"({"type":"goal","x_m":1,"y_m":2})", &error);
+  REQUIRE(plain);
+  CHECK_FALSE(std::get<GoalRequest>(*plain).yaw_rad.has_value());
+  const auto heading = parseBrowserRequest(R"({"type":"goal","x_m":1,"y_m":2,"yaw_rad":1.25})", &error);
+  REQUIRE(heading);
+  CHECK(std::get<GoalRequest>(*heading).yaw_rad.value() == 1.25);
+  CHECK_FALSE(parseBrowserRequest(R"({"type":"goal","x_m":1,"y_m":2,"yaw_rad":"north"})", &error));
+  const auto drive = parseBrowserRequest(R"({"type":"teleop","forward":1,"turn":-0.5})", &error);
+  REQUIRE(drive);
+  CHECK(std::get<TeleopRequest>(*drive).turn == -0.5);
+  CHECK(isAction(*drive));
+  CHECK_FALSE(parseBrowserRequest(R"({"type":"teleop","forward":3,"turn":0})", &error));
+  CHECK_FALSE(parseBrowserRequest(R"({"type":"teleop","forward":1e400,"turn":0})", &error));
+}
+
+TEST_CASE("plots, fields and playback controls are views, opening a log is an action") {
+  std::string error;
+  const auto plot = parseBrowserRequest(R"({"type":"plot_add","channel":"ODOM_ESTIMATE","path":"vx_mps"})", &error);
+  REQUIRE(plot);
+  CHECK(std::get<PlotRequest>(*plot).add);
+  CHECK_FALSE(isAction(*plot));
+  CHECK_FALSE(parseBrowserRequest(R"({"type":"plot_add","channel":"","path":"vx_mps"})", &error));
+  const auto seek = parseBrowserRequest(R"({"type":"playback","action":"seek","value":12.5})", &error);
+  REQUIRE(seek);
+  CHECK(std::get<PlaybackControlRequest>(*seek).value == 12.5);
+  CHECK_FALSE(isAction(*seek));
+  CHECK_FALSE(parseBrowserRequest(R"({"type":"playback","action":"rewind"})", &error));
+  CHECK_FALSE(parseBrowserRequest(R"({"type":"playback","action":"seek"})", &error));
+  const auto open = parseBrowserRequest(R"({"type":"playback_open","path":"logs/a.lcmlog"})", &error);
+  REQUIRE(open);
+  CHECK(isAction(*open));
+}
+
 }  // namespace cairn::dashboard
