@@ -164,4 +164,27 @@ TEST_CASE("bound beyond loopback, the live view needs the token too") {
   d.stop();
 }
 
+TEST_CASE("a page with a missing file is refused at start, not served as a page that says connected") {
+  namespace fs = std::filesystem;
+  const std::string dir = testing::tempPath("dashboard_assets", "dir");
+  fs::remove_all(dir);
+  // The page's own files, all but the vendored msgpack script.
+  fs::create_directories(dir + "/web/vendor");
+  for (const char* file : {"index.html", "app.js", "style.css"}) {
+    fs::copy_file(testing::sourceDir() + "/processes/dashboard/web/" + file, dir + "/web/" + file);
+  }
+  std::ofstream(dir + "/dashboard.yaml") << "extends: " << testing::sourceDir() << "/configs/dashboard.yaml\n"
+                                         << "static_dir: " << dir << "/web\n"
+                                         << "token: t\n";
+  const std::string log = dir + "/dashboard.log";
+  const int code = testing::runToEnd({testing::binDir() + "/cairn-dashboard", "--config", dir + "/dashboard.yaml", "--port", "0",
+                                      "--lcm-url", "udpm://239.255.76.67:" + std::to_string(20000 + (getpid() + 29) % 20000) + "?ttl=0"},
+                                     log, 20s);
+  std::stringstream text;
+  text << std::ifstream(log).rdbuf();
+  CHECK(code == 2);  // a configuration error: procman does not restart it
+  CHECK(text.str().find("vendor/msgpack.min.js") != std::string::npos);
+  fs::remove_all(dir);
+}
+
 }  // namespace cairn
