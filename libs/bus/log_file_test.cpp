@@ -114,4 +114,22 @@ TEST_CASE("a missing log is a clear error") {
   CHECK_THROWS_WITH(LogReader("/nonexistent/x.lcmlog"), Catch::Contains("/nonexistent/x.lcmlog: cannot open log"));
 }
 
+TEST_CASE("a reader seeks back to an event by the offset it had before reading it") {
+  const std::string path = writeSample("seek");
+  LogReader reader(path);
+  reader.next();
+  const int64_t second = reader.offset();
+  REQUIRE(reader.next()->channel == "BB");
+  reader.next();
+  CHECK_FALSE(reader.next());
+  reader.seek(second);
+  const auto again = reader.next();
+  REQUIRE(again);
+  CHECK(again->channel == "BB");
+  CHECK(again->utime == 2000);
+  reader.seek(0);
+  CHECK(reader.next()->channel == "A");
+  std::filesystem::remove(path);
+}
+
 }  // namespace cairn::bus
