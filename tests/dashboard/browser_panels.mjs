@@ -2,7 +2,7 @@
 // says so instead of "connected"; layers toggle what is drawn; a plot of ODOM_ESTIMATE's
 // speed has axes and the published values; the record button follows the logger's row
 // across a reload; a drag sets a goal with a heading and the planner's refusal is written
-// on the map; a log plays back, seeks to its middle and puts the robot where the log says.
+// on the map; an arrow key drives until released; a log plays back, seeks to its middle and puts the robot where the log says.
 //   node browser_panels.mjs URL PLAYBACK.lcmlog LIVE.png PLAYBACK.png
 import { createRequire } from "module";
 const require = createRequire(import.meta.url);
@@ -73,9 +73,11 @@ try {
   await until(page, "no vx_mps field offered", () => [...document.querySelectorAll("#plot-field option")].some((o) => o.value === "vx_mps"));
   await page.selectOption("#plot-field", "vx_mps");
   await page.click("#plot-add");
-  await until(page, "the plot got no samples", () => window.cairnStats.plot.points >= 10 && window.cairnStats.plot.axes);
+  // The speed swings between 0.2 and 0.8 m/s: the axis spans a good part of that, and no more.
+  await until(page, "the plot got no samples", () => window.cairnStats.plot.points >= 10 && window.cairnStats.plot.axes &&
+                                                      window.cairnStats.plot.vmax - window.cairnStats.plot.vmin > 0.3);
   const plot = await page.evaluate(() => window.cairnStats.plot);
-  if (!(plot.vmin > 0.1 && plot.vmin < 0.5 && plot.vmax > 0.5 && plot.vmax < 0.9)) fail(`plot range ${plot.vmin}..${plot.vmax}`);
+  if (!(plot.vmin > 0.1 && plot.vmax < 0.9)) fail(`plot range ${plot.vmin}..${plot.vmax}`);
   if (!(await page.textContent("#plot-legend")).includes("ODOM_ESTIMATE.vx_mps")) fail("plot legend lacks the series");
   // 4. The record button says what the logger's row says, also after a reload.
   await until(page, "the logger runs but the button does not say so", () => window.cairnStats.record === "stop recording");
@@ -97,9 +99,14 @@ try {
   await until(page, "the goal was not drawn", () => window.cairnStats.drawn.goal === 1);
   await until(page, "the refusal is not on the map", () => (window.cairnStats.refusal || "").includes("goal_in_collision"));
   await page.check('input[name="tool"][value="pan"]');
+  // 6. Teleop: an arrow key held drives, released stops (the test checks CMD_VEL).
+  await page.evaluate(() => document.activeElement.blur());  // keys to the page, not the tool's radio button
+  await page.keyboard.down("ArrowUp");
+  await page.waitForTimeout(500);
+  await page.keyboard.up("ArrowUp");
   await page.waitForTimeout(1500);  // a few plot samples more for the picture
   await page.screenshot({ path: liveShot });
-  // 6. Playback: open, seek to the middle; the robot is where the log says, truth on it.
+  // 7. Playback: open, seek to the middle; the robot is where the log says, truth on it.
   await page.fill("#log-path", playbackLog);
   await page.click("#log-open");
   await until(page, "the log did not open", () => window.cairnStats.mode === "playback" && window.cairnStats.playback &&

@@ -116,7 +116,7 @@ function onFrame(f) {
     case "tf": state.tf = f.transforms; break;
     case "cmd": state.commands[f.channel] = f; break;
     case "channels": stats.channels = f.rows; fillTable("channels", f.rows, channelRow); fillChannelChoice(f.rows); retryWaitingPlots(f.rows); break;
-    case "processes": processes = stats.processes = f.rows; fillTable("processes", f.rows, processRow); updateRecord(); break;
+    case "processes": processes = stats.processes = f.rows; fillProcesses(f.rows); updateRecord(); break;
     case "status": fillTable("status", f.rows, statusRow); break;
     case "fusion": fillTable("fusion", f.inputs, (r) => cells(document.createElement("tr"), [r.input, r.fused, r.rejected, r.nis_per_dof])); break;
     case "slam":
@@ -569,13 +569,35 @@ function statusRow(r) {
   return cells(document.createElement("tr"), [r.name, r.state, Math.round(r.uptime_s), r.dropped, r.errors]);
 }
 
+// Rows stay in place and only their cells change, so that a button is never swapped out
+// under the pointer by the next second's table.
+function fillProcesses(rows) {
+  const body = document.querySelector("#processes tbody");
+  const old = new Map([...body.children].map((tr) => [tr.dataset.name, tr]));
+  rows.forEach((r, i) => {
+    let tr = old.get(r.name);
+    if (!tr) tr = processRow(r);
+    old.delete(r.name);
+    const values = [r.name, r.host, r.state, r.pid, r.restarts, r.cpu, r.rss_mb];
+    values.forEach((v, j) => {
+      const text = typeof v === "number" ? (Number.isInteger(v) ? String(v) : v.toFixed(1)) : v;
+      if (tr.children[j].textContent !== text) tr.children[j].textContent = text;
+    });
+    tr.title = r.error || "";
+    if (body.children[i] !== tr) body.insertBefore(tr, body.children[i] || null);
+  });
+  for (const tr of old.values()) tr.remove();
+}
+
 function processRow(r) {
   const tr = cells(document.createElement("tr"), [r.name, r.host, r.state, r.pid, r.restarts, r.cpu, r.rss_mb]);
+  tr.dataset.name = r.name;
   tr.title = r.error || "";
   const td = document.createElement("td");
   for (const verb of ["start", "stop", "restart"]) {
     const b = document.createElement("button");
     b.textContent = verb;
+    b.title = `${verb} ${r.name}`;
     b.dataset.command = `${verb} ${r.name}`;
     b.onclick = () => send({ type: "sheriff", command: `${verb} ${r.name}` });
     td.appendChild(b);
@@ -797,6 +819,7 @@ document.getElementById("live").onclick = () => send({ type: "playback", action:
 const tool = () => document.querySelector('input[name="tool"]:checked').value;
 let drag = null;
 canvas.addEventListener("mousedown", (e) => {
+  if (e.button !== 0) return;
   const heading = e.shiftKey || tool() !== "pan";
   drag = { x: e.offsetX, y: e.offsetY, cx: view.cx, cy: view.cy, moved: false, heading, to: null,
            kind: tool() === "initial_pose" ? "initial_pose" : "goal" };
