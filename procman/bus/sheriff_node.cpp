@@ -15,6 +15,7 @@
 #include <spdlog/spdlog.h>
 
 #include "bus/procman_messages.h"
+#include "cairn/pm_output_t.hpp"
 #include "cairn/pm_sheriff_command_t.hpp"
 
 namespace cairn::procman {
@@ -132,8 +133,31 @@ class Console {
       std::cout << "sheriff: " << c.name << "@" << c.host << " " << state << " pid " << pid
                 << (r && !r->status.status.last_error.empty() ? " (" + r->status.status.last_error + ")" : "")
                 << std::endl;
+      // A command that went down shows why: the last lines it wrote.
+      const bool failing = state == "crash_loop" || state == "failed_to_start" ||
+                           ((state == "exited" || state == "waiting_restart") && r && r->status.status.exit_code != 0);
+      const auto lines = output_.find(c.name);
+      if (failing && lines != output_.end()) {
+        for (const std::string& line : lines->second) std::cout << "  " << c.name << " | " << line << "\n";
+        std::cout << std::flush;
+      }
     }
   }
+
+ public:
+  // PM_OUTPUT: the last few lines of each command, for reportChanges.
+  void onOutput(const cairn::pm_output_t& msg) {
+    for (size_t i = 0; i < msg.command.size() && i < msg.line.size(); ++i) {
+      if (output_.size() >= 1000 && !output_.count(msg.command[i])) continue;  // names come from the bus
+      auto& lines = output_[msg.command[i]];
+      lines.push_back(msg.line[i].substr(0, 300));
+      if (lines.size() > kOutputLines) lines.pop_front();
+    }
+  }
+
+ private:
+  static constexpr size_t kOutputLines = 8;
+  std::map<std::string, std::deque<std::string>> output_;
 
   bus::Runtime& rt_;
   std::shared_ptr<Sheriff> sheriff_;
@@ -151,6 +175,7 @@ void attachSheriff(bus::Runtime& rt, std::shared_ptr<Sheriff> sheriff, const She
   rt.bus().subscribe<cairn::pm_deputy_info_t>("PM_DEPUTY_INFO", [sheriff](const cairn::pm_deputy_info_t& msg) {
     sheriff->onDeputyStatus(msg.host, fromMsg(msg), monotonicSeconds());
   });
+  rt.bus().subscribe<cairn::pm_output_t>("PM_OUTPUT", [console](const cairn::pm_output_t& msg) { console->onOutput(msg); });
   rt.bus().subscribe<cairn::pm_sheriff_command_t>("PM_SHERIFF_COMMAND", [console](const cairn::pm_sheriff_command_t& msg) {
     console->remote(msg.command);
   });

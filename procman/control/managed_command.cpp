@@ -18,7 +18,7 @@ std::string toString(CommandState state) {
 }
 
 ManagedCommand::ManagedCommand(CommandSpec spec, const std::string& log_path, BackOffOptions back_off)
-    : spec_(std::move(spec)), tracker_(back_off) {
+    : spec_(std::move(spec)), tracker_(back_off), log_path_(log_path) {
   if (!log_path.empty() && !output_.openFile(log_path)) last_error_ = "cannot open " + log_path;
 }
 
@@ -91,13 +91,24 @@ void ManagedCommand::onExit(int exit_code, double now_s) {
       state_ = CommandState::kCrashLoop;
       restart_at_s_ = now_s + tracker_.delay();
       last_error_ = "crash loop: " + std::to_string(restarts_) + " restarts, last exit code " + std::to_string(exit_code) +
-                    "; trying again in " + std::to_string(static_cast<int>(tracker_.delay())) + " s";
+                    "; trying again in " + std::to_string(static_cast<int>(tracker_.delay())) + " s" + outputHint();
       break;
     case RestartTracker::Decision::kConfigurationError:
       state_ = CommandState::kExited;
-      last_error_ = "configuration error (exit code 2): not restarted; fix its config or flags, then start it";
+      last_error_ = "configuration error (exit code 2): not restarted; fix its config or flags, then start it" + outputHint();
       break;
   }
+}
+
+std::string ManagedCommand::outputHint() const {
+  std::string hint;
+  if (!output_.lines().empty()) {
+    std::string last = output_.lines().back();
+    if (last.size() > 200) last = last.substr(0, 200) + "...";
+    hint += "; last output: " + last;
+  }
+  if (!log_path_.empty()) hint += "; output in " + log_path_;
+  return hint;
 }
 
 void ManagedCommand::tick(double now_s) {

@@ -66,7 +66,10 @@ class ManagedCommand {
   int exit_code_ = -1;
   int restarts_ = 0;
   double now_s_ = 0.0;
+  // "; last output: LINE; output in LOG" for the errors of a command that failed.
+  std::string outputHint() const;
   std::string last_error_;
+  std::string log_path_;  // where its output goes, named in the errors of a failing command
 };
 
 }  // namespace cairn::procman

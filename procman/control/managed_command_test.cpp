@@ -86,7 +86,8 @@ TEST_CASE("after a crash loop's cool-down the command is tried again") {
 }
 
 TEST_CASE("a command that exits with a configuration error is not restarted") {
-  ManagedCommand c(shell("exit 2", RestartPolicy::kAlways), "", fastBackOff());
+  const std::string log = "/tmp/cairn_managed_command_config_" + std::to_string(getpid()) + ".log";
+  ManagedCommand c(shell("echo 'mapper.yaml:3:1: unknown key resolutoin'; exit 2", RestartPolicy::kAlways), log, fastBackOff());
   c.setRun(true);
   REQUIRE(until(c, [&] { return c.status().state == CommandState::kExited; }));
   const double t0 = testing::now();
@@ -95,6 +96,10 @@ TEST_CASE("a command that exits with a configuration error is not restarted") {
   CHECK(c.status().restarts == 0);
   CHECK(c.status().exit_code == 2);
   CHECK(c.status().last_error.find("configuration error") == 0);
+  // Why, and where the rest of its output is.
+  CHECK(c.status().last_error.find("last output: mapper.yaml:3:1: unknown key resolutoin") != std::string::npos);
+  CHECK(c.status().last_error.find("output in " + log) != std::string::npos);
+  std::remove(log.c_str());
 }
 
 TEST_CASE("the grandchildren of a wrapper script die with the deputy, even when it is killed") {
