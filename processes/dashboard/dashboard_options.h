@@ -7,10 +7,10 @@
 
 namespace cairn::dashboard {
 
-// Manual driving from the page: what the arrow keys and the pad send on `channel`
-// (cairn-cmd-mux prefers it over the planner while it is fresh).
+// Manual driving from the page: what the arrow keys and the pad send on `channel`. There
+// is no command multiplexer yet: on CMD_VEL it competes with an active planner.
 struct TeleopOptions {
-  std::string channel = "CMD_VEL_TELEOP";
+  std::string channel = "CMD_VEL";
   double max_speed_mps = 0.3;
   double max_yaw_rate_radps = 1.0;
   // A session that drove and then went silent this long gets one stop from the server

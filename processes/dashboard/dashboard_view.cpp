@@ -1,5 +1,7 @@
 #include "dashboard_view.h"
 
+#include <set>
+
 #include "bus/grid_conversion.h"
 #include "bus/lcm_schema.h"
 #include "bus/msg_conversion.h"
@@ -120,7 +122,7 @@ void DashboardView::subscribe() {
     for (const auto& [child, t] : transforms_) all.push_back(t);
     sink_.sticky("tf", transformsFrame(all));
   });
-  for (const std::string& channel : std::vector<std::string>{"CMD_VEL", o.teleop.channel}) {
+  for (const std::string& channel : std::set<std::string>{"CMD_VEL", o.teleop.channel}) {
     bus.subscribe<cairn::twist_command_t>(channel, [this, channel](const cairn::twist_command_t& msg) {
       offer("cmd:" + channel, 20.0, commandFrame(channel, msg));
     });

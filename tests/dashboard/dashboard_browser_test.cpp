@@ -6,6 +6,7 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -19,6 +20,7 @@
 #include "cairn/occupancy_grid_t.hpp"
 #include "cairn/odometry_estimate_t.hpp"
 #include "cairn/planner_status_t.hpp"
+#include "cairn/twist_command_t.hpp"
 #include "support/process.h"
 #include "testing/catch.h"
 
@@ -124,6 +126,11 @@ TEST_CASE("browser: layers, a plot, the record button after a reload, a goal wit
   bus::LcmBus bus(url);
   std::optional<cairn::goal_t> goal;
   bus.subscribe<cairn::goal_t>("GOAL", [&](const cairn::goal_t& msg) { goal = msg; });
+  double max_vx = 0.0, last_vx = -1.0;
+  bus.subscribe<cairn::twist_command_t>("CMD_VEL", [&](const cairn::twist_command_t& msg) {
+    max_vx = std::max(max_vx, msg.vx_mps);
+    last_vx = msg.vx_mps;
+  });
 
   const std::string source = testing::sourceDir();
   const std::string deployment = dir + "/deployment.yaml";
@@ -172,6 +179,8 @@ TEST_CASE("browser: layers, a plot, the record button after a reload, a goal wit
   REQUIRE(goal);
   CHECK(goal->has_yaw);
   CHECK(std::abs(goal->yaw_rad) < 0.3);  // the page dragged to the right
+  CHECK(max_vx > 0.1);   // the arrow key drove
+  CHECK(last_vx == 0.0);  // and its release stopped the robot
   CHECK_FALSE(procman.poll().has_value());
   procman.signal(SIGINT);
   CHECK(procman.waitFor(15s).value_or(-1) == 0);
