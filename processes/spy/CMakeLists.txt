@@ -1,5 +1,5 @@
-# cairn-spy: lcm-spy with the cairn types on its classpath, plus a headless --check
-# that loads and round-trips every generated class.
+# cairn-spy: lcm-spy with the cairn types on its classpath, a headless --check that loads
+# and round-trips every generated class, and cairn-spy-text behind `cairn-spy list|echo|hz`.
 set(check_classes ${CMAKE_CURRENT_BINARY_DIR}/classes)
 set(CAIRN_SPY_CHECK_JAR ${CMAKE_BINARY_DIR}/share/java/cairn_spy_check.jar)
 add_custom_command(
@@ -12,3 +12,10 @@ add_custom_command(
 add_custom_target(cairn_spy_check ALL DEPENDS ${CAIRN_SPY_CHECK_JAR} cairn_lcmtypes_gen)
 configure_file(cairn-spy.in ${CMAKE_BINARY_DIR}/bin/cairn-spy @ONLY
   FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+
+find_package(nlohmann_json REQUIRED)
+add_library(cairn_spy_text STATIC message_json.cpp)
+target_include_directories(cairn_spy_text PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cairn_spy_text PUBLIC cairn::bus nlohmann_json::nlohmann_json)
+cairn_process(spy-text SOURCES spy_main.cpp DEPS cairn_spy_text)
+cairn_tests(spy SOURCES message_json_test.cpp DEPS cairn_spy_text)
