@@ -148,4 +148,22 @@ TEST_CASE("an event decodes only when it is exactly one well-formed message, wha
   CHECK(decoded.ranges_m.capacity() < 1000);
 }
 
+TEST_CASE("a reader seeks back to an event by the offset it had before reading it") {
+  const std::string path = writeSample("seek");
+  LogReader reader(path);
+  reader.next();
+  const int64_t second = reader.offset();
+  REQUIRE(reader.next()->channel == "BB");
+  reader.next();
+  CHECK_FALSE(reader.next());
+  reader.seek(second);
+  const auto again = reader.next();
+  REQUIRE(again);
+  CHECK(again->channel == "BB");
+  CHECK(again->utime == 2000);
+  reader.seek(0);
+  CHECK(reader.next()->channel == "A");
+  std::filesystem::remove(path);
+}
+
 }  // namespace cairn::bus
