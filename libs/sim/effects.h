@@ -36,6 +36,10 @@ struct EffectsOptions {
   // Lidar: true mount = declared mount * offset; measured = true * scale + bias.
   std::vector<double> lidar_mount_offset_xyyaw{0.0, 0.0, 0.0};
   bool motion_distortion = true;  // beams captured over the sweep (false: all at once)
+  // > 0: the beams are captured one after another, first to last, over this many seconds,
+  // but the published scan carries no beam times (all zero), as a driver that does not
+  // report them (the Mines .dat log). Overrides motion_distortion's timing.
+  double unstamped_sweep_s = 0.0;
   double range_scale = 1.0;
   double range_bias_m = 0.0;
   // Stamps: message utime = capture time + latency.
@@ -56,6 +60,7 @@ struct EffectsOptions {
     v("slip_regions", slip_regions);
     v("lidar_mount_offset_xyyaw", lidar_mount_offset_xyyaw, options::Size(3));
     v("motion_distortion", motion_distortion);
+    v("unstamped_sweep_s", unstamped_sweep_s, options::Range(0.0, 1.0));
     v("range_scale", range_scale, options::Range(0.5, 1.5));
     v("range_bias_m", range_bias_m, options::Range(-1.0, 1.0));
     v("lidar_latency_s", lidar_latency_s, options::Range(0.0, 1.0));

@@ -1,5 +1,6 @@
 #include "sim/lidar_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -39,15 +40,25 @@ LidarModel::LidarModel(LidarOptions options, const EffectsOptions& effects, uint
       range_bias_m_(effects.range_bias_m),
       latency_us_(secondsToUtime(effects.lidar_latency_s)),
       distortion_(effects.motion_distortion),
+      unstamped_sweep_s_(effects.unstamped_sweep_s),
       rng_(seed) {
+  if (unstamped_sweep_s_ * spec_.rate_hz > 1.0) {
+    throw std::invalid_argument("effects.unstamped_sweep_s is longer than the lidar's scan period");
+  }
   scan_.range_min_m = static_cast<float>(spec_.range_min_m);
   scan_.range_max_m = static_cast<float>(spec_.range_max_m);
   scan_.scan_period_s = static_cast<float>(1.0 / spec_.rate_hz);
   for (int i = 0; i < spec_.num_beams; ++i) {
     scan_.angles_rad.push_back(static_cast<float>(spec_.angleOf(i)));
-    scan_.time_offset_s.push_back(distortion_ ? static_cast<float>(spec_.timeOffsetOf(i)) : 0.0f);
+    const bool stamped = distortion_ && unstamped_sweep_s_ <= 0.0;
+    scan_.time_offset_s.push_back(stamped ? static_cast<float>(spec_.timeOffsetOf(i)) : 0.0f);
   }
   scan_.intensities.assign(static_cast<size_t>(spec_.num_beams), 0.0f);
+}
+
+double LidarModel::captureOffsetOf(int beam) const {
+  if (unstamped_sweep_s_ > 0.0) return unstamped_sweep_s_ * beam / std::max(1, spec_.num_beams - 1);
+  return distortion_ ? spec_.timeOffsetOf(beam) : 0.0;
 }
 
 void LidarModel::startSweep(Utime capture_utime) {

@@ -66,6 +66,9 @@ class LidarModel {
 
   const LidarSpec& spec() const { return spec_; }
   Pose2 trueMount() const { return true_mount_; }
+  // When `beam` is captured, in seconds after the sweep starts (what the published scan
+  // says only when the sweep is stamped).
+  double captureOffsetOf(int beam) const;
 
   void startSweep(Utime capture_utime);
   // The range of `beam` from the true base pose T_world_base (noise and effects applied).
@@ -82,6 +85,7 @@ class LidarModel {
   double range_scale_, range_bias_m_;
   Utime latency_us_;
   bool distortion_;
+  double unstamped_sweep_s_;
   LaserScan scan_;
   std::mt19937 rng_;
   std::normal_distribution<double> noise_{0.0, 1.0};

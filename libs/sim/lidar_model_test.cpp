@@ -96,4 +96,23 @@ TEST_CASE("dropouts and out-of-range beams are no-returns") {
   CHECK(dropped < 130);
 }
 
+TEST_CASE("an unstamped sweep captures beams one after another but publishes no beam times") {
+  EffectsOptions effects;
+  effects.unstamped_sweep_s = 0.06;
+  LidarModel lidar(noiseless("hokuyo_urg"), effects, 1);
+  CHECK(lidar.captureOffsetOf(0) == 0.0);
+  CHECK(lidar.captureOffsetOf(681) == Approx(0.06));
+  CHECK(lidar.captureOffsetOf(341) == Approx(0.03).margin(1e-4));
+  const auto world = wall();
+  for (float t : sweep(lidar, world, Pose2(0, 0, 0)).time_offset_s) CHECK(t == 0.0f);
+  // Stamped sweeps publish the capture times; captured at once, every time is zero.
+  LidarModel stamped(noiseless("hokuyo_urg"), EffectsOptions{}, 1);
+  CHECK(stamped.finishSweep().time_offset_s.back() == Approx(stamped.captureOffsetOf(681)));
+  EffectsOptions at_once;
+  at_once.motion_distortion = false;
+  CHECK(LidarModel(noiseless("hokuyo_urg"), at_once, 1).captureOffsetOf(681) == 0.0);
+  effects.unstamped_sweep_s = 0.2;  // longer than the 0.1 s scan period
+  CHECK_THROWS_AS(LidarModel(noiseless("hokuyo_urg"), effects, 1), std::invalid_argument);
+}
+
 }  // namespace cairn::sim

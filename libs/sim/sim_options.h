@@ -58,6 +58,11 @@ struct SimOptions {
     v("route", route);
     v("effects", effects);
   }
+  bool isValid(std::string* error) const {
+    if (effects.unstamped_sweep_s * lidar.spec().rate_hz <= 1.0) return true;
+    *error = "effects.unstamped_sweep_s is longer than the lidar's scan period";
+    return false;
+  }
 };
 
 }  // namespace cairn::sim

@@ -111,9 +111,8 @@ void Simulator::lidarStep(const Pose2& T_before, const Pose2& T_after) {
   }
   if (next_beam_ < 0) return;
   const Utime step_start = now_ - dt_us_;
-  const bool distortion = options_.effects.motion_distortion;
   while (next_beam_ < spec.num_beams) {
-    const Utime beam_utime = sweep_start_ + (distortion ? secondsToUtime(spec.timeOffsetOf(next_beam_)) : 0);
+    const Utime beam_utime = sweep_start_ + secondsToUtime(lidar_.captureOffsetOf(next_beam_));
     if (beam_utime > now_) return;
     const double s = std::clamp(utimeToSeconds(beam_utime - step_start) / utimeToSeconds(dt_us_), 0.0, 1.0);
     lidar_.castBeam(next_beam_++, *world_, Pose2::interpolate(T_before, T_after, s));

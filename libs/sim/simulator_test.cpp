@@ -126,8 +126,11 @@ TEST_CASE("motion distortion spreads beam capture over the sweep") {
   SimOptions o = squareRoute();
   o.route.waypoints_xy_m.clear();
   o.lidar.range_noise_m = 0.0;
-  for (bool distortion : {false, true}) {
-    o.effects.motion_distortion = distortion;
+  // Captured at once, over the sweep with beam times, and over the sweep without them.
+  for (int mode = 0; mode < 3; ++mode) {
+    const bool distortion = mode > 0;
+    o.effects.motion_distortion = mode == 1;
+    o.effects.unstamped_sweep_s = mode == 2 ? 0.1 * 399 / 400 : 0.0;
     Simulator sim(o, room(), kStart);
     Recorder r;
     // Spin in place at 1 rad/s; the first beam and the last beam (one sweep later) see
@@ -137,7 +140,7 @@ TEST_CASE("motion distortion spreads beam capture over the sweep") {
       sim.advanceTo(kStart + k * 100'000, r);
     }
     const LaserScan& scan = r.scans.back();
-    CHECK(scan.time_offset_s.back() == Approx(distortion ? 0.1 * 399 / 400 : 0.0));
+    CHECK(scan.time_offset_s.back() == Approx(mode == 1 ? 0.1 * 399 / 400 : 0.0));
     const Pose2 T_start = r.truthAt(scan.utime);
     double worst = 0;
     for (size_t i = 0; i < scan.size(); ++i) {
