@@ -73,6 +73,7 @@ effects:
   slip_regions: []
   lidar_mount_offset_xyyaw: [0.0, 0.0, 0.0]
   motion_distortion: true
+  unstamped_sweep_s: 0.0   # > 0: beams captured over this many seconds, the scan published without beam times
   range_scale: 1.0
   range_bias_m: 0.0
   lidar_latency_s: 0.0

@@ -1,0 +1,1 @@
+extends: ../mines/mapper.yaml
