@@ -33,9 +33,26 @@ import generator  # noqa: E402
 HALVES = {"tuning": list(range(1, 41)), "reporting": list(range(41, 81))}
 # Transfer pairs: a second log of the same simulated robot (same rig, world and effects),
 # on a route and sim seed of its own; cairn-calibrate's patch from the first is scored on
-# the second with --apply. Seed + 1000 names the second log.
-TRANSFER = {"tuning": [], "reporting": []}
+# the second with --apply. Seed + 1000 names the second log. The pairs are the first
+# TRANSFER_PAIRS seeds of each half whose robot has an effect and no slip region (a slip
+# box is in the first log's map frame), chosen from the generator alone.
+TRANSFER_PAIRS = 4
 SIBLING_OFFSET = 1000
+
+
+def transfer_seeds(half):
+    out = []
+    for seed in HALVES[half]:
+        case = make_case(seed)
+        if case.truth and "region_slip" not in case.truth:
+            out.append(seed)
+        if len(out) == TRANSFER_PAIRS:
+            break
+    return out
+
+
+def sibling_of(case):
+    return generator.draw(case.seed + SIBLING_OFFSET, len(case.injected), REPO, robot_of=case)
 
 
 def parse_seeds(text):
@@ -199,6 +216,31 @@ def command_probe(args):
         print("seed %3d: slip probe exit %d" % (seed, result["exit_code"]), flush=True)
 
 
+def command_transfer(args):
+    """The patch cairn-calibrate found on a pair's first log, scored on its second log."""
+    for seed in transfer_seeds(args.half):
+        case = make_case(seed)
+        result = run_case(case, args.work, args.build, args.duration)
+        if result["exit_code"] != 0:
+            continue
+        sibling = sibling_of(case)
+        patch = os.path.join(args.work, "logs", str(seed), "report", "config_patch.yaml")
+        directory = os.path.join(args.work, "logs", str(sibling.seed))
+        done = os.path.join(directory, "transfer.json")
+        if not os.path.exists(done):
+            log, _ = simulate(sibling, directory, args.build, args.duration)
+            code, seconds = calibrate(log, generator.RIGS[case.rig]["calib_config"], os.path.join(directory, "apply"),
+                                      args.build, ["--apply", patch])
+            out = {"pair": [seed, sibling.seed], "case": case_json(sibling), "exit_code": code, "seconds": seconds,
+                   "patch_effects": [e["name"] for e in result["report"]["effects"]]}
+            if code == 0:
+                out["apply"] = json.load(open(os.path.join(directory, "apply", "apply_report.json")))
+            os.remove(log)
+            with open(done, "w") as f:
+                json.dump(out, f, indent=1)
+        print("pair %d -> %d done" % (seed, sibling.seed), flush=True)
+
+
 def command_oracle(args):
     """The true model's patch scored on logs with effects that cairn-calibrate reported none
     for: could a calibration have halved their held-out error?"""
@@ -267,6 +309,15 @@ def command_score(args):
              campaign_report.pooled_table(summaries), ""]
     for half in halves:
         table += ["## Logs, %s half" % half, "", campaign_report.log_table(rows_by_half[half]), ""]
+    transfers = {}
+    for half in halves:
+        for seed in transfer_seeds(half):
+            path = os.path.join(args.work, "logs", str(seed + SIBLING_OFFSET), "transfer.json")
+            if os.path.exists(path):
+                transfers.setdefault(half, []).append(json.load(open(path)))
+    if transfers:
+        table += ["## Transfer between logs of one robot (--apply)", "", campaign_report.transfer_table(transfers), ""]
+        out["transfer"] = transfers
     floor_lines = ["## Detectability (z_accept %.1f x the RMS of the value fitted on the tuning half's clean logs)" %
                    scoring.Z_ACCEPT, "", "| rig | effect | parameter | noise floor | detectability |", "|---|---|---|---|---|"]
     for (rig, effect, parameter), v in sorted(floors.items()):
@@ -360,7 +411,7 @@ def main():
     run = sub.add_parser("run")
     run.add_argument("--half", choices=sorted(HALVES), default="tuning")
     run.add_argument("--seeds")
-    for name in ("probe", "oracle"):
+    for name in ("probe", "oracle", "transfer"):
         p = sub.add_parser(name)
         p.add_argument("--half", choices=sorted(HALVES), default="tuning")
         p.add_argument("--seeds")
@@ -373,7 +424,7 @@ def main():
         args.out = args.work
     args.build = os.path.abspath(args.build)
     args.work = os.path.abspath(args.work)
-    {"run": command_run, "probe": command_probe, "oracle": command_oracle, "score": command_score,
+    {"run": command_run, "probe": command_probe, "oracle": command_oracle, "score": command_score, "transfer": command_transfer,
      "smoke": command_smoke}[args.command](args)
 
 

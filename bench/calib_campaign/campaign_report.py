@@ -134,3 +134,26 @@ def svg(rows_by_half, path):
     out.append("</svg>")
     with open(path, "w") as f:
         f.write("\n".join(out) + "\n")
+
+
+def transfer_table(transfers):
+    lines = ["| half | pair | rig | world | true effects | patch from the first log | second log: heading RMSE "
+             "declared -> patched (deg) | translation RMSE (m) | wheels against ground truth: heading (deg) | "
+             "translation (m) |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for half, items in transfers.items():
+        for t in items:
+            if "apply" not in t:
+                lines.append("| %s | %d -> %d | | | | run failed | | | | |" % (half, t["pair"][0], t["pair"][1]))
+                continue
+            a = t["apply"]["against_patched_slam"]
+            g = t["apply"].get("odometry_against_ground_truth") or {}
+            b, f = a["before"]["all"], a["after"]["all"]
+            gb, gf = (g.get("declared") or {}).get("all", {}), (g.get("patched") or {}).get("all", {})
+            lines.append("| %s | %d -> %d | %s | %s | %s | %s | %s -> %s | %s -> %s | %s -> %s | %s -> %s |" % (
+                half, t["pair"][0], t["pair"][1], t["case"]["rig"], t["case"]["world"],
+                ", ".join(sorted(t["case"]["truth"])), ", ".join(t["patch_effects"]) or "none",
+                fmt(b["odometry_heading_rmse_deg"], "%.3f"), fmt(f["odometry_heading_rmse_deg"], "%.3f"),
+                fmt(b["odometry_translation_rmse_m"], "%.4f"), fmt(f["odometry_translation_rmse_m"], "%.4f"),
+                fmt(gb.get("odometry_heading_rmse_deg"), "%.3f"), fmt(gf.get("odometry_heading_rmse_deg"), "%.3f"),
+                fmt(gb.get("odometry_translation_rmse_m"), "%.4f"), fmt(gf.get("odometry_translation_rmse_m"), "%.4f")))
+    return "\n".join(lines)

@@ -108,8 +108,8 @@ def slip_box(rng, waypoints, speed_mps, duration_s):
     return [round(x - half_x, 2), round(y - half_y, 2), round(x + half_x, 2), round(y + half_y, 2)]
 
 
-def draw_route(rng, rig):
-    world, name, waypoints, rigs = rng.choice([r for r in ROUTES if rig in r[3]])
+def draw_route(rng, rig, world=None):
+    world, name, waypoints, rigs = rng.choice([r for r in ROUTES if rig in r[3] and world in (None, r[0])])
     waypoints = [list(w) for w in waypoints]
     if rng.random() < 0.5:  # the other way round, from the same start
         waypoints = [waypoints[0]] + waypoints[1:][::-1]
@@ -130,8 +130,9 @@ class Case:
 
 
 def draw(seed, count, repo, robot_of=None):
-    """The log of one seed with `count` effects. robot_of: another case whose robot (rig and
-    effects) this log keeps, on a route and world drawn from this seed (transfer pairs)."""
+    """The log of one seed with `count` effects. robot_of: another case whose robot (rig,
+    effects) and building (world) this log keeps, on a route drawn from this seed (transfer
+    pairs)."""
     rng = random.Random("log-%d" % seed)
     case = Case(seed)
     if robot_of is None:
@@ -143,7 +144,7 @@ def draw(seed, count, repo, robot_of=None):
     injected = sorted(rng.sample(applicable, count)) if robot_of is None else list(robot_of.injected)
     speed = rng.uniform(0.3, 0.7)
     for _ in range(100):  # a route on which a slip region (if any) is crossed in both halves
-        world, route, waypoints = draw_route(rng, case.rig)
+        world, route, waypoints = draw_route(rng, case.rig, None if robot_of is None else robot_of.world)
         box = slip_box(rng, waypoints, speed, DURATION_S)
         if "region_slip" not in injected or box is not None:
             break

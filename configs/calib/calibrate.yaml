@@ -19,12 +19,14 @@ calibration:
     min_turn_rad: 0.02
   selection:
     candidates: [wheel_radii, track_width, lidar_mount, lidar_time_offset, gyro_bias_scale, range_scale, range_bias,
-                 region_slip]
+                 region_slip, lidar_sweep]   # lidar_sweep: only for scans without beam times
+    coupled: [[wheel_radii, track_width]]   # also tried together: alone each may hide the other
     train_fraction: 0.5
-    bic_margin: 10.0
-    min_heldout_improvement: 0.05
-    max_heldout_worsening: 0.02   # an effect that makes a held-out error figure worse by more than this fraction
-    heldout_worsening_z: 2.0      # and by more than this many standard errors (paired per window) is dropped
+    bic_margin: 10.0          # an effect must lower BIC on the fitting part by more than this
+    heldout_min_z: 2.0        # and improve the held-out windows it touches by this many standard errors (paired)
+    min_heldout_improvement: 0.02   # and by this fraction of their squares
+    scan_fit_min_z: 4.0       # scan-only effects: the fitting part's scan blocks improve by this many standard errors
+    scan_block_s: 2.0         # blocks of scans this long (beams of a scan share their errors)
     slip_cell_m: 2.0          # region_slip: the box is grown from grid cells this size
     slip_min_z: 4.0           # whose fitted slip is this many standard errors from none
   scan_residuals:             # per-beam scan-to-map residuals (report, and the range bias fit)

@@ -4,34 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <set>
 
-#include "calib/wheel_effects.h"
+#include "calib/selection.h"
+#include "calib/sensor_effects.h"
 #include "core/angles.h"
 
 namespace cairn::calib {
 namespace {
-
-int parameterCount(const ModelState& model) {
-  int k = 0;
-  for (const auto& p : model.parameters) k += static_cast<int>(p.size());
-  return k;
-}
-
-double bic(const ModelState& model, const Predictor& predictor, const std::vector<Window>& windows) {
-  const ResidualSummary s = summarize(computeResiduals(model, predictor, windows));
-  return -2.0 * profileLogLikelihood(s) + parameterCount(model) * std::log(std::max(s.total(), 1));
-}
-
-FitResult fitOrKeep(const ModelState& model, const Predictor& predictor, const std::vector<Window>& windows) {
-  if (!model.effects.empty()) return fitModel(model, predictor, windows);
-  FitResult result;
-  result.model = model;
-  result.converged = true;
-  const ResidualSummary s = summarize(computeResiduals(model, predictor, windows));
-  for (int c = 0; c < kNumComponents; ++c) result.sigma[c] = std::max(s.rms(c), 1e-4);
-  return result;
-}
 
 std::vector<double> effectStddev(const Eigen::MatrixXd& covariance, size_t n) {
   std::vector<double> out(n, std::numeric_limits<double>::quiet_NaN());
@@ -40,8 +19,9 @@ std::vector<double> effectStddev(const Eigen::MatrixXd& covariance, size_t n) {
   return out;
 }
 
-// The reported values of an effect and their standard deviations by linear propagation.
-EffectEstimate describe(const Effect& effect, const std::vector<double>& p, const Eigen::MatrixXd& covariance) {
+}  // namespace
+
+EffectEstimate describeEffect(const Effect& effect, const std::vector<double>& p, const Eigen::MatrixXd& covariance) {
   EffectEstimate e;
   e.name = effect.name();
   e.description = effect.description();
@@ -67,82 +47,125 @@ EffectEstimate describe(const Effect& effect, const std::vector<double>& p, cons
   return e;
 }
 
-}  // namespace
-
-void judgeCandidate(CandidateScore* s, const SelectionOptions& options) {
-  s->accepted = false;
-  char text[160];
-  if (!(s->delta_bic < -options.bic_margin)) {
-    std::snprintf(text, sizeof(text), "rejected: BIC not lower by %.0f", options.bic_margin);
-  } else if (!(s->heldout_improvement > options.min_heldout_improvement)) {
-    std::snprintf(text, sizeof(text), "rejected: held-out residual squares %+.1f%% (needs %+.1f%%)",
-                  -100.0 * s->heldout_improvement, -100.0 * options.min_heldout_improvement);
-  } else {
-    s->accepted = true;
-    std::snprintf(text, sizeof(text), "significant");
-  }
-  s->verdict = text;
-}
-
 namespace {
 
-// Mean of with - without over the windows, in standard errors of that mean.
-double pairedZ(const std::vector<Eigen::Vector2d>& with, const std::vector<Eigen::Vector2d>& without, int c) {
-  const double n = static_cast<double>(with.size());
-  if (n < 3) return 0.0;
-  double sum = 0.0, sum2 = 0.0;
-  for (size_t i = 0; i < with.size(); ++i) {
-    const double d = with[i][c] - without[i][c];
-    sum += d;
-    sum2 += d * d;
+bool wanted(const SelectionOptions& options, const std::string& name) {
+  return std::find(options.candidates.begin(), options.candidates.end(), name) != options.candidates.end();
+}
+
+std::string fmt(const char* format, double v) {
+  char text[64];
+  std::snprintf(text, sizeof(text), format, v);
+  return text;
+}
+
+// The scan-only effects (range bias; the sweep of scans without beam times), fitted on
+// the scan-to-map residuals at the reference poses and judged like the odometry effects.
+void fitScanEffects(const PreparedData& data, const DeclaredModel& declared, const CalibrationOptions& options,
+                    const Predictor& predictor, double split, CalibrationResult* result) {
+  const SelectionOptions& selection = options.selection;
+  const std::vector<LaserScan>& scans = *data.scans;
+  const double period = scanPeriod(scans);
+  result->scan_twists = scanTwists(result->final_model, predictor, scans, data.epoch, data.scan_time_shift_s, period);
+  const double t0 = data.reference.front().t_s - 1.0, t1 = data.reference.back().t_s + 1.0;
+  auto evaluate = [&](const ScanModel& model) {
+    return scanToMapResiduals(scans, data.reference, data.epoch, data.scan_time_shift_s, declared.T_base_laser, model,
+                              {{t0, split}, {split, t1}}, options.scan_residuals, &result->scan_twists);
+  };
+  ScanModel model;
+  SelectionRound round;
+  round.model = result->final_model.names();
+  auto tryEffect = [&](const std::string& name, double lo, double hi, double* value) {
+    const ScanModel base = model;
+    const ScalarScanFit fit = fitScanScalar(
+        [&](double v) {
+          ScanModel m = base;
+          *(name == "range_bias" ? &m.bias_m : &m.sweep_s) = name == "range_bias" ? -v : v;
+          return evaluate(m);
+        },
+        lo, hi, 0.0, selection.scan_block_s, options.scan_residuals.max_residual_m);
+    if (!fit.valid) return;
+    CandidateScore score;
+    score.name = name;
+    score.delta_bic = std::numeric_limits<double>::quiet_NaN();
+    score.fit_z = fit.fit_z;
+    score.heldout_improvement = fit.heldout.improvement;
+    score.heldout_z = fit.heldout.z;
+    score.heldout_windows = fit.heldout.windows;
+    judgeCandidate(&score, selection);
+    score.parameter_names = makeEffect(name, declared)->parameterNames();
+    score.parameters = {fit.value};
+    score.stddev = {fit.stddev};
+    round.scores.push_back(score);
+    if (!score.accepted) return;
+    *value = fit.value;
+    round.chosen += (round.chosen.empty() ? "" : "+") + name;
+    std::shared_ptr<const Effect> effect = makeEffect(name, declared);
+    Eigen::MatrixXd covariance(1, 1);
+    covariance(0, 0) = fit.stddev * fit.stddev;
+    result->effects.push_back(describeEffect(*effect, {fit.value}, std::isfinite(fit.stddev) ? covariance : Eigen::MatrixXd()));
+    result->final_model.effects.push_back(effect);
+    result->final_model.parameters.push_back({fit.value});
+  };
+  // The sweep first: a bent scan also looks like a bias on the walls it is bent against.
+  if (wanted(selection, "lidar_sweep") && !data.scans_have_beam_times && period > 0) {
+    tryEffect("lidar_sweep", -period, period, &model.sweep_s);
   }
-  const double mean = sum / n, variance = std::max(sum2 / n - mean * mean, 0.0) * n / (n - 1.0);
-  return variance > 0 ? mean / std::sqrt(variance / n) : 0.0;
+  double bias = 0.0;
+  if (wanted(selection, "range_bias")) {
+    tryEffect("range_bias", -0.2, 0.2, &bias);
+    model.bias_m = -bias;
+  }
+  if (!round.scores.empty()) result->rounds.push_back(round);
+  result->scan_model = model;
+  const ScanModel identity;
+  result->scan_heldout_declared = evaluate(identity)[1];
+  result->scan_heldout_fitted = evaluate(model)[1];
+}
+
+// Residual structure the final model leaves, and for each relation the library effect that
+// would remove most of it if it were forced in.
+std::vector<Lack> findLacks(const CalibrationResult& result, const Predictor& predictor,
+                            const SelectionOptions& options, const DeclaredModel& declared) {
+  std::vector<Lack> lacks = strongRelations(result.relations_after);
+  if (lacks.size() > 3) lacks.resize(3);
+  ModelState odometry;  // the final model without its scan-only effects
+  for (size_t k = 0; k < result.final_model.effects.size(); ++k) {
+    if (result.final_model.effects[k]->scanOnly()) continue;
+    odometry.effects.push_back(result.final_model.effects[k]);
+    odometry.parameters.push_back(result.final_model.parameters[k]);
+  }
+  for (Lack& lack : lacks) {
+    double best = lack.relation.r2;
+    for (const auto& name : options.candidates) {
+      if (name == "region_slip" || odometry.has(name) || makeEffect(name, declared)->scanOnly()) continue;
+      ModelState candidate = odometry;
+      candidate.add(makeEffect(name, declared));
+      const FitResult fit = fitModel(candidate, predictor, result.windows);
+      for (const auto& r : relateToCauses(result.windows, computeResiduals(fit.model, predictor, result.windows))) {
+        if (r.residual != lack.relation.residual || r.cause != lack.relation.cause) continue;
+        if (r.r2 < best) {
+          best = r.r2;
+          lack.closest_effect = name;
+          lack.r2_with_closest = r.r2;
+        }
+      }
+    }
+    if (lack.closest_effect.empty() || lack.r2_with_closest > 0.5 * lack.relation.r2) lack.closest_effect.clear();
+    lack.text = "the " + lack.relation.residual + " residual still follows " + lack.relation.cause + " (R² " +
+                fmt("%.2f", lack.relation.r2) + ", slope " + fmt("%.3g", lack.relation.slope) + ", " +
+                fmt("%.1f", lack.t) + " standard errors over " + std::to_string(lack.relation.count) + " windows): ";
+    if (lack.closest_effect.empty()) {
+      lack.text += "no effect in the library explains it; the model lacks an effect that follows " + lack.relation.cause;
+    } else {
+      lack.text += lack.closest_effect + " would remove most of it (R² " + fmt("%.2f", lack.r2_with_closest) +
+                   ") but did not pass the selection";
+    }
+  }
+  return lacks;
 }
 
 }  // namespace
-
-std::optional<DroppedEffect> effectToDrop(const ModelState& model, const Predictor& predictor,
-                                          const std::vector<Window>& train, const std::vector<Window>& eval_test,
-                                          const SelectionOptions& options) {
-  std::vector<Eigen::Vector2d> with_squares;
-  const ErrorFigures with = errorFigures(model, predictor, eval_test, &with_squares);
-  if (with.windows == 0) return std::nullopt;
-  std::optional<DroppedEffect> worst;
-  double worst_z = options.heldout_worsening_z;
-  for (size_t k = 0; k < model.effects.size(); ++k) {
-    ModelState reduced;
-    for (size_t j = 0; j < model.effects.size(); ++j) {
-      if (j == k) continue;
-      reduced.effects.push_back(model.effects[j]);
-      reduced.parameters.push_back(model.effects[j]->identity());
-    }
-    const ModelState refit = reduced.effects.empty() ? reduced : fitModel(reduced, predictor, train).model;
-    std::vector<Eigen::Vector2d> without_squares;
-    const ErrorFigures without = errorFigures(refit, predictor, eval_test, &without_squares);
-    if (without.translation_rmse_m <= 0 || without.heading_rmse_deg <= 0) continue;
-    DroppedEffect d;
-    d.name = model.effects[k]->name();
-    d.translation_change = with.translation_rmse_m / without.translation_rmse_m - 1.0;
-    d.heading_change = with.heading_rmse_deg / without.heading_rmse_deg - 1.0;
-    d.translation_z = pairedZ(with_squares, without_squares, 0);
-    d.heading_z = pairedZ(with_squares, without_squares, 1);
-    const bool translation_worse =
-        d.translation_change > options.max_heldout_worsening && d.translation_z > options.heldout_worsening_z;
-    const bool heading_worse = d.heading_change > options.max_heldout_worsening && d.heading_z > options.heldout_worsening_z;
-    const double z = std::max(translation_worse ? d.translation_z : 0.0, heading_worse ? d.heading_z : 0.0);
-    if (z <= worst_z) continue;
-    char text[240];
-    std::snprintf(text, sizeof(text),
-                  "dropped: with it the held-out translation RMSE is %+.1f%% (%+.1f standard errors) and the heading "
-                  "RMSE %+.1f%% (%+.1f) against the model without it",
-                  100.0 * d.translation_change, d.translation_z, 100.0 * d.heading_change, d.heading_z);
-    d.verdict = text;
-    worst = d;
-    worst_z = z;
-  }
-  return worst;
-}
 
 std::map<std::string, double> ErrorFigures::asMap() const {
   return {{"windows", windows},
@@ -154,8 +177,14 @@ std::map<std::string, double> ErrorFigures::asMap() const {
 
 PreparedData prepare(const CalibData& data, double scan_time_shift_s, const std::vector<LaserScan>* scans) {
   const Utime epoch = data.reference.empty() ? 0 : data.reference.front().utime;
-  return PreparedData{epoch, WheelTrack(data.wheels, epoch), GyroTrack(data.gyro, epoch),
-                      relativeTimes(data.reference, epoch, scan_time_shift_s), scans, scan_time_shift_s};
+  bool beam_times = false;
+  for (const LaserScan& scan : data.scans) {
+    for (float t : scan.time_offset_s) beam_times = beam_times || t != 0.0f;
+    if (beam_times) break;
+  }
+  return PreparedData{epoch,   WheelTrack(data.wheels, epoch), GyroTrack(data.gyro, epoch),
+                      relativeTimes(data.reference, epoch, scan_time_shift_s), scans, scan_time_shift_s,
+                      beam_times || data.scans.empty()};
 }
 
 ErrorFigures errorFigures(const ModelState& model, const Predictor& predictor, const std::vector<Window>& windows,
@@ -193,121 +222,6 @@ ErrorFigures errorFigures(const ModelState& model, const Predictor& predictor, c
   return f;
 }
 
-namespace {
-
-// A window's motion and residual in wheel-travel units: x, y and the heading change times
-// half the track width (what each wheel rolled for it).
-Eigen::Vector3d wheelUnits(const Pose2& T, double half_track_m) { return {T.x(), T.y(), T.yaw() * half_track_m}; }
-Eigen::Vector3d wheelUnits(const Eigen::Vector3d& r, double half_track_m) { return {r.x(), r.y(), r.z() * half_track_m}; }
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
-
-}  // namespace
-
-std::optional<Eigen::Vector4d> proposeSlipRegion(const ModelState& model, const Predictor& predictor,
-                                                 const std::vector<Window>& windows, const SelectionOptions& options) {
-  // Inside a slip region SLAM sees (1 - s) of the predicted motion, turns included: per
-  // window, the residual against the prediction in wheel-travel units gives s by least
-  // squares (s = -<r, P> / |P|^2 with information |P|^2 / sigma^2).
-  const double half_track = 0.5 * predictor.declaredTrackWidth();
-  const std::vector<WindowResidual> residuals = computeResiduals(model, predictor, windows);
-  const auto p = model.pointers();
-  struct Sample {
-    Eigen::Vector2d where;
-    double r_dot_p, p_dot_p;
-  };
-  std::vector<Sample> samples;
-  std::vector<double> components;
-  for (size_t i = 0; i < windows.size(); ++i) {
-    const Eigen::Vector3d P = wheelUnits(predictor.slamIncrement(model.effects, p, windows[i].t0_s, windows[i].t1_s), half_track);
-    const Eigen::Vector3d r = wheelUnits(residuals[i].odometry, half_track);
-    for (int c = 0; c < 3; ++c) components.push_back(std::abs(r[c]));
-    if (P.norm() < 0.1) continue;  // too little motion to say anything
-    samples.push_back({windows[i].T_map_base0 * (0.5 * windows[i].reference.translation()), r.dot(P), P.squaredNorm()});
-  }
-  if (samples.size() < 20) return std::nullopt;
-  const double sigma = std::max(1.4826 * median(components), 1e-4);  // robust residual scale per component
-  struct Cell {
-    double r_dot_p = 0.0, p_dot_p = 0.0;
-    int n = 0;
-    double z() const { return p_dot_p > 0 ? -r_dot_p / std::sqrt(p_dot_p) : 0.0; }  // slip estimate / its stddev * sigma
-  };
-  std::map<std::pair<long, long>, Cell> cells;
-  const double size = options.slip_cell_m;
-  for (const Sample& s : samples) {
-    Cell& c = cells[{std::lround(std::floor(s.where.x() / size)), std::lround(std::floor(s.where.y() / size))}];
-    c.r_dot_p += s.r_dot_p;
-    c.p_dot_p += s.p_dot_p;
-    ++c.n;
-  }
-  auto z = [&](const Cell& c) { return c.z() / sigma; };
-  auto seed = cells.end();
-  for (auto it = cells.begin(); it != cells.end(); ++it) {
-    if (it->second.n >= 2 && (seed == cells.end() || std::abs(z(it->second)) > std::abs(z(seed->second)))) seed = it;
-  }
-  if (seed == cells.end() || std::abs(z(seed->second)) < options.slip_min_z) return std::nullopt;
-  const double sign = z(seed->second) > 0 ? 1.0 : -1.0;
-  std::set<std::pair<long, long>> region{seed->first};
-  std::vector<std::pair<long, long>> frontier{seed->first};
-  while (!frontier.empty()) {
-    const auto c = frontier.back();
-    frontier.pop_back();
-    for (long dx = -1; dx <= 1; ++dx) {
-      for (long dy = -1; dy <= 1; ++dy) {
-        const std::pair<long, long> k{c.first + dx, c.second + dy};
-        const auto it = cells.find(k);
-        if (it == cells.end() || region.count(k)) continue;
-        if (sign * z(it->second) < 0.5 * options.slip_min_z) continue;
-        region.insert(k);
-        frontier.push_back(k);
-      }
-    }
-  }
-  Eigen::Vector4d box(1e18, 1e18, -1e18, -1e18);
-  for (const auto& [ix, iy] : region) {
-    box[0] = std::min(box[0], static_cast<double>(ix) * size);
-    box[1] = std::min(box[1], static_cast<double>(iy) * size);
-    box[2] = std::max(box[2], static_cast<double>(ix + 1) * size);
-    box[3] = std::max(box[3], static_cast<double>(iy + 1) * size);
-  }
-  // The cells give the box to a cell; each edge then moves (in eighths of a cell, up to
-  // a cell either way) to where the fitted slip explains the windows best.
-  const DeclaredModel declared;  // the slip effect reads nothing declared
-  auto cost = [&](const Eigen::Vector4d& b) {
-    if (b[2] - b[0] < 0.5 * size || b[3] - b[1] < 0.5 * size) return std::numeric_limits<double>::infinity();
-    ModelState candidate = model;
-    candidate.add(std::make_shared<RegionSlipEffect>(declared, b));
-    const FitResult fit = fitModel(candidate, predictor, windows);
-    return -2.0 * profileLogLikelihood(summarize(computeResiduals(fit.model, predictor, windows)));
-  };
-  double best = cost(box);
-  for (int sweep = 0; sweep < 2; ++sweep) {
-    bool moved = false;
-    for (int edge = 0; edge < 4; ++edge) {
-      const double start = box[edge];
-      double best_value = start;
-      for (int step = -8; step <= 8; ++step) {
-        if (step == 0) continue;
-        Eigen::Vector4d trial = box;
-        trial[edge] = start + step * size / 8.0;
-        const double c = cost(trial);
-        if (c < best - 1e-9) {
-          best = c;
-          best_value = trial[edge];
-        }
-      }
-      moved = moved || best_value != start;
-      box[edge] = best_value;
-    }
-    if (!moved) break;
-  }
-  return box;
-}
-
 CalibrationResult calibrate(const PreparedData& data, const DeclaredModel& declared,
                             const CalibrationOptions& options) {
   CalibrationResult result;
@@ -331,114 +245,30 @@ CalibrationResult calibrate(const PreparedData& data, const DeclaredModel& decla
   result.lag = yawRateLag(data.reference, data.wheels, declared.odometry.track_width_m);
   result.split_s = split;
 
-  FitResult current = fitOrKeep(ModelState{}, predictor, train);
+  const SelectionContext context{predictor, train, test, eval_test, options.selection, declared, result.lag};
+  SelectionOutcome selected = selectEffects(context);
+  result.rounds = std::move(selected.rounds);
+  result.dropped = std::move(selected.dropped);
+  result.slip_region = selected.slip_region;
+
   const ModelState declared_model;
-  const auto& names = options.selection.candidates;
-  if (std::find(names.begin(), names.end(), "region_slip") != names.end()) {
-    result.slip_region = proposeSlipRegion(declared_model, predictor, train, options.selection);
-  }
-  for (;;) {
-    SelectionRound round;
-    round.model = current.model.names();
-    const double base_bic = bic(current.model, predictor, train);
-    const double base_test = weightedSquares(summarize(computeResiduals(current.model, predictor, test)), current.sigma);
-    double best_bic = 0.0;
-    FitResult best_fit;
-    const ErrorFigures base_figures = errorFigures(current.model, predictor, eval_test);
-    for (const std::string& name : options.selection.candidates) {
-      if (current.model.has(name)) continue;
-      ModelState candidate = current.model;
-      if (name == "region_slip") {
-        if (!result.slip_region) continue;
-        candidate.add(std::make_shared<RegionSlipEffect>(declared, *result.slip_region));
-      } else {
-        candidate.add(makeEffect(name, declared));
-      }
-      if (candidate.effects.back()->scanOnly()) continue;
-      if (name == "lidar_time_offset" && result.lag.valid) candidate.parameters.back()[0] = result.lag.lag_s;
-      FitResult fit = fitModel(candidate, predictor, train);
-      CandidateScore score;
-      score.name = name;
-      score.delta_bic = bic(fit.model, predictor, train) - base_bic;
-      const double test_squares =
-          weightedSquares(summarize(computeResiduals(fit.model, predictor, test)), current.sigma);
-      score.heldout_improvement = base_test > 0 ? 1.0 - test_squares / base_test : 0.0;
-      const ErrorFigures figures = errorFigures(fit.model, predictor, eval_test);
-      if (figures.windows > 0 && base_figures.translation_rmse_m > 0 && base_figures.heading_rmse_deg > 0) {
-        score.heldout_translation_change = figures.translation_rmse_m / base_figures.translation_rmse_m - 1.0;
-        score.heldout_heading_change = figures.heading_rmse_deg / base_figures.heading_rmse_deg - 1.0;
-      }
-      judgeCandidate(&score, options.selection);
-      // Forward selection by BIC: of two explanations of one signal (a common wheel scale
-      // and a range scale) the one with fewer parameters wins.
-      if (score.accepted && (round.chosen.empty() || score.delta_bic < best_bic)) {
-        best_bic = score.delta_bic;
-        best_fit = fit;
-        round.chosen = name;
-      }
-      round.scores.push_back(score);
-    }
-    result.rounds.push_back(round);
-    if (round.chosen.empty()) break;
-    current = best_fit;
-  }
-
-  // Backward: an effect that makes a held-out error figure worse (in the company of the
-  // others) is dropped, the rest refitted, until every effect earns its place.
-  while (auto drop = effectToDrop(current.model, predictor, train, eval_test, options.selection)) {
-    ModelState reduced;
-    for (size_t k = 0; k < current.model.effects.size(); ++k) {
-      if (current.model.effects[k]->name() == drop->name) continue;
-      reduced.effects.push_back(current.model.effects[k]);
-      reduced.parameters.push_back(current.model.effects[k]->identity());
-    }
-    current = fitOrKeep(reduced, predictor, train);
-    result.dropped.push_back(*drop);
-  }
-
   result.before = errorFigures(declared_model, predictor, eval_test);
-  result.after = errorFigures(current.model, predictor, eval_test);
+  result.after = errorFigures(selected.fit.model, predictor, eval_test);
 
-  const FitResult final_fit = fitOrKeep(current.model, predictor, windows);
+  const FitResult final_fit = fitOrKeep(selected.fit.model, predictor, windows);
   result.final_model = final_fit.model;
   result.fit_summary = final_fit.summary;
   for (size_t k = 0; k < final_fit.model.effects.size(); ++k) {
-    result.effects.push_back(describe(*final_fit.model.effects[k], final_fit.model.parameters[k],
+    result.effects.push_back(describeEffect(*final_fit.model.effects[k], final_fit.model.parameters[k],
                                       k < final_fit.covariance.size() ? final_fit.covariance[k] : Eigen::MatrixXd()));
   }
-  // Scan-only effects: fitted and scored on the scan-to-map residuals.
-  const auto& candidates = options.selection.candidates;
-  const bool want_range_bias = std::find(candidates.begin(), candidates.end(), "range_bias") != candidates.end();
-  if (want_range_bias && data.scans && !data.scans->empty()) {
-    result.range_bias = fitRangeBias(*data.scans, data.reference, data.epoch, data.scan_time_shift_s,
-                                     declared.T_base_laser, split, options.scan_residuals);
-    const RangeBiasFit& fit = result.range_bias;
-    if (fit.valid) {
-      CandidateScore score;
-      score.name = "range_bias";
-      score.delta_bic = fit.delta_bic;
-      score.heldout_improvement = fit.heldout_improvement;
-      judgeCandidate(&score, options.selection);
-      SelectionRound round;
-      round.model = current.model.names();
-      round.scores.push_back(score);
-      if (score.accepted) {
-        round.chosen = "range_bias";
-        std::shared_ptr<const Effect> effect = makeEffect("range_bias", declared);
-        Eigen::MatrixXd covariance(1, 1);
-        covariance(0, 0) = fit.stddev_m * fit.stddev_m;
-        result.effects.push_back(describe(*effect, {fit.bias_m}, covariance));
-        result.final_model.effects.push_back(effect);
-        result.final_model.parameters.push_back({fit.bias_m});
-      }
-      result.rounds.push_back(round);
-    }
-  }
+  if (data.scans && !data.scans->empty()) fitScanEffects(data, declared, options, predictor, split, &result);
 
   result.residuals_before = computeResiduals(declared_model, predictor, windows);
   result.residuals_after = computeResiduals(result.final_model, predictor, windows);
   result.relations_before = relateToCauses(windows, result.residuals_before);
   result.relations_after = relateToCauses(windows, result.residuals_after);
+  result.lacks = findLacks(result, predictor, options.selection, declared);
   return result;
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 
 // One pass of the loop over a fixed reference: windows, residuals of the declared model,
-// diagnosis, forward selection of effects (BIC on the fitting part, error on the held-out
-// part), a joint fit of the chosen effects, and the before/after errors.
+// diagnosis, forward selection of effects (BIC on the fitting part, paired errors on the
+// held-out part), backward elimination by the same rule, a joint fit of the chosen
+// effects, the scan-only effects, the before/after errors, and what the model still lacks.
 
 #include <limits>
 #include <map>
@@ -12,23 +13,29 @@
 
 #include "calib/diagnosis.h"
 #include "calib/estimator.h"
+#include "calib/scan_effects.h"
 #include "calib/scan_residuals.h"
 
 namespace cairn::calib {
 
 struct SelectionOptions {
-  std::vector<std::string> candidates{"wheel_radii", "track_width", "lidar_mount", "lidar_time_offset",
-                                      "gyro_bias_scale", "range_scale", "range_bias", "region_slip"};
+  std::vector<std::string> candidates{"wheel_radii",     "track_width", "lidar_mount", "lidar_time_offset",
+                                      "gyro_bias_scale", "range_scale", "range_bias",  "region_slip",
+                                      "lidar_sweep"};
+  // Effects that can hide each other (unequal wheel radii and the track width both turn
+  // the base) are also tried together, as one candidate.
+  std::vector<std::vector<std::string>> coupled{{"wheel_radii", "track_width"}};
   double train_fraction = 0.5;            // the first part of the log fits, the rest scores
-  double bic_margin = 10.0;               // an effect must lower BIC by more than this
-  double min_heldout_improvement = 0.05;  // and the held-out weighted squares by this fraction
-  // After the forward selection, an effect of the model that makes a held-out odometry
-  // error figure (translation or heading RMSE over the evaluation windows, as reported in
-  // `after`) worse than the model without it is dropped: worse means by more than this
-  // fraction (material) and with the per-window squared errors, paired with and without,
-  // up by more than heldout_worsening_z standard errors (not noise).
-  double max_heldout_worsening = 0.02;
-  double heldout_worsening_z = 2.0;
+  double bic_margin = 10.0;               // an effect must lower BIC on the fitting part by more than this
+  // and improve the held-out windows its prediction touches, paired window by window, by
+  // more than heldout_min_z standard errors and min_heldout_improvement of their squares.
+  double heldout_min_z = 2.0;
+  double min_heldout_improvement = 0.02;
+  // Scan-only effects (range bias, lidar sweep): the fitting part's scans must improve by
+  // more than scan_fit_min_z standard errors, per block of scan_block_s, and the held-out
+  // blocks as above.
+  double scan_fit_min_z = 4.0;
+  double scan_block_s = 2.0;
   // region_slip: the box is proposed from where SLAM saw a fraction of the predicted
   // motion (turns included): the slip fitted per grid cell of this size, a seed cell this
   // many standard errors from none, grown by neighbours at least half as far on the same
@@ -37,13 +44,15 @@ struct SelectionOptions {
   double slip_min_z = 4.0;
   template <class V> void visit(V& v) {
     v("candidates", candidates);
+    v("coupled", coupled);
     v("slip_cell_m", slip_cell_m, options::Range(0.1, 100.0));
     v("slip_min_z", slip_min_z, options::Range(0.0, 100.0));
     v("train_fraction", train_fraction, options::Range(0.1, 0.9));
     v("bic_margin", bic_margin, options::Range(-1e6, 1e6));
+    v("heldout_min_z", heldout_min_z, options::Range(-100.0, 100.0));
     v("min_heldout_improvement", min_heldout_improvement, options::Range(-10.0, 1.0));
-    v("max_heldout_worsening", max_heldout_worsening, options::Range(0.0, 10.0));
-    v("heldout_worsening_z", heldout_worsening_z, options::Range(0.0, 100.0));
+    v("scan_fit_min_z", scan_fit_min_z, options::Range(0.0, 100.0));
+    v("scan_block_s", scan_block_s, options::Range(0.1, 3600.0));
   }
 };
 
@@ -59,36 +68,41 @@ struct CalibrationOptions {
 };
 
 struct CandidateScore {
-  std::string name;
-  double delta_bic = 0.0;            // BIC(with) - BIC(without) on the fitting part
-  double heldout_improvement = 0.0;  // 1 - held-out weighted squares with / without
+  std::string name;  // an effect, or coupled effects joined by '+'
+  // Odometry effects: BIC(with) - BIC(without) on the fitting part. Scan-only effects:
+  // NaN, and fit_z says how many standard errors the fitting part's scans improved by.
+  double delta_bic = 0.0;
+  double fit_z = std::numeric_limits<double>::quiet_NaN();
+  double heldout_improvement = 0.0;  // 1 - held-out squares with / without, over the windows it touches
+  double heldout_z = 0.0;            // their paired improvement in standard errors
+  int heldout_windows = 0;           // held-out windows (or scan blocks) it touches
   // Held-out translation and heading RMSE over the evaluation windows, with / without - 1
   // (NaN when there are none, or for scan-only effects).
   double heldout_translation_change = std::numeric_limits<double>::quiet_NaN();
   double heldout_heading_change = std::numeric_limits<double>::quiet_NaN();
   bool accepted = false;
   std::string verdict;  // why it was accepted or rejected
+  // The candidate's own parameters as fitted with the model of its round, and their
+  // standard deviations (what the log can tell about it, accepted or not).
+  std::vector<std::string> parameter_names;
+  std::vector<double> parameters, stddev;
 };
 
-// Sets accepted and verdict: an effect enters the model when it lowers BIC on the fitting
-// part by more than bic_margin and the held-out weighted squares by more than
-// min_heldout_improvement.
+// Sets accepted and verdict from the scores and the options (the same rule for a new
+// candidate and for an effect of the model judged against the model without it).
 void judgeCandidate(CandidateScore* score, const SelectionOptions& options);
 
-// An effect the forward selection took that the held-out error figures do not support:
-// with it (and the rest of the model) a figure is worse than without it.
+// An effect the forward selection took that no longer earns its place: against the rest
+// of the model (refitted without it) it fails the rule a new candidate must pass.
 struct DroppedEffect {
   std::string name;
-  double translation_change = 0.0;  // held-out translation RMSE with / without - 1
-  double heading_change = 0.0;      // held-out heading RMSE with / without - 1
-  double translation_z = 0.0, heading_z = 0.0;  // paired rise of the squared errors in standard errors
+  CandidateScore score;  // the model with it against the model without it
   std::string verdict;
 };
-// The effect to drop from `model` (fitted on `train`), if any: of those that make a
-// held-out error figure over `eval_test` materially and significantly worse than the
-// rest refitted without them, the one with the largest rise in standard errors.
+// The effect to drop from `model` (fitted on `train`), if any: of those that fail
+// judgeCandidate against the rest refitted without them, the one with the highest ΔBIC.
 std::optional<DroppedEffect> effectToDrop(const ModelState& model, const Predictor& predictor,
-                                          const std::vector<Window>& train, const std::vector<Window>& eval_test,
+                                          const std::vector<Window>& train, const std::vector<Window>& test,
                                           const SelectionOptions& options);
 
 struct SelectionRound {
@@ -131,9 +145,19 @@ struct CalibrationResult {
   std::vector<WindowResidual> residuals_before, residuals_after;  // all windows, declared vs final
   std::vector<CauseRelation> relations_before, relations_after;
   double split_s = 0.0;  // fitting part before, held-out part after (seconds since the epoch)
-  RangeBiasFit range_bias;  // when range_bias is a candidate and there are scans
-  std::optional<Eigen::Vector4d> slip_region;  // the box region_slip was tried with, if one was proposed
+  std::optional<Eigen::Vector4d> slip_region;  // the box region_slip was last tried with, if one was proposed
+  // The held-out part's scan-to-map residuals at this reference: ranges as logged, and
+  // read with the scan-only effects found (and the sweep of the final model).
+  ScanResidualFigures scan_heldout_declared, scan_heldout_fitted;
+  ScanModel scan_model;                        // the scan-only effects found
+  std::vector<Eigen::Vector3d> scan_twists;    // per scan, under the final model (for a sweep)
+  std::vector<Lack> lacks;                     // residual structure the final model leaves
 };
+
+// An effect's parameters, its reported values and their standard deviations (by linear
+// propagation of `covariance`; NaN when it is empty), and its patch.
+EffectEstimate describeEffect(const Effect& effect, const std::vector<double>& parameters,
+                              const Eigen::MatrixXd& covariance);
 
 // The data in seconds since an epoch, ready for the passes of the loop.
 struct PreparedData {
@@ -141,19 +165,15 @@ struct PreparedData {
   WheelTrack wheels;
   GyroTrack gyro;
   std::vector<TimedPose> reference;
-  const std::vector<LaserScan>* scans = nullptr;  // for scan-only effects (range bias)
+  const std::vector<LaserScan>* scans = nullptr;  // for scan-only effects (range bias, sweep)
   double scan_time_shift_s = 0.0;
+  bool scans_have_beam_times = true;  // false: a sweep is a candidate (lidar_sweep)
 };
 // `scans` (may be null: no scan-only effects) must outlive the result.
 PreparedData prepare(const CalibData& data, double scan_time_shift_s, const std::vector<LaserScan>* scans = nullptr);
 
 CalibrationResult calibrate(const PreparedData& data, const DeclaredModel& declared,
                             const CalibrationOptions& options);
-
-// The box (x_min, y_min, x_max, y_max) where the wheels slip, if the residuals of `model`
-// point to one.
-std::optional<Eigen::Vector4d> proposeSlipRegion(const ModelState& model, const Predictor& predictor,
-                                                 const std::vector<Window>& windows, const SelectionOptions& options);
 
 // Errors of `model` over the windows against their reference; with `squares`, also each
 // window's squared translation error (m^2) and squared heading error (rad^2).

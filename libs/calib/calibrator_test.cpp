@@ -101,57 +101,84 @@ TEST_CASE("an effect that fits the first half but makes the held-out error worse
   CHECK(r.after.translation_rmse_m <= 1.02 * r.before.translation_rmse_m);
   CHECK(r.after.heading_rmse_deg <= 1.02 * r.before.heading_rmse_deg);
   CHECK(find(r, "wheel_radii") == nullptr);
-  bool dropped = false;
+  bool rejected = false;
   for (const auto& round : r.rounds) {
     for (const auto& s : round.scores) {
       if (s.name == "wheel_radii" && s.delta_bic < -10.0) {
         CHECK_FALSE(s.accepted);
         CHECK(s.verdict.rfind("rejected: held-out", 0) == 0);
-        dropped = true;
+        CHECK(s.heldout_z < 0.0);  // worse on the held-out windows
+        rejected = true;
       }
     }
   }
-  CHECK(dropped);
+  CHECK(rejected);
 }
 
-TEST_CASE("a candidate is accepted only when both BIC and the held-out squares say so") {
+TEST_CASE("a candidate is accepted only when both BIC and the paired held-out windows say so") {
   SelectionOptions options;
   CandidateScore s;
   s.name = "wheel_radii";
   s.delta_bic = -50.0;
   s.heldout_improvement = 0.3;
+  s.heldout_z = 5.0;
   judgeCandidate(&s, options);
   CHECK(s.accepted);
   CHECK(s.verdict == "significant");
-  s.heldout_improvement = 0.01;
+  s.heldout_z = 1.0;  // better on the held-out windows, but within their noise
   judgeCandidate(&s, options);
   CHECK_FALSE(s.accepted);
-  CHECK(s.verdict.rfind("rejected: held-out residual squares", 0) == 0);
+  CHECK(s.verdict.rfind("rejected: held-out windows", 0) == 0);
+  s.heldout_z = 5.0;
   s.delta_bic = -5.0;
-  s.heldout_improvement = 0.3;
   judgeCandidate(&s, options);
   CHECK_FALSE(s.accepted);
   CHECK(s.verdict.rfind("rejected: BIC", 0) == 0);
+  // Scan-only effects are judged by how many standard errors the fitting part's scans improve.
+  s.delta_bic = std::numeric_limits<double>::quiet_NaN();
+  s.fit_z = 3.0;
+  judgeCandidate(&s, options);
+  CHECK(s.verdict.rfind("rejected: the fitting part's scans", 0) == 0);
+  s.fit_z = 9.0;
+  judgeCandidate(&s, options);
+  CHECK(s.accepted);
 }
 
 // A wheel scale fitted where the wheels read 3 % short, on a drive where they do not:
-// with it the held-out translation is worse than without, so it goes.
-TEST_CASE("an effect of the model that makes a held-out error figure worse is the one to drop") {
+// against the model without it, it fails the rule a new candidate must pass, so it goes;
+// at the declared values it explains nothing and goes too.
+TEST_CASE("an effect of the model that no longer earns its place is the one to drop") {
   const PreparedData data = prepare(testing::syntheticDrive({}), 0.0);
   const Predictor predictor(data.wheels, positionsAt(data.reference, data.wheels), 0.33, &data.gyro);
   const auto windows = makeWindows(data.reference, data.wheels, &data.gyro, WindowOptions{}, WindowKind::kDuration);
-  const auto eval = makeWindows(data.reference, data.wheels, &data.gyro, WindowOptions{}, WindowKind::kPathLength);
+  std::vector<Window> train, test;
+  for (const Window& w : windows) (w.t1_s < 60.0 ? train : test).push_back(w);
   ModelState model;
   model.add(makeEffect("wheel_radii", testing::declaredModel()));
   model.parameters.back() = {1.03, 1.03};
-  const auto drop = effectToDrop(model, predictor, windows, eval, SelectionOptions{});
+  const auto drop = effectToDrop(model, predictor, train, test, SelectionOptions{});
   REQUIRE(drop);
   CHECK(drop->name == "wheel_radii");
-  CHECK(drop->translation_change > 0.5);
-  CHECK(drop->translation_z > 2.0);
-  CHECK(drop->verdict.rfind("dropped: with it the held-out translation RMSE is +", 0) == 0);
-  model.parameters.back() = {1.0, 1.0};  // the declared values: nothing to gain by dropping it
-  CHECK_FALSE(effectToDrop(model, predictor, windows, eval, SelectionOptions{}));
+  CHECK(drop->score.delta_bic > 0.0);
+  CHECK(drop->score.heldout_z < -2.0);
+  CHECK(drop->verdict.rfind("dropped: against the rest of the model refitted without it, ", 0) == 0);
+  model.parameters.back() = {1.0, 1.0};
+  REQUIRE(effectToDrop(model, predictor, train, test, SelectionOptions{}));
+}
+
+// The issue-23 case: radii off by +1.2 % and -0.4 % and the track 8 % wider. Alone each
+// explains part of the turns; together they explain the drive, and neither is dropped.
+TEST_CASE("coupled wheel radii and track width are found together and kept") {
+  testing::TrueModel truth;
+  truth.scale_left = 1.012;
+  truth.scale_right = 0.996;
+  truth.track_scale = 1.08;
+  const CalibrationResult r = run(truth);
+  REQUIRE(find(r, "wheel_radii"));
+  REQUIRE(find(r, "track_width"));
+  CHECK(r.dropped.empty());
+  CHECK(reported(*find(r, "track_width"), "track_width_scale") == Approx(1.08).epsilon(0.005));
+  CHECK(r.after.heading_rmse_deg < 0.3 * r.before.heading_rmse_deg);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "calib/diagnosis.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/angles.h"
@@ -53,6 +54,21 @@ std::vector<CauseRelation> relateToCauses(const std::vector<Window>& windows,
       out.push_back(relation);
     }
   }
+  return out;
+}
+
+double slopeT(const CauseRelation& r) {
+  if (r.count < 3 || r.r2 >= 1.0) return r.r2 >= 1.0 ? 1e9 : 0.0;
+  return std::sqrt(r.r2 * (r.count - 2) / (1.0 - r.r2));
+}
+
+std::vector<Lack> strongRelations(const std::vector<CauseRelation>& relations, double min_r2, double min_t) {
+  std::vector<Lack> out;
+  for (const CauseRelation& r : relations) {
+    const double t = slopeT(r);
+    if (r.r2 >= min_r2 && t >= min_t) out.push_back({r, t, "", 0.0, ""});
+  }
+  std::sort(out.begin(), out.end(), [](const Lack& a, const Lack& b) { return a.relation.r2 > b.relation.r2; });
   return out;
 }
 

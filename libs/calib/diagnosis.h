@@ -27,6 +27,21 @@ double residualValue(const WindowResidual& residual, int component);
 std::vector<CauseRelation> relateToCauses(const std::vector<Window>& windows,
                                           const std::vector<WindowResidual>& residuals);
 
+// Residual structure a model leaves: a residual component that still follows a cause, by
+// a straight line of R^2 >= min_r2 that is also min_t standard errors from flat. Such a
+// relation after the last pass is something the model still lacks; closest_effect is the
+// library effect that, forced into the model, removes most of it (empty: none does).
+struct Lack {
+  CauseRelation relation;
+  double t = 0.0;  // the slope in standard errors
+  std::string closest_effect;
+  double r2_with_closest = 0.0;
+  std::string text;  // in words, for the report
+};
+std::vector<Lack> strongRelations(const std::vector<CauseRelation>& relations, double min_r2 = 0.2, double min_t = 5.0);
+// The slope's t statistic of a relation.
+double slopeT(const CauseRelation& relation);
+
 struct LagEstimate {
   double lag_s = 0.0;  // SLAM yaw rate(t) best matches the odometry yaw rate(t - lag)
   double correlation = 0.0;

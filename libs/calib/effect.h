@@ -32,7 +32,11 @@ struct DeclaredModel {
 // configs/, of the process that reads the key (drivers/base.yaml: cairn-base-driver,
 // drivers/lidar.yaml: cairn-lidar-driver, fusion.yaml: cairn-fusion), or mapper.yaml, the
 // cairn-mapper config of the calibrator's config directory; `key` is its dotted key there. tests/calib loads every patched key with
-// that process's strict options. An effect no process can apply patches nothing.
+// that process's strict options. An effect no process can apply goes to kCalibratorOnly.
+// The patch's section for effects no process of the stack applies (a slip region, the
+// sweep of a lidar without beam times): cairn-calibrate --apply reads them.
+inline constexpr const char* kCalibratorOnly = "cairn-calibrate";
+
 struct PatchEntry {
   std::string file;
   std::string key;

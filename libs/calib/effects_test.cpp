@@ -65,7 +65,7 @@ TEST_CASE("region slip acts only inside its box, and the report and patch carry 
   CHECK(patch[1].file == "drivers/base.yaml");
   CHECK(patch[1].key == "odometry.wheel_radius_right_m");
   CHECK(patch[1].value[0] == Approx(0.077 * 1.01));
-  CHECK(slip.patch(&p).empty());  // no process applies a slip map
+  for (const auto& entry : slip.patch(&p)) CHECK(entry.file == kCalibratorOnly);  // no process applies a slip map
 }
 
 TEST_CASE("dead reckoning through the model's effects matches the declared integration at identity") {

@@ -69,19 +69,10 @@ class PriorCost : public ceres::CostFunction {
   std::vector<double> mean_, sigma_;
 };
 
-std::array<double, kNumComponents> scalesFrom(const ResidualSummary& s) {
-  // Floors keep a near-perfect fit from giving near-infinite weights.
-  const std::array<double, kNumComponents> floor{0.002, 0.002, 0.0005, 0.0005};
-  std::array<double, kNumComponents> sigma{};
-  for (int c = 0; c < kNumComponents; ++c) sigma[c] = std::max(s.rms(c), floor[c]);
-  // Forward and lateral share one translation scale.
-  const double translation = std::sqrt(0.5 * (sigma[0] * sigma[0] + sigma[1] * sigma[1]));
-  sigma[0] = sigma[1] = translation;
-  return sigma;
-}
-
-// A common scale of both wheel radii and a range scale are one signal against SLAM: with
-// both in the model the wheels keep their declared mean radius (the ratio is theirs).
+// A range scale changes SLAM's translations, a common scale of both wheel radii the wheels'
+// translations and turns alike, the track width the turns alone: a common wheel scale s is
+// a range scale s with the track width scaled by s. With all three in the model they share
+// one degree of freedom, and the wheels keep their declared mean radius (the ratio is theirs).
 struct WheelMeanGauge {
   template <class T> bool operator()(const T* p, T* r) const {
     r[0] = (T(0.5) * (p[0] + p[1]) - T(1.0)) / T(1e-5);
@@ -100,7 +91,7 @@ void solve(FitResult* result, const Predictor& predictor, const std::vector<Wind
     problem.AddResidualBlock(new PriorCost(effects[k]->identity(), effects[k]->priorStddev()), nullptr, blocks[k]);
   }
   const bool any_gyro = model.has("gyro_bias_scale");
-  if (model.has("wheel_radii") && model.has("range_scale")) {
+  if (model.has("wheel_radii") && model.has("range_scale") && model.has("track_width")) {
     for (size_t k = 0; k < effects.size(); ++k) {
       if (effects[k]->name() != "wheel_radii") continue;
       problem.AddResidualBlock(new ceres::AutoDiffCostFunction<WheelMeanGauge, 1, 2>(new WheelMeanGauge), nullptr,
@@ -204,13 +195,24 @@ double weightedSquares(const ResidualSummary& s, const std::array<double, kNumCo
   return sum;
 }
 
+std::array<double, kNumComponents> residualScales(const ResidualSummary& s) {
+  // Floors keep a near-perfect fit from giving near-infinite weights.
+  const std::array<double, kNumComponents> floor{0.002, 0.002, 0.0005, 0.0005};
+  std::array<double, kNumComponents> sigma{};
+  for (int c = 0; c < kNumComponents; ++c) sigma[c] = std::max(s.rms(c), floor[c]);
+  // Forward and lateral share one translation scale.
+  const double translation = std::sqrt(0.5 * (sigma[0] * sigma[0] + sigma[1] * sigma[1]));
+  sigma[0] = sigma[1] = translation;
+  return sigma;
+}
+
 FitResult fitModel(const ModelState& initial, const Predictor& predictor, const std::vector<Window>& windows,
                    const FitOptions& options) {
   FitResult result;
   result.model = initial;
-  result.sigma = scalesFrom(summarize(computeResiduals(initial, predictor, windows)));
+  result.sigma = residualScales(summarize(computeResiduals(initial, predictor, windows)));
   solve(&result, predictor, windows, options, false);
-  result.sigma = scalesFrom(summarize(computeResiduals(result.model, predictor, windows)));
+  result.sigma = residualScales(summarize(computeResiduals(result.model, predictor, windows)));
   solve(&result, predictor, windows, options, true);
   return result;
 }

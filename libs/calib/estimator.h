@@ -44,6 +44,10 @@ double profileLogLikelihood(const ResidualSummary& summary);
 // Weighted sum of squares with given per-component scales.
 double weightedSquares(const ResidualSummary& summary, const std::array<double, kNumComponents>& sigma);
 
+// The residual scale of each component (RMS, floored so that a near-perfect fit cannot give
+// near-infinite weights; forward and lateral share one translation scale).
+std::array<double, kNumComponents> residualScales(const ResidualSummary& summary);
+
 struct FitOptions {
   int max_iterations = 50;
   double huber_sigmas = 3.0;  // residuals beyond this many sigmas count linearly

@@ -23,18 +23,31 @@ nlohmann::json toJson(const TruthMetrics& m) {
           {"relation_heading_rmse_deg", m.relation_heading_rmse_deg}};
 }
 
+nlohmann::json candidateFitJson(const CandidateScore& s) {
+  nlohmann::json parameters = nlohmann::json::object(), stddev = nlohmann::json::object();
+  for (size_t i = 0; i < s.parameter_names.size() && i < s.parameters.size(); ++i) {
+    parameters[s.parameter_names[i]] = s.parameters[i];
+    stddev[s.parameter_names[i]] = i < s.stddev.size() ? finite(s.stddev[i]) : nlohmann::json(nullptr);
+  }
+  return {{"model_parameters", parameters}, {"model_stddev", stddev}};
+}
+
 nlohmann::json toJson(const SelectionRound& round) {
   nlohmann::json scores = nlohmann::json::array();
   for (const auto& s : round.scores) {
     scores.push_back({{"effect", s.name},
-                      {"delta_bic", s.delta_bic},
+                      {"delta_bic", finite(s.delta_bic)},
+                      {"fit_z", finite(s.fit_z)},
                       {"heldout_improvement", s.heldout_improvement},
+                      {"heldout_z", s.heldout_z},
+                      {"heldout_windows", s.heldout_windows},
                       {"heldout_translation_change",
                        std::isfinite(s.heldout_translation_change) ? nlohmann::json(s.heldout_translation_change) : nlohmann::json(nullptr)},
                       {"heldout_heading_change",
                        std::isfinite(s.heldout_heading_change) ? nlohmann::json(s.heldout_heading_change) : nlohmann::json(nullptr)},
                       {"accepted", s.accepted},
-                      {"verdict", s.verdict}});
+                      {"verdict", s.verdict},
+                      {"fit", candidateFitJson(s)}});
   }
   return {{"model", round.model}, {"candidates", scores}, {"chosen", round.chosen}};
 }
@@ -43,13 +56,55 @@ nlohmann::json droppedJson(const std::vector<DroppedEffect>& dropped) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& d : dropped) {
     out.push_back({{"name", d.name},
-                   {"heldout_translation_change", d.translation_change},
-                   {"heldout_heading_change", d.heading_change},
-                   {"heldout_translation_z", d.translation_z},
-                   {"heldout_heading_z", d.heading_z},
+                   {"delta_bic", finite(d.score.delta_bic)},
+                   {"heldout_improvement", d.score.heldout_improvement},
+                   {"heldout_z", d.score.heldout_z},
+                   {"heldout_translation_change", finite(d.score.heldout_translation_change)},
+                   {"heldout_heading_change", finite(d.score.heldout_heading_change)},
                    {"reason", d.verdict}});
   }
   return out;
+}
+
+nlohmann::json lacksJson(const std::vector<Lack>& lacks) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& l : lacks) {
+    out.push_back({{"residual", l.relation.residual}, {"cause", l.relation.cause}, {"r2", l.relation.r2},
+                   {"slope", l.relation.slope}, {"t", l.t}, {"windows", l.relation.count},
+                   {"closest_effect", l.closest_effect}, {"r2_with_closest", l.r2_with_closest}, {"text", l.text}});
+  }
+  return out;
+}
+
+bool calibratorOnly(const EffectEstimate& e) {
+  for (const auto& p : e.patch) {
+    if (p.file != kCalibratorOnly) return false;
+  }
+  return true;
+}
+
+// How a scale between SLAM and the wheels was told apart (or not) from its look-alikes.
+std::string scaleNote(const CalibrationResult& r) {
+  const bool range = r.final_model.has("range_scale"), wheels = r.final_model.has("wheel_radii"),
+             track = r.final_model.has("track_width");
+  if (!range && !wheels) return "";
+  std::string note =
+      "A range scale scales SLAM's translations but not its turns; a common scale of both wheel radii scales the "
+      "wheels' translations and turns alike; the track width scales the turns alone. ";
+  if (range && wheels && track) {
+    note += "All three are in the model, where they share one degree of freedom (a common wheel scale s is a range "
+            "scale s with the track width s times wider): the wheels keep their declared mean radius and the common "
+            "scale is reported as the range scale.";
+  } else if (range && track) {
+    note += "Here SLAM's translations were scaled and the turns needed the track width: this is also what a common "
+            "wheel scale with a track width scaled by as much would give, which the log cannot tell apart; the "
+            "selection kept the explanation with fewer parameters.";
+  } else if (range) {
+    note += "Here the translations were scaled and the turns were not: a range scale, not the wheels.";
+  } else {
+    note += "Here the wheels' translations and turns were scaled together: the wheels, not the ranges.";
+  }
+  return note + "\n";
 }
 
 nlohmann::json relationsJson(const std::vector<CauseRelation>& relations) {
@@ -164,7 +219,11 @@ nlohmann::json toJson(const LoopReport& report) {
   }
   nlohmann::json not_patched = nlohmann::json::array();
   for (const auto& e : r.effects) {
-    if (e.patch.empty()) not_patched.push_back({{"effect", e.name}, {"reason", "no process of the stack applies it"}});
+    if (calibratorOnly(e)) {
+      not_patched.push_back({{"effect", e.name},
+                             {"reason", std::string("no process of the stack applies it (in the patch's ") +
+                                            kCalibratorOnly + " section for cairn-calibrate --apply)"}});
+    }
   }
   nlohmann::json slam = nlohmann::json::object();
   if (!report.iterations.empty()) {
@@ -182,6 +241,8 @@ nlohmann::json toJson(const LoopReport& report) {
                                    report.declared.T_base_laser.yaw()}}}},
           {"effects", effects},
           {"dropped_effects", droppedJson(r.dropped)},
+          {"model_still_lacks", lacksJson(r.lacks)},
+          {"scale_note", scaleNote(r)},
           {"significant_effects_remaining", !report.converged},
           {"reference_given", report.reference_given},
           {"loop_stopped", report.stop_reason},
@@ -210,6 +271,10 @@ std::string configPatchYaml(const std::vector<EffectEstimate>& effects) {
   const auto by_file = patchByFile(effects);
   if (by_file.empty()) out << "{}\n";
   for (const auto& [file, keys] : by_file) {
+    if (file == kCalibratorOnly) {
+      out << "# Effects no process of the stack applies; cairn-calibrate --apply reads them (a slip box is in the\n"
+             "# map frame of the calibrated log, which starts at its first pose).\n";
+    }
     out << file << ":\n";
     for (const auto& [key, value] : keys) {
       out << "  " << key << ": ";
@@ -231,7 +296,11 @@ std::string toMarkdown(const LoopReport& report) {
   std::ostringstream md;
   md << "# Calibration report\n\nLog: `" << report.log_path << "`, declared configs: `" << report.config_dir << "`.\n\n";
   md << "## Effects found\n\n";
-  if (r.effects.empty()) md << "No significant effect: the declared model explains the data.\n\n";
+  if (r.effects.empty() && r.lacks.empty()) md << "No significant effect: the declared model explains the data.\n\n";
+  if (r.effects.empty() && !r.lacks.empty()) {
+    md << "No effect of the library passed the selection, but the declared model does not explain the data (see "
+          "\"What the model still lacks\").\n\n";
+  }
   for (const auto& e : r.effects) {
     md << "- **" << e.name << "**: " << e.description << ".";
     for (size_t i = 0; i < e.reported.size(); ++i) {
@@ -242,9 +311,17 @@ std::string toMarkdown(const LoopReport& report) {
     md << "\n";
   }
   for (const auto& d : r.dropped) {
-    md << "- ~~" << d.name << "~~: significant on the fitting part, but " << d.verdict.substr(9)
-       << "; not in the model or the patch.\n";
+    md << "- ~~" << d.name << "~~: taken by the forward selection, then " << d.verdict << "; not in the model or the "
+       << "patch.\n";
   }
+  const std::string note = scaleNote(r);
+  if (!note.empty()) md << "\n" << note;
+  md << "\n## What the model still lacks\n\n";
+  if (r.lacks.empty()) {
+    md << "Nothing the diagnosis can see: no residual component follows a candidate cause (R² >= 0.2 at 5 standard "
+          "errors) after the last pass.\n";
+  }
+  for (const auto& l : r.lacks) md << "- " << l.text << ".\n";
   if (report.reference_given) {
     md << "\nOne pass against the given reference trajectory (`--reference`): SLAM was not rerun with the fitted "
           "model, so the loop has not confirmed the effects.\n";
@@ -285,9 +362,10 @@ std::string toMarkdown(const LoopReport& report) {
       for (size_t i = 0; i < round.model.size(); ++i) md << (i ? ", " : "") << round.model[i];
       md << "}:";
       for (const auto& s : round.scores) {
-        md << " " << s.name << " ΔBIC " << fmt("%.1f", s.delta_bic) << " held-out "
-           << fmt("%+.1f%%", 100.0 * s.heldout_improvement) << (s.accepted ? " ✓" : "");
-        if (!s.accepted && s.delta_bic < 0) md << " (" << s.verdict << ")";
+        md << " " << s.name << (std::isnan(s.delta_bic) ? " fit z " + fmt("%.1f", s.fit_z) : " ΔBIC " + fmt("%.1f", s.delta_bic))
+           << " held-out " << fmt("%+.1f%%", -100.0 * s.heldout_improvement) << " (z " << fmt("%.1f", s.heldout_z)
+           << ")" << (s.accepted ? " ✓" : "");
+        if (!s.accepted && (s.delta_bic < 0 || s.fit_z > 0)) md << " (" << s.verdict << ")";
         md << ";";
       }
       md << " → " << (round.chosen.empty() ? std::string("nothing significant") : "add " + round.chosen);
@@ -308,7 +386,10 @@ std::string toMarkdown(const LoopReport& report) {
         "`residuals_gyro_rad.svg` (red before, blue after).\n\n## Config patch\n\n```yaml\n"
      << configPatchYaml(r.effects) << "```\n";
   for (const auto& e : r.effects) {
-    if (e.patch.empty()) md << "\n" << e.name << " is reported, not patched: no process of the stack applies it.\n";
+    if (calibratorOnly(e)) {
+      md << "\n" << e.name << " is reported, not patched: no process of the stack applies it (cairn-calibrate --apply "
+         << "does).\n";
+    }
   }
   return md.str();
 }

@@ -21,6 +21,7 @@ struct LoopIteration {
   std::vector<EffectEstimate> effects;  // chosen and fitted in this pass
   LagEstimate lag;
   std::vector<SelectionRound> rounds;
+  std::vector<DroppedEffect> dropped;
   TruthMetrics slam_truth;  // the SLAM reference of this pass against ground truth
   ScanResidualFigures scan_residuals;         // of this pass's reference, held-out part, ranges as logged
   ScanResidualFigures scan_residuals_fitted;  // the same with the range model this pass found

@@ -34,6 +34,13 @@ struct ScanResidualOptions {
   }
 };
 
+// One queried scan's share of the figures, for paired comparisons by time block.
+struct ScanCost {
+  double t_s = 0.0;
+  double truncated_sum_m2 = 0.0;
+  int with_neighbours = 0;
+};
+
 struct ScanResidualFigures {
   int scans = 0;    // queried scans that have a reference pose
   int beams = 0;    // queried beams with a return
@@ -42,43 +49,37 @@ struct ScanResidualFigures {
   double rms_m = 0.0;
   double mean_abs_m = 0.0;
   double truncated_sum_m2 = 0.0;  // sum over beams with a line of min(residual, max_residual_m)^2
+  std::vector<ScanCost> per_scan;  // every queried scan
   double matchedFraction() const { return beams > 0 ? static_cast<double>(matched) / beams : 0.0; }
 };
 
-// The range a beam really measured, for a reading r: scale * r + bias (identity: 1, 0).
-struct RangeModel {
+// How the scans are read. The range a beam really measured, for a reading r: scale * r +
+// bias (identity: 1, 0). A scan without beam times whose beams were captured one after
+// another over sweep_s (first to last beam; negative: last to first) is re-expressed at
+// its mean capture time with the base's motion during the sweep (a constant twist per
+// scan, given with the scans).
+struct ScanModel {
   double scale = 1.0;
   double bias_m = 0.0;
+  double sweep_s = 0.0;
 };
 
 // Scans stamped on the same clock as `epoch`; the reference holds one pose per scan SLAM
 // placed, at the scan's stamp plus `scan_time_shift_s` (as relativeTimes() gives it).
-// Scans with their reference time in [t_from_s, t_to_s] are queried.
+// Scans with their reference time in [t_from_s, t_to_s] are queried. `twists` (one per
+// scan: forward m/s, lateral m/s, yaw rad/s of the base) is needed for a sweep.
 ScanResidualFigures scanToMapResiduals(const std::vector<LaserScan>& scans, const std::vector<TimedPose>& reference,
                                        Utime epoch, double scan_time_shift_s, const Pose2& T_base_laser,
-                                       const RangeModel& range, double t_from_s, double t_to_s,
-                                       const ScanResidualOptions& options);
+                                       const ScanModel& model, double t_from_s, double t_to_s,
+                                       const ScanResidualOptions& options,
+                                       const std::vector<Eigen::Vector3d>* twists = nullptr);
 // The same for several time intervals against one map.
 std::vector<ScanResidualFigures> scanToMapResiduals(const std::vector<LaserScan>& scans,
                                                     const std::vector<TimedPose>& reference, Utime epoch,
                                                     double scan_time_shift_s, const Pose2& T_base_laser,
-                                                    const RangeModel& range,
+                                                    const ScanModel& model,
                                                     const std::vector<std::pair<double, double>>& intervals,
-                                                    const ScanResidualOptions& options);
-
-// The range bias that makes revisits agree best: a line search over |bias| <= max_bias_m
-// of the truncated squares of the fitting part's scans (reference time < split_s), scored
-// on the rest. The poses stay the reference's.
-struct RangeBiasFit {
-  bool valid = false;
-  double bias_m = 0.0;            // the readings are this much long: RangeModel{1, -bias_m} corrects them
-  double stddev_m = 0.0;          // from the curvature of the truncated squares
-  double delta_bic = 0.0;         // fitting part, with the bias against without
-  double heldout_improvement = 0.0;  // 1 - held-out truncated squares with / without
-  ScanResidualFigures heldout_before, heldout_after;
-};
-RangeBiasFit fitRangeBias(const std::vector<LaserScan>& scans, const std::vector<TimedPose>& reference, Utime epoch,
-                          double scan_time_shift_s, const Pose2& T_base_laser, double split_s,
-                          const ScanResidualOptions& options, double max_bias_m = 0.2);
+                                                    const ScanResidualOptions& options,
+                                                    const std::vector<Eigen::Vector3d>* twists = nullptr);
 
 }  // namespace cairn::calib

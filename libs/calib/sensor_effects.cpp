@@ -27,7 +27,8 @@ std::vector<PatchEntry> LidarMountEffect::patch(const double* p) const {
 namespace cairn::calib {
 
 std::vector<std::string> builtinEffectNames() {
-  return {"wheel_radii", "track_width", "lidar_mount", "lidar_time_offset", "gyro_bias_scale", "range_scale", "range_bias"};
+  return {"wheel_radii", "track_width", "lidar_mount",  "lidar_time_offset", "gyro_bias_scale",
+          "range_scale", "range_bias",  "lidar_sweep"};
 }
 
 std::unique_ptr<Effect> makeEffect(const std::string& name, const DeclaredModel& declared) {
@@ -38,6 +39,7 @@ std::unique_ptr<Effect> makeEffect(const std::string& name, const DeclaredModel&
   if (name == "gyro_bias_scale") return std::make_unique<GyroEffect>(declared);
   if (name == "range_scale") return std::make_unique<RangeScaleEffect>(declared);
   if (name == "range_bias") return std::make_unique<RangeBiasEffect>(declared);
+  if (name == "lidar_sweep") return std::make_unique<LidarSweepEffect>(declared);
   throw std::invalid_argument("unknown effect '" + name + "'");
 }
 

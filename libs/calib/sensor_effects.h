@@ -79,6 +79,26 @@ class RangeBiasEffect : public Effect {
   }
 };
 
+// A lidar whose scans carry no beam times captures its beams one after another, first to
+// last, over sweep_s (negative: last to first): each scan is bent by the motion during its
+// sweep, by a different amount every scan. Seen only on the scans (scan_effects.h); no
+// process of the stack de-skews a scan without beam times, so it is reported, and the
+// calibrator's own SLAM reruns and --apply use it.
+class LidarSweepEffect : public Effect {
+ public:
+  using Effect::Effect;
+  std::string name() const override { return "lidar_sweep"; }
+  std::string description() const override {
+    return "the lidar captures its beams one after another over a sweep its scans give no times for";
+  }
+  std::vector<std::string> parameterNames() const override { return {"sweep_s"}; }
+  std::vector<double> identity() const override { return {0.0}; }
+  std::vector<double> priorStddev() const override { return {0.1}; }
+  bool scanOnly() const override { return true; }
+  std::vector<ReportedValue> report(const double* p) const override { return {{"lidar_sweep_s", p[0]}}; }
+  std::vector<PatchEntry> patch(const double* p) const override { return {{kCalibratorOnly, "lidar_sweep.sweep_s", {p[0]}}}; }
+};
+
 // Gyro z reading = scale * true yaw rate + bias.
 class GyroEffect : public Effect {
  public:

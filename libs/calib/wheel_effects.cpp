@@ -49,7 +49,11 @@ std::vector<ReportedValue> RegionSlipEffect::report(const double* p) const {
           {"box_x_max_m", box_xyxy_m_[2]}, {"box_y_max_m", box_xyxy_m_[3]}};
 }
 
-// No process applies a slip map to the odometry: the region is reported, not patched.
-std::vector<PatchEntry> RegionSlipEffect::patch(const double*) const { return {}; }
+// No process applies a slip map to the odometry: the region goes to the calibrator's
+// section (the box is in the map frame of the calibrated log).
+std::vector<PatchEntry> RegionSlipEffect::patch(const double* p) const {
+  return {{kCalibratorOnly, "region_slip.slip_ratio", {p[0]}},
+          {kCalibratorOnly, "region_slip.box_xyxy_m", {box_xyxy_m_[0], box_xyxy_m_[1], box_xyxy_m_[2], box_xyxy_m_[3]}}};
+}
 
 }  // namespace cairn::calib

@@ -1,5 +1,6 @@
 #include "log_input.h"
 
+#include <algorithm>
 #include <numeric>
 #include <stdexcept>
 
@@ -61,6 +62,8 @@ LogInput readLogInput(const std::string& path, const ChannelOptions& channels, c
       in.data.scans.push_back(std::move(scan));
       if (msg.num_beams > 0) {
         shift_sum += std::accumulate(msg.time_offset_s.begin(), msg.time_offset_s.end(), 0.0) / msg.num_beams;
+        in.has_beam_times = in.has_beam_times || std::any_of(msg.time_offset_s.begin(), msg.time_offset_s.end(),
+                                                             [](float t) { return t != 0.0f; });
       }
     }
   }

@@ -13,6 +13,7 @@ namespace cairn::calibrate {
 struct LogInput {
   calib::CalibData data;
   double scan_time_shift_s = 0.0;  // mean beam time after the scan stamp
+  bool has_beam_times = false;     // some scan gives its beams' capture times
   int scans = 0;
   int bad_messages = 0;            // undecodable or rejected, counted and skipped
   std::string wheel_source;        // "ticks" or "odometry"

@@ -66,9 +66,16 @@ int64_t rewriteLog(RewriteRequest& request) {
       if ((request.deskew || correct_ranges) && bus::fromMsg(msg, &scan)) {
         const Utime stamp = scan.utime;
         if (correct_ranges) correct(&scan, false);
-        const bool deskewed = request.deskew && calib::deskewToMidSweep(&scan, odometry, request.T_base_laser,
-                                                                        request.mid_sweep_s,
-                                                                        request.mid_sweep_s - request.scan_shift_s);
+        double mid_sweep_s = request.mid_sweep_s;
+        if (request.sweep_s != 0.0 && scan.size() > 1 &&
+            std::all_of(scan.time_offset_s.begin(), scan.time_offset_s.end(), [](float t) { return t == 0.0f; })) {
+          for (size_t i = 0; i < scan.size(); ++i) {
+            scan.time_offset_s[i] = static_cast<float>(request.sweep_s * static_cast<double>(i) / (scan.size() - 1));
+          }
+          mid_sweep_s = 0.5 * request.sweep_s;
+        }
+        const bool deskewed = request.deskew && calib::deskewToMidSweep(&scan, odometry, request.T_base_laser, mid_sweep_s,
+                                                                        mid_sweep_s - request.scan_shift_s);
         if (!deskewed) {
           scan.utime += shift;
           if (request.deskew) ++request.deskew_failures;

@@ -25,6 +25,9 @@ struct RewriteRequest {
   bool deskew = false;
   double mid_sweep_s = 0.0;
   Pose2 T_base_laser;
+  // A scan without beam times whose beams were captured first to last over sweep_s (about
+  // its mean capture time) is de-skewed as if it carried those times.
+  double sweep_s = 0.0;
   // Range calibration for the mapper: every return r becomes (r - range_bias_m) / range_scale.
   double range_scale = 1.0;
   double range_bias_m = 0.0;

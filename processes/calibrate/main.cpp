@@ -2,6 +2,8 @@
 // re-estimates them jointly, reruns SLAM with the extended model and reports the error
 // before and after:
 //   cairn-calibrate --log LOG.lcmlog --config configs/calib/sim --report OUT_DIR
+// and scores a patch found on one log on another log of the same robot:
+//   cairn-calibrate --log OTHER.lcmlog --config configs/calib/sim --apply OUT_DIR/config_patch.yaml --report DIR
 
 #include <unistd.h>
 
@@ -11,6 +13,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "apply.h"
 #include "calibration_loop.h"
 #include "core/options.h"
 
@@ -38,11 +41,26 @@ int main(int argc, char** argv) {
                  "shortcut: a TUM trajectory cairn-mapper made from LOG with the declared configs; one pass "
                  "against it, SLAM not rerun")
       ->check(CLI::ExistingFile);
+  std::string apply_patch;
+  app.add_option("--apply", apply_patch,
+                 "score this config_patch.yaml (found on another log of the same robot) on LOG instead of "
+                 "calibrating: before = declared, after = patched; writes REPORT/apply_report.{json,md}")
+      ->check(CLI::ExistingFile);
   app.add_flag("--keep-work", request.keep_work, "keep the rewritten logs in REPORT/work");
   CLI11_PARSE(app, argc, argv);
   spdlog::set_default_logger(spdlog::stderr_color_st("stderr"));
   request.work_dir = (std::filesystem::path(report_dir) / "work").string();
   try {
+    if (!apply_patch.empty()) {
+      const cairn::calib::TransferReport report = cairn::calibrate::runApply(request, apply_patch);
+      cairn::calib::writeTransferReport(report, report_dir);
+      const auto& before = report.declared_on_patched.all, after = report.patched_on_patched.all;
+      spdlog::info("calibrate: --apply: odometry translation RMSE {:.4f} -> {:.4f} m, heading {:.3f} -> {:.3f} deg over "
+                   "{} windows against the patched model's SLAM; report in {}",
+                   before.translation_rmse_m, after.translation_rmse_m, before.heading_rmse_deg,
+                   after.heading_rmse_deg, after.windows, report_dir);
+      return 0;
+    }
     const cairn::calib::LoopReport report = cairn::calibrate::runLoop(request);
     cairn::calib::writeReport(report, report_dir);
     const auto& r = report.final;

@@ -90,6 +90,7 @@ TEST_CASE("every key of the config patch loads with the strict options of the pr
   for (const auto& file : patch) {
     const std::string name = file.first.as<std::string>();
     INFO("patched file " << name);
+    if (name == kCalibratorOnly) continue;  // read by cairn-calibrate --apply (libs/calib/patch_test.cpp)
     REQUIRE(loaders().count(name) == 1);  // a file no process of the stack reads is a defect
     YAML::Node patched(YAML::NodeType::Map);
     // mapper.yaml is the mapper config the log was mapped with (CONFIG_DIR/mapper.yaml).
@@ -116,7 +117,7 @@ TEST_CASE("every key of the config patch loads with the strict options of the pr
   }
   std::filesystem::remove_all(dir);
   // wheel radii 2, track width 1, lidar mount 1, time offset 1, gyro 2, range scale 1,
-  // range bias 1; region slip none.
+  // range bias 1; region slip and lidar sweep none (the calibrator's own section).
   CHECK(keys == 9);
 }
 
