@@ -90,7 +90,7 @@ void fitScanEffects(const PreparedData& data, const DeclaredModel& declared, con
     score.delta_bic = std::numeric_limits<double>::quiet_NaN();
     score.fit_z = fit.fit_z;
     score.heldout_improvement = fit.heldout.improvement;
-    score.heldout_z = fit.heldout.z;
+    score.heldout_z = fit.heldout.t;
     score.heldout_windows = fit.heldout.windows;
     judgeCandidate(&score, selection);
     score.parameter_names = makeEffect(name, declared)->parameterNames();

@@ -61,6 +61,9 @@ class Effect {
   virtual std::vector<double> identity() const = 0;
   virtual std::vector<double> priorStddev() const = 0;
   size_t size() const { return identity().size(); }
+  // The degrees of freedom the data chose, for the BIC and the held-out judgement: the
+  // parameters, and what was picked to propose the effect (a slip region's box).
+  virtual int freeParameters() const { return static_cast<int>(size()); }
 
   // Prediction stages; p holds this effect's parameters.
   // The odometry time at which the base was where a scan stamped t_scan_s was taken.

@@ -21,7 +21,7 @@ std::vector<double> windowCosts(const ModelState& model, const Predictor& predic
   out.reserve(residuals.size());
   for (const WindowResidual& r : residuals) {
     double cost = 0.0;
-    for (int c = 0; c < 3; ++c) cost += huber2(r.odometry[c] / sigma[c], huber_sigmas);
+    for (int c = r.translation_constrained ? 0 : kHeading; c < 3; ++c) cost += huber2(r.odometry[c] / sigma[c], huber_sigmas);
     if (r.has_gyro) cost += huber2(r.gyro_rad / sigma[kGyro], huber_sigmas);
     out.push_back(cost);
   }
@@ -30,24 +30,29 @@ std::vector<double> windowCosts(const ModelState& model, const Predictor& predic
 
 PairedComparison comparePaired(const std::vector<double>& with, const std::vector<double>& without) {
   PairedComparison out;
-  double sum_with = 0.0, sum_without = 0.0, sum = 0.0, sum2 = 0.0;
+  double sum_with = 0.0, sum_without = 0.0, sum2 = 0.0;
   for (size_t i = 0; i < with.size() && i < without.size(); ++i) {
     const double d = without[i] - with[i];
     if (std::abs(d) <= 1e-12 * std::max(1.0, without[i])) continue;  // untouched by the change
     ++out.windows;
     sum_with += with[i];
     sum_without += without[i];
-    sum += d;
+    out.gain += d;
     sum2 += d * d;
   }
   if (out.windows == 0) return out;
   const double n = out.windows;
   out.improvement = sum_without > 0 ? 1.0 - sum_with / sum_without : 0.0;
-  const double mean = sum / n;
   if (n < 2) return out;
+  const double mean = out.gain / n;
   const double variance = std::max(sum2 / n - mean * mean, 0.0) * n / (n - 1.0);
-  out.z = variance > 0 ? mean / std::sqrt(variance / n) : (mean > 0 ? 1e9 : (mean < 0 ? -1e9 : 0.0));
+  out.t = variance > 0 ? mean / std::sqrt(variance / n) : (mean > 0 ? 1e9 : (mean < 0 ? -1e9 : 0.0));
   return out;
+}
+
+double heldoutZ(double gain, int parameters) {
+  const double k = std::max(parameters, 1);
+  return (gain + k) / (2.0 * std::sqrt(k));
 }
 
 }  // namespace cairn::calib

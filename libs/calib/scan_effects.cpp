@@ -51,12 +51,24 @@ ScalarScanFit fitScanScalar(const std::function<std::vector<ScanResidualFigures>
   }
   auto costs = [&](double v) { return blockCosts(evaluate(v), at_identity, block_s, cap2); };
   auto train = [&](double v) { return total(costs(v).fit); };
-  // Golden-section search.
+  // A coarse grid first (the cost need not have one minimum over the whole range), then a
+  // golden-section search within a grid step either side of the best point.
+  constexpr int kGrid = 8;
+  double best_v = identity, best_cost = train(identity);
+  for (int i = 0; i <= kGrid; ++i) {
+    const double v = lo + (hi - lo) * i / kGrid;
+    const double cost = train(v);
+    if (cost < best_cost) {
+      best_cost = cost;
+      best_v = v;
+    }
+  }
+  const double step = (hi - lo) / kGrid;
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-  double a = lo, b = hi;
+  double a = std::max(lo, best_v - step), b = std::min(hi, best_v + step);
   double c = b - g * (b - a), d = a + g * (b - a);
   double fc = train(c), fd = train(d);
-  for (int i = 0; i < 18; ++i) {
+  for (int i = 0; i < 10; ++i) {  // the bracket shrinks to 0.008 of its width
     if (fc < fd) {
       b = d;
       d = c;
@@ -76,7 +88,7 @@ ScalarScanFit fitScanScalar(const std::function<std::vector<ScanResidualFigures>
   const std::vector<ScanResidualFigures> at_fit = evaluate(fit.value);
   const BlockCosts best = blockCosts(at_fit, at_identity, block_s, cap2);
   const PairedComparison on_fit = comparePaired(values(best.fit), values(base.fit));
-  fit.fit_z = on_fit.z;
+  fit.fit_z = on_fit.t;
   fit.fit_blocks = on_fit.windows;
   fit.heldout = comparePaired(values(best.heldout), values(base.heldout));
   fit.heldout_before = at_identity[1];

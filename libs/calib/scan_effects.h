@@ -24,7 +24,7 @@ struct ScalarScanFit {
   bool valid = false;
   double value = 0.0;   // the fitted parameter
   double stddev = std::numeric_limits<double>::quiet_NaN();  // sandwich estimate over the fitting part's blocks
-  double fit_z = 0.0;   // fitting part: the blocks' improvement over the identity in standard errors
+  double fit_z = 0.0;   // fitting part: the blocks' mean improvement over the identity in standard errors
   int fit_blocks = 0;
   PairedComparison heldout;  // held-out part, per block
   ScanResidualFigures heldout_before, heldout_after;

@@ -35,7 +35,7 @@ TEST_CASE("the range bias is found from how revisits of the walls disagree") {
   REQUIRE(f.valid);
   CHECK(f.value == Approx(0.05).margin(0.005));
   CHECK(f.fit_z > 4.0);
-  CHECK(f.heldout.z > 2.0);
+  CHECK(f.heldout.t > 2.0);
   CHECK(f.heldout.improvement > 0.2);
   CHECK(f.heldout_after.rms_m < f.heldout_before.rms_m);
   REQUIRE(std::isfinite(f.stddev));
@@ -55,7 +55,7 @@ TEST_CASE("the sweep of scans without beam times is found from the motion that b
   REQUIRE(f.valid);
   CHECK(f.value == Approx(0.06).margin(0.006));
   CHECK(f.fit_z > 4.0);
-  CHECK(f.heldout.z > 2.0);
+  CHECK(f.heldout.t > 2.0);
   CHECK(f.heldout_after.rms_m < f.heldout_before.rms_m);
 }
 

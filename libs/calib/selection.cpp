@@ -13,7 +13,7 @@ namespace {
 
 int parameterCount(const ModelState& model) {
   int k = 0;
-  for (const auto& p : model.parameters) k += static_cast<int>(p.size());
+  for (const auto& e : model.effects) k += e->freeParameters();
   return k;
 }
 
@@ -106,7 +106,7 @@ CandidateScore compareModels(const std::string& name, const ModelState& with, co
   const PairedComparison heldout = comparePaired(windowCosts(with, c.predictor, c.test, without_fit.sigma),
                                                  windowCosts(without_fit.model, c.predictor, c.test, without_fit.sigma));
   score.heldout_improvement = heldout.improvement;
-  score.heldout_z = heldout.z;
+  score.heldout_z = heldoutZ(heldout.gain, parameterCount(with) - parameterCount(without_fit.model));
   score.heldout_windows = heldout.windows;
   const ErrorFigures a = errorFigures(with, c.predictor, c.eval_test);
   const ErrorFigures b = errorFigures(without_fit.model, c.predictor, c.eval_test);

@@ -45,6 +45,7 @@ class RegionSlipEffect : public Effect {
   std::vector<std::string> parameterNames() const override { return {"slip_ratio"}; }
   std::vector<double> identity() const override { return {0.0}; }
   std::vector<double> priorStddev() const override { return {0.3}; }
+  int freeParameters() const override { return 5; }  // the slip and the box's four edges
   void wheels(const double* p, const Eigen::Vector2d& p_map, double* left_m, double* right_m) const override;
   std::vector<ReportedValue> report(const double* p) const override;
   std::vector<PatchEntry> patch(const double* p) const override;
