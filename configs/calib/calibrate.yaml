@@ -17,6 +17,8 @@ calibration:
     max_gap_s: 0.5
     min_motion_m: 0.05
     min_turn_rad: 0.02
+    min_constraining_points: 20.0      # scans with fewer points on the direction they constrain least
+    max_unconstrained_fraction: 0.3    # (a corridor) in more than this share of a window: only its heading counts
   selection:
     candidates: [wheel_radii, track_width, lidar_mount, lidar_time_offset, gyro_bias_scale, range_scale, range_bias,
                  region_slip, lidar_sweep]   # lidar_sweep: only for scans without beam times

@@ -1,10 +1,12 @@
 #include "calib/calibrator.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
+#include "calib/observability.h"
 #include "calib/selection.h"
 #include "calib/sensor_effects.h"
 #include "core/angles.h"
@@ -169,6 +171,7 @@ std::vector<Lack> findLacks(const CalibrationResult& result, const Predictor& pr
 
 std::map<std::string, double> ErrorFigures::asMap() const {
   return {{"windows", windows},
+          {"translation_windows", translation_windows},
           {"odometry_translation_rmse_m", translation_rmse_m},
           {"odometry_translation_per_path_percent", translation_per_path_percent},
           {"odometry_heading_rmse_deg", heading_rmse_deg},
@@ -187,10 +190,8 @@ PreparedData prepare(const CalibData& data, double scan_time_shift_s, const std:
                       beam_times || data.scans.empty()};
 }
 
-ErrorFigures errorFigures(const ModelState& model, const Predictor& predictor, const std::vector<Window>& windows,
-                          std::vector<Eigen::Vector2d>* squares) {
+ErrorFigures errorFigures(const ModelState& model, const Predictor& predictor, const std::vector<Window>& windows) {
   ErrorFigures f;
-  if (squares != nullptr) squares->clear();
   double t2 = 0, rel2 = 0, h2 = 0, g2 = 0;
   int gyro_count = 0;
   const auto p = model.pointers();
@@ -198,14 +199,14 @@ ErrorFigures errorFigures(const ModelState& model, const Predictor& predictor, c
   for (size_t k = 0; k < model.effects.size(); ++k) model.effects[k]->gyro(p[k], &scale, &bias);
   for (const Window& w : windows) {
     const Pose2 predicted = predictor.slamIncrement(model.effects, p, w.t0_s, w.t1_s);
-    const double e = (w.reference.translation() - predicted.translation()).norm();
-    t2 += e * e;
-    if (w.path_m > 0) rel2 += (e / w.path_m) * (e / w.path_m);
+    if (w.translation_constrained) {
+      const double e = (w.reference.translation() - predicted.translation()).norm();
+      t2 += e * e;
+      if (w.path_m > 0) rel2 += (e / w.path_m) * (e / w.path_m);
+      ++f.translation_windows;
+    }
     const double h = angleDiff(w.reference.yaw(), predicted.yaw());
     h2 += h * h;
-    if (squares != nullptr) {
-      squares->emplace_back((w.reference.translation() - predicted.translation()).squaredNorm(), h * h);
-    }
     if (w.has_gyro) {
       const double g = (predictor.measuredGyro(model.effects, p, w.t0_s, w.t1_s) - bias * (w.t1_s - w.t0_s)) / scale - w.dyaw_rad;
       g2 += g * g;
@@ -214,12 +215,24 @@ ErrorFigures errorFigures(const ModelState& model, const Predictor& predictor, c
   }
   f.windows = static_cast<int>(windows.size());
   if (f.windows == 0) return f;
-  const double n = static_cast<double>(windows.size());
-  f.translation_rmse_m = std::sqrt(t2 / n);
-  f.translation_per_path_percent = 100.0 * std::sqrt(rel2 / n);
-  f.heading_rmse_deg = radToDeg(std::sqrt(h2 / n));
+  if (f.translation_windows > 0) {
+    f.translation_rmse_m = std::sqrt(t2 / f.translation_windows);
+    f.translation_per_path_percent = 100.0 * std::sqrt(rel2 / f.translation_windows);
+  }
+  f.heading_rmse_deg = radToDeg(std::sqrt(h2 / f.windows));
   if (gyro_count > 0) f.gyro_heading_rmse_deg = radToDeg(std::sqrt(g2 / gyro_count));
   return f;
+}
+
+std::vector<Window> observedWindows(const PreparedData& data, const WindowOptions& options, WindowKind kind) {
+  std::vector<Window> windows = makeWindows(data.reference, data.wheels, &data.gyro, options, kind);
+  if (data.scans && !data.scans->empty()) {
+    std::vector<double> times;
+    for (const LaserScan& scan : *data.scans) times.push_back(utimeToSeconds(scan.utime - data.epoch) + data.scan_time_shift_s);
+    markUnconstrainedTranslation(&windows, times, weakDirectionPoints(*data.scans), options.min_constraining_points,
+                                 options.max_unconstrained_fraction);
+  }
+  return windows;
 }
 
 CalibrationResult calibrate(const PreparedData& data, const DeclaredModel& declared,
@@ -227,10 +240,8 @@ CalibrationResult calibrate(const PreparedData& data, const DeclaredModel& decla
   CalibrationResult result;
   const Predictor predictor(data.wheels, positionsAt(data.reference, data.wheels), declared.odometry.track_width_m,
                             &data.gyro);
-  const std::vector<Window> windows =
-      makeWindows(data.reference, data.wheels, &data.gyro, options.windows, WindowKind::kDuration);
-  const std::vector<Window> eval_windows =
-      makeWindows(data.reference, data.wheels, &data.gyro, options.windows, WindowKind::kPathLength);
+  const std::vector<Window> windows = observedWindows(data, options.windows, WindowKind::kDuration);
+  const std::vector<Window> eval_windows = observedWindows(data, options.windows, WindowKind::kPathLength);
   if (data.reference.size() < 2) return result;
   const double split = data.reference.front().t_s +
                        options.selection.train_fraction * (data.reference.back().t_s - data.reference.front().t_s);
@@ -246,6 +257,10 @@ CalibrationResult calibrate(const PreparedData& data, const DeclaredModel& decla
   result.split_s = split;
 
   const SelectionContext context{predictor, train, test, eval_test, options.selection, declared, result.lag};
+  auto seconds_since = [](std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  auto start = std::chrono::steady_clock::now();
   SelectionOutcome selected = selectEffects(context);
   result.rounds = std::move(selected.rounds);
   result.dropped = std::move(selected.dropped);
@@ -262,13 +277,18 @@ CalibrationResult calibrate(const PreparedData& data, const DeclaredModel& decla
     result.effects.push_back(describeEffect(*final_fit.model.effects[k], final_fit.model.parameters[k],
                                       k < final_fit.covariance.size() ? final_fit.covariance[k] : Eigen::MatrixXd()));
   }
+  result.selection_s = seconds_since(start);
+  start = std::chrono::steady_clock::now();
   if (data.scans && !data.scans->empty()) fitScanEffects(data, declared, options, predictor, split, &result);
+  result.scan_effects_s = seconds_since(start);
+  start = std::chrono::steady_clock::now();
 
   result.residuals_before = computeResiduals(declared_model, predictor, windows);
   result.residuals_after = computeResiduals(result.final_model, predictor, windows);
   result.relations_before = relateToCauses(windows, result.residuals_before);
   result.relations_after = relateToCauses(windows, result.residuals_after);
   result.lacks = findLacks(result, predictor, options.selection, declared);
+  result.diagnosis_s = seconds_since(start);
   return result;
 }
 

@@ -114,6 +114,7 @@ struct SelectionRound {
 // Held-out errors of one model over fixed-length windows against the reference.
 struct ErrorFigures {
   int windows = 0;
+  int translation_windows = 0;  // of them, those whose scans constrain the translation
   double translation_rmse_m = 0.0;
   double translation_per_path_percent = 0.0;  // RMS of error / path length
   double heading_rmse_deg = 0.0;
@@ -152,6 +153,8 @@ struct CalibrationResult {
   ScanModel scan_model;                        // the scan-only effects found
   std::vector<Eigen::Vector3d> scan_twists;    // per scan, under the final model (for a sweep)
   std::vector<Lack> lacks;                     // residual structure the final model leaves
+  // Where the pass's CPU time went (seconds): selection, scan-only effects, the diagnosis.
+  double selection_s = 0.0, scan_effects_s = 0.0, diagnosis_s = 0.0;
 };
 
 // An effect's parameters, its reported values and their standard deviations (by linear
@@ -175,9 +178,11 @@ PreparedData prepare(const CalibData& data, double scan_time_shift_s, const std:
 CalibrationResult calibrate(const PreparedData& data, const DeclaredModel& declared,
                             const CalibrationOptions& options);
 
-// Errors of `model` over the windows against their reference; with `squares`, also each
-// window's squared translation error (m^2) and squared heading error (rad^2).
-ErrorFigures errorFigures(const ModelState& model, const Predictor& predictor, const std::vector<Window>& windows,
-                          std::vector<Eigen::Vector2d>* squares = nullptr);
+// Errors of `model` over the windows against their reference (translation over the
+// windows whose scans constrain it).
+ErrorFigures errorFigures(const ModelState& model, const Predictor& predictor, const std::vector<Window>& windows);
+
+// The data's windows of a kind, marked where the scans do not constrain the translation.
+std::vector<Window> observedWindows(const PreparedData& data, const WindowOptions& options, WindowKind kind);
 
 }  // namespace cairn::calib

@@ -36,6 +36,7 @@ std::vector<CauseRelation> relateToCauses(const std::vector<Window>& windows,
       double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
       for (size_t i = 0; i < windows.size(); ++i) {
         if (c == kGyro && !residuals[i].has_gyro) continue;
+        if (c < kHeading && !residuals[i].translation_constrained) continue;
         const double x = causeValue(windows[i], cause), y = residualValue(residuals[i], c);
         n += 1;
         sx += x;

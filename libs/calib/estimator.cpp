@@ -27,8 +27,9 @@ struct WindowCost {
     const std::vector<const double*> params(p, p + effects->size());
     const Eigen::Vector3d e =
         odometryResidual(*window, predictor->slamIncrement(*effects, params, window->t0_s, window->t1_s));
-    r[0] = e.x() / sigma_translation;
-    r[1] = e.y() / sigma_translation;
+    const double w = window->translation_constrained ? 1.0 / sigma_translation : 0.0;
+    r[0] = e.x() * w;
+    r[1] = e.y() * w;
     r[2] = e.z() / sigma_yaw;
     return true;
   }
@@ -155,6 +156,7 @@ std::vector<WindowResidual> computeResiduals(const ModelState& model, const Pred
   for (const Window& w : windows) {
     WindowResidual r;
     r.odometry = odometryResidual(w, predictor.slamIncrement(model.effects, p, w.t0_s, w.t1_s));
+    r.translation_constrained = w.translation_constrained;
     if (w.has_gyro) {
       r.has_gyro = true;
       r.gyro_rad = predictor.measuredGyro(model.effects, p, w.t0_s, w.t1_s) - Predictor::gyroIntegral(model.effects, p, w.dyaw_rad, w.t1_s - w.t0_s);
@@ -167,7 +169,7 @@ std::vector<WindowResidual> computeResiduals(const ModelState& model, const Pred
 ResidualSummary summarize(const std::vector<WindowResidual>& residuals) {
   ResidualSummary s;
   for (const auto& r : residuals) {
-    for (int c = 0; c < 3; ++c) {
+    for (int c = r.translation_constrained ? 0 : kHeading; c < 3; ++c) {
       s.rss[c] += r.odometry[c] * r.odometry[c];
       ++s.count[c];
     }

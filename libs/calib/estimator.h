@@ -24,6 +24,7 @@ const char* componentName(int component);
 
 struct WindowResidual {
   Eigen::Vector3d odometry;  // reference minus prediction in the start frame: x m, y m, yaw rad
+  bool translation_constrained = true;  // the window's (false: x and y are not evidence)
   bool has_gyro = false;
   double gyro_rad = 0.0;     // measured minus predicted gyro integral
 };

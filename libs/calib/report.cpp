@@ -209,6 +209,7 @@ nlohmann::json toJson(const LoopReport& report) {
                           {"effects", effectsJson(it.effects)},
                           {"yaw_rate_lag_s", it.lag.valid ? nlohmann::json(it.lag.lag_s) : nlohmann::json(nullptr)},
                           {"selection", rounds},
+                          {"dropped", droppedJson(it.dropped)},
                           {"scan_residuals", scanJson(it.scan_residuals)},
                           {"scan_residuals_fitted", scanJson(it.scan_residuals_fitted)},
                           {"slam_vs_ground_truth", toJson(it.slam_truth)}});

@@ -1,6 +1,7 @@
 #include "calib/slip_region.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -8,6 +9,7 @@
 
 #include "calib/estimator.h"
 #include "calib/wheel_effects.h"
+#include "core/angles.h"
 
 namespace cairn::calib {
 
@@ -41,9 +43,14 @@ std::optional<Eigen::Vector4d> proposeSlipRegion(const ModelState& model, const 
   std::vector<Sample> samples;
   std::vector<double> components;
   for (size_t i = 0; i < windows.size(); ++i) {
-    const Eigen::Vector3d P = wheelUnits(predictor.slamIncrement(model.effects, p, windows[i].t0_s, windows[i].t1_s), half_track);
-    const Eigen::Vector3d r = wheelUnits(residuals[i].odometry, half_track);
-    for (int c = 0; c < 3; ++c) components.push_back(std::abs(r[c]));
+    Eigen::Vector3d P = wheelUnits(predictor.slamIncrement(model.effects, p, windows[i].t0_s, windows[i].t1_s), half_track);
+    Eigen::Vector3d r = wheelUnits(residuals[i].odometry, half_track);
+    const bool constrained = windows[i].translation_constrained;
+    if (!constrained) {  // only the turn is evidence
+      P.head<2>().setZero();
+      r.head<2>().setZero();
+    }
+    for (int c = constrained ? 0 : 2; c < 3; ++c) components.push_back(std::abs(r[c]));
     if (P.norm() < 0.1) continue;  // too little motion to say anything
     samples.push_back({windows[i].T_map_base0 * (0.5 * windows[i].reference.translation()), r.dot(P), P.squaredNorm()});
   }
@@ -93,14 +100,35 @@ std::optional<Eigen::Vector4d> proposeSlipRegion(const ModelState& model, const 
     box[3] = std::max(box[3], static_cast<double>(iy + 1) * size);
   }
   // The cells give the box to a cell; each edge then moves (in eighths of a cell, up to
-  // a cell either way) to where the fitted slip explains the windows best.
+  // a cell either way) to where the slip, fitted with the rest of the model held, explains
+  // the windows best. The slip is nearly linear in the prediction: one Gauss-Newton step
+  // from none, with each window's derivative by a small slip, is its least-squares value.
   const DeclaredModel declared;  // the slip effect reads nothing declared
+  const std::array<double, kNumComponents> scale = residualScales(summarize(residuals));
+  auto weighted = [&](const Window& w, const Eigen::Vector3d& v) {
+    const double t = w.translation_constrained ? 1.0 / scale[kForward] : 0.0;
+    return Eigen::Vector3d(v.x() * t, v.y() * t, v.z() / scale[kHeading]);
+  };
   auto cost = [&](const Eigen::Vector4d& b) {
     if (b[2] - b[0] < 0.5 * size || b[3] - b[1] < 0.5 * size) return std::numeric_limits<double>::infinity();
     ModelState candidate = model;
     candidate.add(std::make_shared<RegionSlipEffect>(declared, b));
-    const FitResult fit = fitModel(candidate, predictor, windows);
-    return -2.0 * profileLogLikelihood(summarize(computeResiduals(fit.model, predictor, windows)));
+    const double h = 0.01;
+    candidate.parameters.back()[0] = h;
+    const auto q = candidate.pointers();
+    double rd = 0.0, dd = 0.0, rr = 0.0;
+    for (size_t i = 0; i < windows.size(); ++i) {
+      const Window& w = windows[i];
+      const Pose2 base = predictor.slamIncrement(model.effects, p, w.t0_s, w.t1_s);
+      const Pose2 slipped = predictor.slamIncrement(candidate.effects, q, w.t0_s, w.t1_s);
+      const Eigen::Vector3d r = weighted(w, residuals[i].odometry);
+      const Eigen::Vector3d d = weighted(w, Eigen::Vector3d(slipped.x() - base.x(), slipped.y() - base.y(),
+                                                            angleDiff(slipped.yaw(), base.yaw())) / h);
+      rd += r.dot(d);
+      dd += d.squaredNorm();
+      rr += r.squaredNorm();
+    }
+    return dd > 0 ? rr - rd * rd / dd : rr;  // the weighted squares left at the best slip
   };
   double best = cost(box);
   for (int sweep = 0; sweep < 2; ++sweep) {

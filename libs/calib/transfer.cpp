@@ -51,8 +51,7 @@ TransferFigures transferFigures(const ModelState& model, const PreparedData& dat
   if (data.reference.size() < 2) return out;
   const Predictor predictor(data.wheels, positionsAt(data.reference, data.wheels), declared.odometry.track_width_m,
                             &data.gyro);
-  const std::vector<Window> windows =
-      makeWindows(data.reference, data.wheels, &data.gyro, options, WindowKind::kPathLength);
+  const std::vector<Window> windows = observedWindows(data, options, WindowKind::kPathLength);
   const double split = 0.5 * (data.reference.front().t_s + data.reference.back().t_s);
   std::vector<Window> first, second;
   for (const Window& w : windows) (w.t1_s <= split ? first : second).push_back(w);
@@ -82,7 +81,7 @@ std::vector<EffectEstimate> refitPatch(const ModelState& model, const PreparedDa
   if (odometry.effects.empty() || data.reference.size() < 2) return {};
   const Predictor predictor(data.wheels, positionsAt(data.reference, data.wheels), declared.odometry.track_width_m,
                             &data.gyro);
-  const std::vector<Window> windows = makeWindows(data.reference, data.wheels, &data.gyro, options, WindowKind::kDuration);
+  const std::vector<Window> windows = observedWindows(data, options, WindowKind::kDuration);
   const FitResult fit = fitOrKeep(odometry, predictor, windows);
   return describeModel(fit.model, fit.covariance);
 }

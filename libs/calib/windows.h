@@ -18,6 +18,9 @@ struct Window {
   double path_m = 0.0;            // reference path length
   double dyaw_rad = 0.0;          // reference heading change, unwrapped
   bool has_gyro = false;
+  // False where the scans do not constrain SLAM's translation (observability.h): its
+  // translation residual measures the odometry prior, and only the heading counts.
+  bool translation_constrained = true;
   // Causes.
   double speed_mps = 0.0;
   double yaw_rate_radps = 0.0;
@@ -30,7 +33,13 @@ struct WindowOptions {
   double max_gap_s = 0.5;          // a larger gap between reference poses ends a window
   double min_motion_m = 0.05;      // windows with less motion (and turn) are dropped
   double min_turn_rad = 0.02;
+  // A window whose scans have, in more than max_unconstrained_fraction of them, fewer than
+  // min_constraining_points on the direction they constrain least keeps only its heading.
+  double min_constraining_points = 20.0;
+  double max_unconstrained_fraction = 0.3;
   template <class V> void visit(V& v) {
+    v("min_constraining_points", min_constraining_points, options::Range(0.0, 1e6));
+    v("max_unconstrained_fraction", max_unconstrained_fraction, options::Range(0.0, 1.0));
     v("length_s", length_s, options::Range(0.1, 600.0));
     v("eval_length_m", eval_length_m, options::Range(0.1, 1000.0));
     v("max_gap_s", max_gap_s, options::Range(0.01, 60.0));

@@ -92,9 +92,11 @@ calib::LoopReport runLoop(const LoopRequest& request) {
       for (const auto& v : e.reported) names += " " + v.name + "=" + std::to_string(v.value);
     }
     spdlog::info("calibrate: pass {}: {} SLAM poses; held-out scan-to-map residual RMS {:.4f} m ({} of {} beams), "
-                 "{:.4f} m with this pass's model; effects: {}",
+                 "{:.4f} m with this pass's model; effects: {}; {:.1f} s selection, {:.1f} s scan effects, {:.1f} s "
+                 "diagnosis",
                  pass, slam.size(), iteration.scan_residuals.rms_m, iteration.scan_residuals.matched,
-                 iteration.scan_residuals.beams, iteration.scan_residuals_fitted.rms_m, names.empty() ? "none" : names);
+                 iteration.scan_residuals.beams, iteration.scan_residuals_fitted.rms_m, names.empty() ? "none" : names,
+                 result.selection_s, result.scan_effects_s, result.diagnosis_s);
     report.iterations.push_back(iteration);
     return result;
   };
