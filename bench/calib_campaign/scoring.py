@@ -4,12 +4,13 @@ parameter errors in units of the reported standard deviation, false discoveries 
 logs, and held-out errors before and after.
 
 Detectability of a model parameter (per rig): z_accept times its noise floor, the RMS of
-the value cairn-calibrate fits for it on the half's clean logs when it is forced in (the
-first selection round of the first pass scores every candidate against the declared
-model, effect or not: report.json iterations[0].selection[*].candidates[*].fit). z_accept
-is the z-score at which the selection accepts a one-parameter effect (Z_ACCEPT below). An
-effect's magnitude in detectability units is the largest of its parameters' |value -
-identity| / detectability; "at or above 3x" means that magnitude >= 3.
+the value cairn-calibrate fits for it on the tuning half's clean logs when it is forced in
+(the first selection round of the first pass scores every candidate against the declared
+model, effect or not: report.json iterations[0].selection[*].candidates[*].fit; a slip
+region's from the probe runs, per log, in the log's own box). z_accept is the z-score at
+which the selection accepts the effect (z_accept() below). An effect's magnitude in
+detectability units is the largest of its parameters' |value - identity| / detectability;
+"at or above 3x" means that magnitude >= 3.
 """
 
 import math
@@ -26,10 +27,21 @@ IDENTITY = {
     "gyro_bias_scale": {"bias_radps": 0.0, "scale": 1.0},
 }
 ORDER = list(IDENTITY)
-# The selection accepts a one-parameter effect at about this many standard deviations
-# (the default rule: BIC lower by more than 10 with ln(n) ~ 4.5 per parameter on ~30
-# fitting windows of three components, i.e. chi-square 14.5).
-Z_ACCEPT = 3.8
+# The selection accepts an odometry effect of k parameters when BIC falls by more than
+# BIC_MARGIN with k ln(n) per parameter (n residual components of the fitting windows):
+# for an effect in one of its parameters, at z = sqrt(BIC_MARGIN + k ln n) standard
+# deviations. Scan-only effects at SCAN_FIT_MIN_Z (configs/calib/calibrate.yaml).
+BIC_MARGIN = 10.0
+SCAN_FIT_MIN_Z = 4.0
+SCAN_ONLY = {"range_bias", "lidar_sweep"}
+Z_ACCEPT = 3.8  # the one-parameter value on 35 fitting windows, for tables
+
+
+def z_accept(effect, fit_windows):
+    if effect in SCAN_ONLY:
+        return SCAN_FIT_MIN_Z
+    k = 5 if effect == "region_slip" else len(IDENTITY[effect])  # a slip region's box is chosen too
+    return math.sqrt(BIC_MARGIN + k * math.log(max(3 * fit_windows, 2)))
 
 
 def rms(values):
@@ -74,19 +86,17 @@ def noise_floors(results):
     return {k: rms(v) for k, v in samples.items() if len(v) >= 2}
 
 
-def detectability(floors, rig, effect, parameter, probe=None):
-    if probe is not None:
-        return Z_ACCEPT * probe
-    floor = floors.get((rig, effect, parameter))
-    return None if floor is None else Z_ACCEPT * floor
+def detectability(floors, rig, effect, parameter, fit_windows, probe=None):
+    floor = probe if probe is not None else floors.get((rig, effect, parameter))
+    return None if floor is None else z_accept(effect, fit_windows) * floor
 
 
-def magnitude(truth_params, effect, rig, floors, probes=None):
+def magnitude(truth_params, effect, rig, floors, fit_windows, probes=None):
     """The effect's size in detectability units (None when no detectability is known)."""
     best = None
     for parameter, value in truth_params.items():
         probe = (probes or {}).get(parameter)
-        d = detectability(floors, rig, effect, parameter, probe)
+        d = detectability(floors, rig, effect, parameter, fit_windows, probe)
         if not d:
             continue
         m = abs(value - IDENTITY[effect][parameter]) / d
@@ -136,7 +146,7 @@ def score_log(result, floors, slip_probes):
             row["false_discoveries"].append(effect)
             continue
         probes = slip_probes.get(case["seed"]) if effect == "region_slip" else None
-        m = magnitude(case["truth"][effect], effect, case["rig"], floors, probes)
+        m = magnitude(case["truth"][effect], effect, case["rig"], floors, report["heldout"]["fit_windows"], probes)
         entry = {"effect": effect, "named": effect in named, "magnitude_det": m, "truth": case["truth"][effect]}
         if effect in named:
             e = named[effect]
