@@ -27,8 +27,9 @@ struct WindowCost {
     const std::vector<const double*> params(p, p + effects->size());
     const Eigen::Vector3d e =
         odometryResidual(*window, predictor->slamIncrement(*effects, params, window->t0_s, window->t1_s));
-    r[0] = e.x() / sigma_translation;
-    r[1] = e.y() / sigma_translation;
+    const double w = window->translation_constrained ? 1.0 / sigma_translation : 0.0;
+    r[0] = e.x() * w;
+    r[1] = e.y() * w;
     r[2] = e.z() / sigma_yaw;
     return true;
   }
@@ -69,19 +70,10 @@ class PriorCost : public ceres::CostFunction {
   std::vector<double> mean_, sigma_;
 };
 
-std::array<double, kNumComponents> scalesFrom(const ResidualSummary& s) {
-  // Floors keep a near-perfect fit from giving near-infinite weights.
-  const std::array<double, kNumComponents> floor{0.002, 0.002, 0.0005, 0.0005};
-  std::array<double, kNumComponents> sigma{};
-  for (int c = 0; c < kNumComponents; ++c) sigma[c] = std::max(s.rms(c), floor[c]);
-  // Forward and lateral share one translation scale.
-  const double translation = std::sqrt(0.5 * (sigma[0] * sigma[0] + sigma[1] * sigma[1]));
-  sigma[0] = sigma[1] = translation;
-  return sigma;
-}
-
-// A common scale of both wheel radii and a range scale are one signal against SLAM: with
-// both in the model the wheels keep their declared mean radius (the ratio is theirs).
+// A range scale changes SLAM's translations, a common scale of both wheel radii the wheels'
+// translations and turns alike, the track width the turns alone: a common wheel scale s is
+// a range scale s with the track width scaled by s. With all three in the model they share
+// one degree of freedom, and the wheels keep their declared mean radius (the ratio is theirs).
 struct WheelMeanGauge {
   template <class T> bool operator()(const T* p, T* r) const {
     r[0] = (T(0.5) * (p[0] + p[1]) - T(1.0)) / T(1e-5);
@@ -100,7 +92,7 @@ void solve(FitResult* result, const Predictor& predictor, const std::vector<Wind
     problem.AddResidualBlock(new PriorCost(effects[k]->identity(), effects[k]->priorStddev()), nullptr, blocks[k]);
   }
   const bool any_gyro = model.has("gyro_bias_scale");
-  if (model.has("wheel_radii") && model.has("range_scale")) {
+  if (model.has("wheel_radii") && model.has("range_scale") && model.has("track_width")) {
     for (size_t k = 0; k < effects.size(); ++k) {
       if (effects[k]->name() != "wheel_radii") continue;
       problem.AddResidualBlock(new ceres::AutoDiffCostFunction<WheelMeanGauge, 1, 2>(new WheelMeanGauge), nullptr,
@@ -164,6 +156,7 @@ std::vector<WindowResidual> computeResiduals(const ModelState& model, const Pred
   for (const Window& w : windows) {
     WindowResidual r;
     r.odometry = odometryResidual(w, predictor.slamIncrement(model.effects, p, w.t0_s, w.t1_s));
+    r.translation_constrained = w.translation_constrained;
     if (w.has_gyro) {
       r.has_gyro = true;
       r.gyro_rad = predictor.measuredGyro(model.effects, p, w.t0_s, w.t1_s) - Predictor::gyroIntegral(model.effects, p, w.dyaw_rad, w.t1_s - w.t0_s);
@@ -176,7 +169,7 @@ std::vector<WindowResidual> computeResiduals(const ModelState& model, const Pred
 ResidualSummary summarize(const std::vector<WindowResidual>& residuals) {
   ResidualSummary s;
   for (const auto& r : residuals) {
-    for (int c = 0; c < 3; ++c) {
+    for (int c = r.translation_constrained ? 0 : kHeading; c < 3; ++c) {
       s.rss[c] += r.odometry[c] * r.odometry[c];
       ++s.count[c];
     }
@@ -204,13 +197,24 @@ double weightedSquares(const ResidualSummary& s, const std::array<double, kNumCo
   return sum;
 }
 
+std::array<double, kNumComponents> residualScales(const ResidualSummary& s) {
+  // Floors keep a near-perfect fit from giving near-infinite weights.
+  const std::array<double, kNumComponents> floor{0.002, 0.002, 0.0005, 0.0005};
+  std::array<double, kNumComponents> sigma{};
+  for (int c = 0; c < kNumComponents; ++c) sigma[c] = std::max(s.rms(c), floor[c]);
+  // Forward and lateral share one translation scale.
+  const double translation = std::sqrt(0.5 * (sigma[0] * sigma[0] + sigma[1] * sigma[1]));
+  sigma[0] = sigma[1] = translation;
+  return sigma;
+}
+
 FitResult fitModel(const ModelState& initial, const Predictor& predictor, const std::vector<Window>& windows,
                    const FitOptions& options) {
   FitResult result;
   result.model = initial;
-  result.sigma = scalesFrom(summarize(computeResiduals(initial, predictor, windows)));
+  result.sigma = residualScales(summarize(computeResiduals(initial, predictor, windows)));
   solve(&result, predictor, windows, options, false);
-  result.sigma = scalesFrom(summarize(computeResiduals(result.model, predictor, windows)));
+  result.sigma = residualScales(summarize(computeResiduals(result.model, predictor, windows)));
   solve(&result, predictor, windows, options, true);
   return result;
 }

@@ -24,6 +24,7 @@ const char* componentName(int component);
 
 struct WindowResidual {
   Eigen::Vector3d odometry;  // reference minus prediction in the start frame: x m, y m, yaw rad
+  bool translation_constrained = true;  // the window's (false: x and y are not evidence)
   bool has_gyro = false;
   double gyro_rad = 0.0;     // measured minus predicted gyro integral
 };
@@ -43,6 +44,10 @@ ResidualSummary summarize(const std::vector<WindowResidual>& residuals);
 double profileLogLikelihood(const ResidualSummary& summary);
 // Weighted sum of squares with given per-component scales.
 double weightedSquares(const ResidualSummary& summary, const std::array<double, kNumComponents>& sigma);
+
+// The residual scale of each component (RMS, floored so that a near-perfect fit cannot give
+// near-infinite weights; forward and lateral share one translation scale).
+std::array<double, kNumComponents> residualScales(const ResidualSummary& summary);
 
 struct FitOptions {
   int max_iterations = 50;
