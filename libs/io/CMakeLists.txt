@@ -10,3 +10,7 @@ cairn_tests(io
   SOURCES test_support.cpp bag_reader_test.cpp ros_messages_test.cpp carmen_reader_test.cpp mines_reader_test.cpp
           pose_graph_reader_test.cpp pose_graph_writer_test.cpp relations_reader_test.cpp tum_test.cpp fuzz_test.cpp map_server_test.cpp
   DEPS cairn::io BZip2::BZip2 ZLIB::ZLIB)
+
+# Pose graphs with point landmarks (iSAM LANDMARK, g2o VERTEX_XY / EDGE_SE2_XY).
+target_sources(cairn_io PRIVATE landmark_graph_reader.cpp landmark_graph_writer.cpp)
+target_sources(io_tests PRIVATE landmark_graph_reader_test.cpp)
