@@ -1,0 +1,4 @@
+find_package(nlohmann_json REQUIRED)
+cairn_process(bench-landmarks SOURCES bench_landmarks.cpp
+  DEPS cairn::landmarks cairn::eval cairn::io nlohmann_json::nlohmann_json CLI11::CLI11)
+target_include_directories(cairn-bench-landmarks PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
