@@ -11,3 +11,7 @@ cairn_tests(io
           pose_graph_reader_test.cpp pose_graph_writer_test.cpp relations_reader_test.cpp tum_test.cpp map_server_test.cpp
           time_line_test.cpp
   DEPS cairn::io BZip2::BZip2 ZLIB::ZLIB)
+
+# Pose graphs with point landmarks (iSAM LANDMARK, g2o VERTEX_XY / EDGE_SE2_XY).
+target_sources(cairn_io PRIVATE landmark_graph_reader.cpp landmark_graph_writer.cpp)
+target_sources(io_tests PRIVATE landmark_graph_reader_test.cpp)
