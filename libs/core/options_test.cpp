@@ -2,9 +2,13 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
+#include "core/options_check.h"
 #include "testing/catch.h"
 
 namespace cairn {
@@ -169,6 +173,51 @@ TEST_CASE("a device, a folder or an oversized file is refused, not read forever"
   CHECK_THROWS_WITH(options::readFile(dir + "/big.yaml", 64), Catch::Contains("big.yaml: larger than 64 bytes"));
   CHECK(options::readFile(dir + "/big.yaml", 100).size() == 100);
   std::filesystem::remove_all(dir);
+}
+
+namespace {
+struct CheckedInner {
+  std::vector<double> gains{1.0, 2.0};
+  double lo = 0.0, hi = 1.0;
+  template <class V> void visit(V& v) {
+    v("gains", gains);
+    v("lo", lo);
+    v("hi", hi);
+  }
+  bool isValid(std::string* error) const {
+    if (lo < hi) return true;
+    *error = "lo must be below hi";
+    return false;
+  }
+};
+struct CheckedOuter {
+  int iterations = 5;
+  std::string mode = "fast";
+  CheckedInner inner;
+  template <class V> void visit(V& v) {
+    v("iterations", iterations, options::AtLeast(1));
+    v("mode", mode, options::OneOf{"fast", "exact"});
+    v("inner", inner);
+  }
+};
+}  // namespace
+
+TEST_CASE("options built in code are checked as a config file is: ranges, words, finite numbers, isValid") {
+  CHECK_NOTHROW(options::check(CheckedOuter{}, "outer"));
+  CheckedOuter o;
+  o.iterations = 0;
+  CHECK_THROWS_MATCHES(options::check(o, "outer"), options::Error,
+                       Catch::Matchers::Message("outer: iterations: value 0 must be at least 1"));
+  o = CheckedOuter{};
+  o.mode = "slow";
+  CHECK_THROWS_AS(options::check(o, "outer"), options::Error);
+  o = CheckedOuter{};
+  o.inner.gains[1] = std::nan("");
+  CHECK_THROWS_WITH(options::check(o, "outer"), "outer: inner.gains[1]: expected a finite number");
+  o = CheckedOuter{};
+  o.inner.lo = 2.0;
+  CHECK_THROWS_WITH(options::check(o, "outer"), "outer: inner: lo must be below hi");
+  CHECK(&options::checked(o.inner.gains, "gains") == &o.inner.gains);
 }
 
 }  // namespace cairn

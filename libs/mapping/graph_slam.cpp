@@ -2,10 +2,14 @@
 
 #include <algorithm>
 
+#include "core/options_check.h"
+
 namespace cairn::mapping {
 
 GraphSlam::GraphSlam(const GraphSlamOptions& options)
-    : options_(options), local_slam_(options.local_slam), pose_graph_(options.pose_graph) {}
+    : options_(options::checked(options, "graph SLAM options")),
+      local_slam_(options.local_slam),
+      pose_graph_(options.pose_graph) {}
 
 void GraphSlam::addOdometry(Utime utime, const Pose2& T_odom_base) {
   if (!odometry_.empty() && utime <= odometry_.back().first) return;

@@ -1,6 +1,7 @@
 // Capturing and restoring the graph SLAM state (map_state.h), kept apart from the algorithms:
 // GraphSlam, PoseGraph, LocalSlam and ConstraintBuilder members that only copy state in and out.
 
+#include "core/options_check.h"
 #include "mapping/map_state.h"
 
 namespace cairn::mapping {
@@ -94,7 +95,7 @@ ActiveSubmaps restoreActiveSubmaps(const MapState& state) {
 }  // namespace
 
 GraphSlam::GraphSlam(const MapState& state, const GraphSlamOptions& options)
-    : options_(options),
+    : options_(options::checked(options, "graph SLAM options")),
       local_slam_(options.local_slam, state.local_slam.motion_filter, restoreActiveSubmaps(state), state.local_slam.last_node),
       pose_graph_(options.pose_graph, state.pose_graph, local_slam_.activeSubmaps().submaps()),
       odometry_(state.odometry.begin(), state.odometry.end()),

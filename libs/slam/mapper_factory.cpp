@@ -1,10 +1,12 @@
 #include "slam/mapper_factory.h"
 
+#include "core/options_check.h"
 #include "mapping/map_state.h"
 
 namespace cairn::slam {
 
 std::unique_ptr<mapping::Mapper> makeMapper(const MapperOptions& options) {
+  options::check(options, "mapper options");  // options built in code are checked as a config is
   if (options.algorithm == "rbpf") return std::make_unique<particle_slam::RbpfMapper>(options.rbpf);
   return std::make_unique<mapping::GraphSlam>(options.graph_slam);
 }

@@ -81,4 +81,15 @@ TEST_CASE("graph SLAM continues from its captured state; the particle filter has
   CHECK_THROWS_AS(makeMapper(rbpf, state), options::Error);
 }
 
+TEST_CASE("mapper options built in code with an out-of-range value get options::Error from makeMapper") {
+  MapperOptions rbpf;
+  rbpf.algorithm = "rbpf";
+  rbpf.rbpf.filter.num_particles = 0;
+  CHECK_THROWS_MATCHES(makeMapper(rbpf), options::Error,
+                       Catch::Matchers::Message("mapper options: rbpf.filter.num_particles: value 0 is out of range [1, 100000]"));
+  MapperOptions unknown;
+  unknown.algorithm = "gmapping";
+  CHECK_THROWS_WITH(makeMapper(unknown), Catch::Contains("algorithm"));
+}
+
 }  // namespace cairn::slam
