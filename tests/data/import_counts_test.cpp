@@ -81,10 +81,10 @@ TEST_CASE("radish logs: FLASER count, ODOM lines minus FLASER echoes (README §2
 
 TEST_CASE("infinite corridor: garbled stamps (README §2) are dropped, the rest kept") {
   const Counts counts = importAndCount("radish-corrected-infinite-corridor/infinite-corridor-corrected.log.gz");
-  // 1,941 FLASER and 18,191 - 1,941 ODOM lines; stamps that jump back by more than the
-  // reorder window are dropped (1 scan and 20 odometry lines in this file).
-  CHECK(counts.at("LIDAR_SCAN") == 1941 - 1);
-  CHECK(counts.at("ODOM_WHEEL") == 18191 - 1941 - 20);
+  // 1,941 FLASER and 18,191 - 1,941 ODOM lines; the negative stamps (4 scans and 41
+  // odometry lines) are implausible and dropped, and no other stamp leaves the time line.
+  CHECK(counts.at("LIDAR_SCAN") == 1941 - 4);
+  CHECK(counts.at("ODOM_WHEEL") == 18191 - 1941 - 41);
 }
 
 TEST_CASE("mines exp1.dat: 756 scans with wheel ticks (README §4)") {
