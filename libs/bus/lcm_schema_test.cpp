@@ -4,37 +4,7 @@
 #include <limits>
 
 #include "bus/lcm_walker.h"
-#include "cairn/camera_markers_t.hpp"
-#include "cairn/channel_status_t.hpp"
-#include "cairn/fusion_input_status_t.hpp"
-#include "cairn/fusion_status_t.hpp"
-#include "cairn/goal_t.hpp"
-#include "cairn/gps_fix_t.hpp"
-#include "cairn/image_t.hpp"
-#include "cairn/imu_t.hpp"
-#include "cairn/laser_scan_t.hpp"
-#include "cairn/localization_status_t.hpp"
-#include "cairn/marker_localizer_status_t.hpp"
-#include "cairn/occupancy_grid_t.hpp"
-#include "cairn/odometry_estimate_t.hpp"
-#include "cairn/path_t.hpp"
-#include "cairn/planner_status_t.hpp"
-#include "cairn/pm_command_order_t.hpp"
-#include "cairn/pm_command_status_t.hpp"
-#include "cairn/pm_deputy_info_t.hpp"
-#include "cairn/pm_orders_t.hpp"
-#include "cairn/pm_output_t.hpp"
-#include "cairn/pm_sheriff_command_t.hpp"
-#include "cairn/pose2_stamped_t.hpp"
-#include "cairn/process_status_t.hpp"
-#include "cairn/scan_features_t.hpp"
-#include "cairn/slam_status_t.hpp"
-#include "cairn/sonar_ranges_t.hpp"
-#include "cairn/static_transform_t.hpp"
-#include "cairn/trajectory_t.hpp"
-#include "cairn/twist_command_t.hpp"
-#include "cairn/wheel_odometry_t.hpp"
-#include "cairn/wheel_ticks_t.hpp"
+#include "bus/lcm_type_list.h"
 #include "testing/catch.h"
 
 namespace cairn::bus {
@@ -95,13 +65,8 @@ size_t numBeamsOffset(size_t frame_length) { return 8 + 8 + 4 + frame_length + 1
 
 TEST_CASE("every cairn type's schema has the generated class's fingerprint and smallest size") {
   const int checked =
-      checkTypes<camera_marker_t, camera_markers_t, channel_status_t, fusion_input_status_t, fusion_status_t, goal_t,
-                 gps_fix_t, image_t, imu_t, laser_scan_t, localization_status_t, marker_localizer_status_t,
-                 occupancy_grid_t, odometry_estimate_t, path_t, planner_status_t, pm_command_order_t,
-                 pm_command_status_t, pm_deputy_info_t, pm_orders_t, pm_output_t, pm_sheriff_command_t,
-                 pose2_stamped_t, pose2_t, process_status_t, scan_features_t, slam_status_t, sonar_ranges_t,
-                 static_transform_t, trajectory_t, twist_command_t, wheel_odometry_t, wheel_ticks_t>();
-  // A new .lcm file must be added to the list above.
+      checkTypes<CAIRN_LCM_TYPES>();
+  // A new .lcm file must be added to bus/lcm_type_list.h.
   CHECK(checked == static_cast<int>(LcmSchemas::cairn().all().size()));
 }
 
