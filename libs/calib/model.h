@@ -22,6 +22,16 @@ struct ModelState {
   bool has(const std::string& name) const;
   std::vector<std::string> names() const;
   std::vector<const double*> pointers() const;
+  // The model's effect of type T (nullptr if none), and its index in `effects`.
+  template <class T> const T* find(size_t* index) const {
+    for (size_t k = 0; k < effects.size(); ++k) {
+      if (auto* e = dynamic_cast<const T*>(effects[k].get())) {
+        *index = k;
+        return e;
+      }
+    }
+    return nullptr;
+  }
 };
 
 // Predicts, from the wheel travel, what SLAM and the gyro saw between two scan times.

@@ -13,16 +13,6 @@
 namespace cairn::calibrate {
 namespace {
 
-template <class T> const T* findEffect(const calib::ModelState& model, size_t* index) {
-  for (size_t k = 0; k < model.effects.size(); ++k) {
-    if (auto* e = dynamic_cast<const T*>(model.effects[k].get())) {
-      *index = k;
-      return e;
-    }
-  }
-  return nullptr;
-}
-
 std::vector<std::string> sortedNames(const calib::ModelState& model) {
   auto names = model.names();
   std::sort(names.begin(), names.end());
@@ -35,8 +25,8 @@ bool settled(const calib::ModelState& previous, const calib::CalibrationResult& 
   if (sortedNames(previous) != sortedNames(result.final_model)) return false;
   // A slip region must also keep its box (each edge within 0.1 m).
   size_t a = 0, b = 0;
-  const auto* slip_before = findEffect<calib::RegionSlipEffect>(previous, &a);
-  const auto* slip_now = findEffect<calib::RegionSlipEffect>(result.final_model, &b);
+  const auto* slip_before = previous.find<calib::RegionSlipEffect>(&a);
+  const auto* slip_now = result.final_model.find<calib::RegionSlipEffect>(&b);
   if (slip_before && slip_now && (slip_before->box() - slip_now->box()).cwiseAbs().maxCoeff() > 0.1) return false;
   for (const auto& e : result.effects) {
     for (size_t k = 0; k < previous.effects.size(); ++k) {

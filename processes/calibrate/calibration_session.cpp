@@ -12,19 +12,9 @@
 namespace cairn::calibrate {
 namespace {
 
-template <class T> const T* findEffect(const calib::ModelState& model, size_t* index) {
-  for (size_t k = 0; k < model.effects.size(); ++k) {
-    if (auto* e = dynamic_cast<const T*>(model.effects[k].get())) {
-      *index = k;
-      return e;
-    }
-  }
-  return nullptr;
-}
-
 template <class T> double parameterOf(const calib::ModelState& model, double identity) {
   size_t k = 0;
-  return findEffect<T>(model, &k) ? model.parameters[k][0] : identity;
+  return model.find<T>(&k) ? model.parameters[k][0] : identity;
 }
 
 }  // namespace
@@ -77,7 +67,7 @@ SlamRun Session::slamWith(const calib::ModelState& model, const std::vector<Eige
                           const std::string& name) const {
   size_t k = 0;
   Pose2 T_base_laser_used = declared_.T_base_laser;
-  if (const auto* mount = findEffect<calib::LidarMountEffect>(model, &k)) {
+  if (const auto* mount = model.find<calib::LidarMountEffect>(&k)) {
     T_base_laser_used = mount->trueMount(model.parameters[k].data());
   }
   const double time_offset_s = parameterOf<calib::TimeOffsetEffect>(model, 0.0);
