@@ -5,14 +5,12 @@
 #include <cstdio>
 
 #include "core/angles.h"
+#include "core/options_check.h"
 
 namespace cairn::planning {
 
 SonarGuard::SonarGuard(const SonarGuardOptions& options, double robot_radius_m)
-    : options_(options), robot_radius_m_(robot_radius_m) {
-  std::string error;
-  if (!options_.isValid(&error)) throw options::Error("sonar: " + error);
-}
+    : options_(options::checked(options, "sonar guard")), robot_radius_m_(robot_radius_m) {}
 
 void SonarGuard::setEchoes(std::vector<SonarEcho> echoes, double t_s) {
   echoes_ = std::move(echoes);
