@@ -8,6 +8,8 @@
 # build-fuzz/fuzz/corpus/ for the next run; a crash, hang or unbounded allocation leaves its
 # input in build-fuzz/fuzz/crashes/TARGET/ and makes the script fail: fix the reader and copy
 # the input to tests/fuzz/regressions/TARGET/, which ctest replays in the normal build.
+# FUZZ_SEED=N fixes libFuzzer's random seed (the README's test command uses 1), so that a run
+# on a fresh clone mutates the same inputs in the same order and what it finds replays.
 # Seeds from the tools need the normal build (BUILD_DIR, default build/: cairn-import,
 # cairn-mapper); without it those seeds are left out.
 set -euo pipefail
@@ -117,6 +119,8 @@ max_len() {
   esac
 }
 keep_going=()
+seed=()
+if [[ -n ${FUZZ_SEED:-} ]]; then seed=(-seed="$FUZZ_SEED"); fi
 if [[ ${FUZZ_KEEP_GOING:-0} == 1 ]]; then keep_going=(-fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1); fi
 failed=0
 rows=()
@@ -127,7 +131,7 @@ if [[ -d /dev/shm ]]; then export TMPDIR=/dev/shm; fi
 for t in "${targets[@]}"; do
   log=$work/logs/$t.txt
   before=$(find "$work/crashes/$t" -type f | wc -l)
-  "$fuzz_build/bin/fuzz_$t" "${keep_going[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=256 \
+  "$fuzz_build/bin/fuzz_$t" "${keep_going[@]}" "${seed[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=256 \
     -max_len="$(max_len "$t")" -print_final_stats=1 -artifact_prefix="$work/crashes/$t/" \
     "$work/corpus/$t" "$seeds/$t" tests/fuzz/regressions/$t >"$log" 2>&1 || true
   crashes=$(($(find "$work/crashes/$t" -type f | wc -l) - before))

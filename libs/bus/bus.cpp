@@ -116,7 +116,8 @@ void Bus::deliverToAll(const std::string& channel, Utime recv_utime, const void*
           break;
       }
       if (passed && check.has_utime) {
-        const double latency_s = utimeToSeconds(recv_utime - check.utime);
+        // In double: a decoded stamp may be anything, and the difference of two int64 overflow.
+        const double latency_s = utimeToSeconds(recv_utime) - utimeToSeconds(check.utime);
         stats.latency_sum_s += latency_s;
         stats.latency_max_s = stats.latency_count == 0 ? latency_s : std::max(stats.latency_max_s, latency_s);
         ++stats.latency_count;

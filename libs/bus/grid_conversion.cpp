@@ -35,6 +35,10 @@ bool gridCells(const cairn::occupancy_grid_t& msg, std::vector<int8_t>* cells, s
     *error = "bad size fields";
     return false;
   }
+  if (msg.compression != 0 && msg.compression != 1) {
+    *error = "unknown compression " + std::to_string(msg.compression);
+    return false;
+  }
   const size_t n = static_cast<size_t>(msg.width) * static_cast<size_t>(msg.height);
   if (n > 500'000'000) {
     *error = "grid too large";
@@ -56,10 +60,6 @@ bool gridCells(const cairn::occupancy_grid_t& msg, std::vector<int8_t>* cells, s
   if (msg.compression == 0) {
     std::copy(msg.data.begin(), msg.data.end(), reinterpret_cast<uint8_t*>(cells->data()));
     return true;
-  }
-  if (msg.compression != 1) {
-    *error = "unknown compression " + std::to_string(msg.compression);
-    return false;
   }
   uLongf size = static_cast<uLongf>(n);
   if (n > 0 && (uncompress(reinterpret_cast<Bytef*>(cells->data()), &size, msg.data.data(),

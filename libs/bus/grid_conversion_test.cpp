@@ -45,7 +45,7 @@ TEST_CASE("a grid message of a few bytes claiming 4e8 cells is refused before th
 
   back.clear();
   back.shrink_to_fit();
-  for (int8_t compression : {1, 0}) {
+  for (int8_t compression : {1, 0, 2}) {  // 2: no such compression, refused before its size
     msg = toGridMsg(GridHeader{}, {}, compression == 1);
     msg.compression = compression;
     msg.width = 20'000;

@@ -70,6 +70,21 @@ TEST_CASE("a clock that really jumped is followed after three agreeing messages"
   CHECK(rig.got == std::vector<Utime>{kT0, jumped + 200'000, jumped + 300'000, jumped + 400'000});
 }
 
+TEST_CASE("stamps at the ends of int64 neither overflow the guard nor the latency") {
+  // A decoded stamp may be anything. Once a clock at INT64_MAX - 5 is followed, stamps up to
+  // INT64_MAX are within the lead (an int64 sum would wrap and reject them), and INT64_MIN
+  // passes as a stamp from the distant past, its latency finite.
+  constexpr Utime kMax = std::numeric_limits<Utime>::max();
+  Rig rig;
+  for (int i = 0; i < 3; ++i) rig.send(pose(kMax - 5 + i));
+  CHECK(rig.stats().clock_jumps == 1);
+  rig.send(pose(kMax));
+  CHECK(rig.got.back() == kMax);
+  rig.send(pose(std::numeric_limits<Utime>::min()));
+  CHECK(rig.got.back() == std::numeric_limits<Utime>::min());
+  CHECK(std::isfinite(rig.stats().latency_max_s));
+}
+
 TEST_CASE("stamps that lead the clock by a simulator's step stay accepted") {
   // A live simulator at 4x: its stamps run ahead of the wall clock, 0.4 s per 0.1 s tick.
   Rig rig;

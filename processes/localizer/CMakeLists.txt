@@ -14,6 +14,6 @@ if(TARGET cairn::markers)
 endif()
 
 # Maps for the localizer from the simulator's world or a mapper log (tests, bench, real data).
-cairn_library(localizer_maps SOURCES world_map.cpp DEPS cairn::localization cairn::sim cairn::bus cairn::lcmtypes)
+cairn_library(localizer_maps SOURCES world_map.cpp map_in_log.cpp DEPS cairn::localization cairn::sim cairn::bus cairn::lcmtypes)
 target_include_directories(cairn_localizer_maps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 cairn_process(map-export SOURCES map_export_main.cpp DEPS cairn::localizer_maps)

@@ -11,6 +11,7 @@
 #include "core/options.h"
 #include "sim/sim_options.h"
 #include "sim/simulator.h"
+#include "map_in_log.h"
 #include "world_map.h"
 
 int main(int argc, char** argv) {

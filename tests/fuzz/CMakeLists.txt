@@ -55,7 +55,11 @@ cairn_fuzz_target(map_state cairn::mapping)
 cairn_fuzz_target(options cairn::mapping)
 cairn_fuzz_target(log_file cairn::bus)
 cairn_fuzz_target(lcm_message cairn::bus)
-# The tools that decode messages straight from a log: cairn-map-export, cairn-trajectory.
-cairn_fuzz_target(log_messages cairn::localizer_maps cairn::eval)
-target_sources(${fuzz_log_messages_target} PRIVATE ${CMAKE_SOURCE_DIR}/processes/trajectory/pose_log.cpp)
-target_include_directories(${fuzz_log_messages_target} PRIVATE ${CMAKE_SOURCE_DIR}/processes/trajectory)
+# The tools that decode messages straight from a log: cairn-map-export, cairn-trajectory. Their
+# readers' sources only, not the localizer's and simulator's libraries, which the fuzz build
+# would compile for nothing.
+cairn_fuzz_target(log_messages cairn::mapping cairn::io cairn::bus cairn::eval)
+target_sources(${fuzz_log_messages_target} PRIVATE ${CMAKE_SOURCE_DIR}/processes/trajectory/pose_log.cpp
+  ${CMAKE_SOURCE_DIR}/processes/localizer/map_in_log.cpp ${CMAKE_SOURCE_DIR}/libs/localization/localization_map.cpp)
+target_include_directories(${fuzz_log_messages_target} PRIVATE ${CMAKE_SOURCE_DIR}/processes/trajectory
+  ${CMAKE_SOURCE_DIR}/processes/localizer)

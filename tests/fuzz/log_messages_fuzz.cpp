@@ -8,8 +8,8 @@
 
 #include "bus/log_file.h"
 #include "fuzz_files.h"
+#include "map_in_log.h"
 #include "pose_log.h"
-#include "world_map.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path = cairn::fuzz::writeFile("input.lcmlog", data, size);
