@@ -186,8 +186,9 @@ int main(int argc, char** argv) {
                                             {"chi2_final", vp.optimisation.chi2_final},
                                             {"poses", vp.optimisation.num_poses}, {"landmarks", vp.optimisation.num_landmarks}};
     const auto odo = deadReckoning(vp.steps);
-    std::printf("Victoria Park (%zu poses, %d landmarks): batch optimisation %.2f s, chi2 %.0f -> %.0f\n", n,
-                vp.optimisation.num_landmarks, vp.optimisation_s, vp.optimisation.chi2_initial, vp.optimisation.chi2_final);
+    std::printf("Victoria Park (%zu poses, %d landmarks): batch optimisation %.2f s, chi2 %.0f -> %.0f (%s)\n", n,
+                vp.optimisation.num_landmarks, vp.optimisation_s, vp.optimisation.chi2_initial, vp.optimisation.chi2_final,
+                vp.optimisation.summary.oneLine().c_str());
     std::printf("  reference: the optimised graph; ATE = SE(2)-aligned position RMSE\n");
     std::printf("  %-9s %-6s %-8s | %-10s %-12s %-10s %-9s %-7s %-7s\n", "filter", "assoc", "scale", "ATE 1st/m",
                 "ATE 2nd/m *", "ATE all/m", "final/m", "lmarks", "time/s");

@@ -17,7 +17,9 @@ namespace cairn::landmarks {
 
 struct LandmarkGraphOptions {
   bool robust = false;  // Huber loss (solver.huber_scale) on the landmark edges
-  mapping::SpaOptions solver{100, 1.0, 1e-10, 1};
+  // 2000 iterations: from dead reckoning, Victoria Park (6969 poses, 151 trees) needs 238 to
+  // converge; at 100 it stopped at chi^2 1.9e7 instead of 6.5e5.
+  mapping::SpaOptions solver{2000, 1.0, 1e-10, 1};
   template <class V> void visit(V& v) {
     v("robust", robust);
     v("solver", solver);
