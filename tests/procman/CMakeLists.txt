@@ -13,3 +13,6 @@ add_test(NAME "integration: cairn-procman up runs a deployment and stops it on S
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties("integration: cairn-procman up runs a deployment and stops it on SIGINT" PROPERTIES
   LABELS integration RUN_SERIAL TRUE TIMEOUT 60)
+
+cairn_integration_test(mapper_kill_test SOURCES mapper_kill_test.cpp DEPS cairn::bus cairn::mapping
+  NEEDS cairn-procman cairn-sim cairn-mapper)
