@@ -1,11 +1,12 @@
 // cairn-bench-soak: the robot deployment for a long time under faults. The device
 // emulator (with garbage and flipped bits on every line) feeds the drivers, fusion, the
 // mapper (checkpointing and resuming its state), the dashboard and the logger, all under
-// procman; this program publishes a steady load of small messages and SIGKILLs one
-// process every minute, in turn. Afterwards it reads the logger's log and reports, per
-// channel, messages lost between their publishers and the log (publishers' own counters
-// against what was recorded), restarts, RSS over time, and whether the map continued
-// after each mapper kill. Table on stdout, JSON in --out.
+// procman; this program publishes a steady load on channels of its own (load_messages.h:
+// small commands, scans and a large grid, each message numbered) and SIGKILLs one process
+// every minute, in turn. Afterwards it reads the logger's log and reports, per load
+// channel, exactly which messages the log lacks (load_ledger.h); per channel of the stack,
+// the publishers' own counters against what was recorded (approximate); restarts, RSS over
+// time, and whether the map continued after each mapper kill. Table on stdout, JSON in --out.
 
 #include <signal.h>
 #include <unistd.h>
@@ -28,8 +29,8 @@
 #include "cairn/pm_deputy_info_t.hpp"
 #include "cairn/process_status_t.hpp"
 #include "cairn/slam_status_t.hpp"
-#include "cairn/twist_command_t.hpp"
 #include "core/time.h"
+#include "load_messages.h"
 #include "soak_report.h"
 #include "support/process.h"
 
@@ -41,6 +42,8 @@ struct Options {
   double kill_every_s = 60.0;
   double warmup_s = 300.0;
   double rate_hz = 1000.0;
+  double scan_rate_hz = 20.0;
+  double grid_rate_hz = 1.0;
   double checkpoint_every_s = 10.0;
   std::vector<std::string> victims{"mapper", "fusion", "lidar", "base", "imu", "dashboard"};
   std::string out = "build/bench/soak";
@@ -85,7 +88,9 @@ int main(int argc, char** argv) {
   app.add_option("--duration-s", o.duration_s, "how long to run")->check(CLI::PositiveNumber);
   app.add_option("--kill-every-s", o.kill_every_s, "SIGKILL the next victim this often")->check(CLI::PositiveNumber);
   app.add_option("--warmup-s", o.warmup_s, "RSS growth is measured from here")->check(CLI::NonNegativeNumber);
-  app.add_option("--rate-hz", o.rate_hz, "load messages per second on SOAK_LOAD")->check(CLI::PositiveNumber);
+  app.add_option("--rate-hz", o.rate_hz, "load messages per second on SOAK_LOAD (twist_command_t)")->check(CLI::PositiveNumber);
+  app.add_option("--scan-rate-hz", o.scan_rate_hz, "and on SOAK_LOAD_SCAN (laser_scan_t, 0: none)")->check(CLI::NonNegativeNumber);
+  app.add_option("--grid-rate-hz", o.grid_rate_hz, "and on SOAK_LOAD_GRID (occupancy_grid_t, 0: none)")->check(CLI::NonNegativeNumber);
   app.add_option("--checkpoint-every-s", o.checkpoint_every_s, "the mapper's --checkpoint-every");
   app.add_option("--victims", o.victims, "processes killed in turn");
   app.add_option("--fault-probability", o.fault_probability, "per byte: garbage and bit flips on the device lines");
@@ -107,18 +112,24 @@ int main(int argc, char** argv) {
 
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  int64_t load_sent = 0;
+  // The load starts once procman reports the logger running, so that every message of it
+  // can be looked for in the log; whatever is sent before the logger subscribes is listed
+  // apart (the numbers below the first logged one).
+  while (live.pidOf("logger") <= 0 && elapsed() < 60.0) bus.handle(10);
+  const double load_start = elapsed();
+  std::vector<soak::LoadChannel> load{{soak::kLoadTwist, o.rate_hz}, {soak::kLoadScan, o.scan_rate_hz}, {soak::kLoadGrid, o.grid_rate_hz}};
+  std::map<std::string, int64_t> load_sent;
   size_t next_victim = 0;
   double next_kill = o.kill_every_s;
   double next_report = 60.0;
-  twist_command_t load{};
   while (elapsed() < o.duration_s) {
-    // Paced: as many load messages as are due by now, then the bus.
-    const int64_t due = static_cast<int64_t>(elapsed() * o.rate_hz);
-    for (; load_sent < due; ++load_sent) {
-      load.utime = wallUtime();
-      load.vx_mps = static_cast<double>(load_sent);
-      bus.publish("SOAK_LOAD", load);
+    // Paced: as many load messages as are due by now on each channel, then the bus.
+    for (const soak::LoadChannel& c : load) {
+      const int64_t due = static_cast<int64_t>((elapsed() - load_start) * c.rate_hz);
+      for (int64_t& n = load_sent[c.channel]; n < due; ++n) {
+        const std::vector<uint8_t> bytes = soak::encodeLoad(c.channel, n, wallUtime());
+        bus.publishRaw(c.channel, bytes.data(), static_cast<int>(bytes.size()));
+      }
     }
     bus.handle(1);
     if (elapsed() >= next_kill) {
@@ -130,7 +141,7 @@ int main(int argc, char** argv) {
     if (elapsed() >= next_report) {
       next_report += 60.0;
       std::fprintf(stderr, "soak: %.0f of %.0f s, %ld load messages, %zu kills\n", elapsed(), o.duration_s,
-                   static_cast<long>(load_sent), live.kills().size());
+                   static_cast<long>(load_sent[soak::kLoadTwist]), live.kills().size());
     }
   }
   // Let the last messages land, then stop everything the usual way.

@@ -2,21 +2,18 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <set>
 
 #include "bus/grid_conversion.h"
 #include "bus/log_file.h"
 #include "cairn/occupancy_grid_t.hpp"
 #include "cairn/process_status_t.hpp"
 #include "cairn/slam_status_t.hpp"
-#include "cairn/twist_command_t.hpp"
+#include "load_messages.h"
 
 namespace cairn::soak {
 namespace {
 
-template <class Msg> bool decode(const bus::LogEvent& event, Msg* msg) {
-  return msg->decode(event.data.data(), 0, static_cast<int>(event.data.size())) == static_cast<int>(event.data.size());
-}
+template <class Msg> bool decode(const bus::LogEvent& event, Msg* msg) { return bus::decodeEvent(event.data, msg); }
 
 long median(std::vector<long> v) {
   if (v.empty()) return 0;
@@ -61,9 +58,8 @@ RssRow rssRow(const std::string& name, const std::vector<RssSample>& samples, Ut
 // Counts, per channel and publisher lifetime (STATUS_<NAME> with one pid), what was
 // published while the logger recorded against what the log holds: between the first and
 // the last status of the lifetime in the log, the growth of its published counter minus
-// the channel's events logged in between. A publisher sends a channel and its status from
-// one socket, in order, so the count is exact; messages sent before the logger subscribed
-// are not counted as lost.
+// the channel's events logged in between. Approximate: a message counted before a status
+// was sent can reach the log after it (the load channels are counted exactly instead).
 class LossCounter {
  public:
   void onEvent(const bus::LogEvent& event) { events_[event.channel].push_back(event.utime); }
@@ -107,16 +103,6 @@ class LossCounter {
     return out;
   }
 
-  // Load messages missing between the first and the last one logged (each carries its index).
-  void onLoad(int64_t index) { load_.push_back(index); }
-  int64_t loadLogged() const { return static_cast<int64_t>(load_.size()); }
-  int64_t loadMissing() const {
-    if (load_.empty()) return 0;
-    const auto [lo, hi] = std::minmax_element(load_.begin(), load_.end());
-    return (*hi - *lo + 1) - static_cast<int64_t>(std::set<int64_t>(load_.begin(), load_.end()).size());
-  }
-  int64_t loadFirst() const { return load_.empty() ? 0 : *std::min_element(load_.begin(), load_.end()); }
-
  private:
   struct Lifetime {
     std::string publisher;
@@ -125,7 +111,6 @@ class LossCounter {
   };
   std::map<std::string, std::vector<Utime>> events_;
   std::map<std::string, std::map<std::string, Lifetime>> lifetimes_;
-  std::vector<int64_t> load_;
 };
 
 }  // namespace
@@ -144,11 +129,12 @@ int Live::pidOf(const std::string& name) const {
   return it == pids_.end() ? 0 : it->second;
 }
 
-Report analyze(const std::string& log_path, const Live& live, int64_t load_sent, double warmup_s, Utime end,
-               double checkpoint_every_s) {
+Report analyze(const std::string& log_path, const Live& live, const std::map<std::string, int64_t>& load_sent, double warmup_s,
+               Utime end, double checkpoint_every_s) {
   Report report;
   report.duration_s = utimeToSeconds(end - live.start());
-  report.load_sent = load_sent;
+  LoadLedger ledger;
+  for (const auto& [channel, count] : load_sent) ledger.sent(channel, count);
   report.kills = static_cast<int>(live.kills().size());
   report.restarts = live.restarts();
   LossCounter losses;
@@ -160,9 +146,8 @@ Report analyze(const std::string& log_path, const Live& live, int64_t load_sent,
     if (event->channel.rfind("STATUS_", 0) == 0) {
       process_status_t status;
       if (decode(*event, &status)) losses.onStatus(status, event->utime);
-    } else if (event->channel == "SOAK_LOAD") {
-      twist_command_t load{};
-      if (decode(*event, &load)) losses.onLoad(static_cast<int64_t>(load.vx_mps));
+    } else if (isLoadChannel(event->channel)) {
+      ledger.logged(event->channel, loadNumber(event->channel, event->data));
     } else if (event->channel == "SLAM_STATUS") {
       slam_status_t status;
       if (decode(*event, &status)) nodes.emplace_back(event->utime, status.num_nodes);
@@ -176,9 +161,7 @@ Report analyze(const std::string& log_path, const Live& live, int64_t load_sent,
     }
   }
   report.channels = losses.rows();
-  report.load_logged = losses.loadLogged();
-  report.load_missing = losses.loadMissing();
-  report.load_before_logger = losses.loadFirst();
+  report.load = ledger.rows();
   for (const auto& [name, samples] : live.rss()) report.rss.push_back(rssRow(name, samples, live.start(), end, warmup_s));
   // Each mapper kill: the map before, one checkpoint period before, and in the next run.
   const auto lastBefore = [](const auto& series, Utime t) {
@@ -209,9 +192,9 @@ Report analyze(const std::string& log_path, const Live& live, int64_t load_sent,
 }
 
 bool Report::ok() const {
-  if (load_missing != 0) return false;
-  for (const ChannelLoss& c : channels) {
-    if (c.lost > 0) return false;
+  if (load.empty()) return false;
+  for (const LoadChannelRow& c : load) {
+    if (c.lost > 0 || c.unknown > 0) return false;
   }
   for (const MapperKill& k : mapper_kills) {
     if (!k.continued()) return false;
@@ -223,11 +206,29 @@ bool Report::ok() const {
 }
 
 void print(const Report& r) {
-  std::printf("soak: %.0f s, %d kills; load at %.0f msg/s: %ld sent, %ld before the logger subscribed, %ld logged, %ld lost\n\n",
-              r.duration_s, r.kills, r.duration_s > 0 ? static_cast<double>(r.load_sent) / r.duration_s : 0.0,
-              static_cast<long>(r.load_sent), static_cast<long>(r.load_before_logger), static_cast<long>(r.load_logged),
-              static_cast<long>(r.load_missing));
-  std::printf("| channel | publisher | runs | published | logged | lost |\n|---|---|---|---|---|---|\n");
+  int64_t sent = 0, lost = 0;
+  for (const LoadChannelRow& c : r.load) {
+    sent += c.sent;
+    lost += c.lost;
+  }
+  std::printf("soak: %.0f s, %d kills; load at %.0f msg/s: %ld sent, %ld lost\n\n", r.duration_s, r.kills,
+              r.duration_s > 0 ? static_cast<double>(sent) / r.duration_s : 0.0, static_cast<long>(sent), static_cast<long>(lost));
+  std::printf("Load, exact (each message numbered):\n\n"
+              "| channel | sent | before the logger subscribed | logged | lost | duplicates | not sent | missing numbers |\n"
+              "|---|---|---|---|---|---|---|---|\n");
+  for (const LoadChannelRow& c : r.load) {
+    std::string gaps;
+    for (size_t i = 0; i < c.gaps.size() && i < 8; ++i) {
+      const SeqRange& g = c.gaps[i];
+      gaps += (i ? ", " : "") + std::to_string(g.first) + (g.size() > 1 ? "-" + std::to_string(g.last) : "");
+    }
+    if (c.gaps.size() > 8) gaps += ", ... (" + std::to_string(c.gaps.size()) + " ranges)";
+    std::printf("| %s | %ld | %ld | %ld | %ld | %ld | %ld | %s |\n", c.channel.c_str(), static_cast<long>(c.sent),
+                static_cast<long>(c.before_logger), static_cast<long>(c.logged), static_cast<long>(c.lost),
+                static_cast<long>(c.duplicates), static_cast<long>(c.unknown), gaps.empty() ? "none" : gaps.c_str());
+  }
+  std::printf("\nThe stack's channels, publishers' counters against the log (approximate, not judged):\n\n"
+              "| channel | publisher | runs | published | logged | lost |\n|---|---|---|---|---|---|\n");
   for (const ChannelLoss& c : r.channels) {
     std::printf("| %s | %s | %d | %ld | %ld | %ld |\n", c.channel.c_str(), c.publisher.c_str(), c.lifetimes,
                 static_cast<long>(c.published), static_cast<long>(c.logged), static_cast<long>(c.lost));
@@ -253,9 +254,15 @@ nlohmann::json toJson(const Report& r) {
   nlohmann::json j;
   j["duration_s"] = r.duration_s;
   j["kills"] = r.kills;
-  j["load"] = {{"sent", r.load_sent}, {"before_logger", r.load_before_logger}, {"logged", r.load_logged}, {"lost", r.load_missing}};
+  for (const LoadChannelRow& c : r.load) {
+    nlohmann::json gaps = nlohmann::json::array();
+    for (size_t i = 0; i < c.gaps.size() && i < 1000; ++i) gaps.push_back({c.gaps[i].first, c.gaps[i].last});
+    j["load"].push_back({{"channel", c.channel}, {"sent", c.sent}, {"before_logger", c.before_logger}, {"logged", c.logged},
+                         {"lost", c.lost}, {"duplicates", c.duplicates}, {"not_sent", c.unknown}, {"gap_ranges", c.gaps.size()},
+                         {"gaps", gaps}});
+  }
   for (const ChannelLoss& c : r.channels) {
-    j["channels"].push_back({{"channel", c.channel}, {"publisher", c.publisher}, {"runs", c.lifetimes},
+    j["channels_approximate"].push_back({{"channel", c.channel}, {"publisher", c.publisher}, {"runs", c.lifetimes},
                              {"published", c.published}, {"logged", c.logged}, {"lost", c.lost}});
   }
   for (const RssRow& row : r.rss) {

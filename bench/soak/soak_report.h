@@ -11,6 +11,7 @@
 
 #include "cairn/pm_deputy_info_t.hpp"
 #include "core/time.h"
+#include "load_ledger.h"
 
 namespace cairn::soak {
 
@@ -37,6 +38,8 @@ class Live {
   std::vector<std::pair<Utime, std::string>> kills_;
 };
 
+// A channel of the stack: its publisher's counter against the log. Approximate (a message
+// counted before a status was sent can be logged after it), so it is shown, not judged.
 struct ChannelLoss {
   std::string channel, publisher;
   int64_t published = 0;  // while the logger recorded: counter growth between a lifetime's first and last logged status
@@ -64,9 +67,7 @@ struct MapperKill {
 
 struct Report {
   double duration_s = 0.0;
-  int64_t load_sent = 0, load_logged = 0;
-  int64_t load_missing = 0;        // between the first and the last load message logged
-  int64_t load_before_logger = 0;  // sent before the logger subscribed (the first logged index)
+  std::vector<LoadChannelRow> load;  // exact: every numbered load message looked for in the log
   std::vector<ChannelLoss> channels;
   std::map<std::string, int> restarts;
   std::vector<RssRow> rss;
@@ -75,7 +76,8 @@ struct Report {
   bool ok() const;
 };
 
-Report analyze(const std::string& log_path, const Live& live, int64_t load_sent, double warmup_s, Utime end,
+// `load_sent`: how many messages the load generator sent per load channel.
+Report analyze(const std::string& log_path, const Live& live, const std::map<std::string, int64_t>& load_sent, double warmup_s, Utime end,
                double checkpoint_every_s);
 void print(const Report& report);
 nlohmann::json toJson(const Report& report);
