@@ -14,9 +14,9 @@
 namespace cairn::calibrate {
 namespace {
 
-template <class Msg> bool decode(const bus::LogEvent& event, Msg* msg) {
-  return msg->decode(event.data.data(), 0, static_cast<int>(event.data.size())) == static_cast<int>(event.data.size());
-}
+// With the schema walk first (bus::decodeEvent): a malformed event claiming a huge array
+// is counted as bad, never allocated.
+template <class Msg> bool decode(const bus::LogEvent& event, Msg* msg) { return bus::decodeEvent(event.data, msg); }
 
 }  // namespace
 

@@ -58,10 +58,7 @@ int64_t rewriteLog(RewriteRequest& request) {
     if (event->channel == request.odometry_channel) continue;
     if (event->channel == request.scan_channel && (shift != 0 || request.deskew || correct_ranges)) {
       cairn::laser_scan_t msg{};
-      if (msg.decode(event->data.data(), 0, static_cast<int>(event->data.size())) !=
-          static_cast<int>(event->data.size())) {
-        continue;  // the mapper would drop it too
-      }
+      if (!bus::decodeEvent(event->data, &msg)) continue;  // the mapper would drop it too
       LaserScan scan;
       if ((request.deskew || correct_ranges) && bus::fromMsg(msg, &scan)) {
         const Utime stamp = scan.utime;
