@@ -26,5 +26,5 @@ cairn_tests(mapping
     precomputation_grid_test.cpp fast_correlative_scan_matcher_test.cpp
     relative_pose_cost_test.cpp sparse_pose_adjustment_test.cpp
     local_slam_test.cpp occupancy_grid_test.cpp graph_slam_test.cpp graph_slam_options_test.cpp
-    pose_graph_2d_test.cpp scan_collator_test.cpp map_state_test.cpp pose_graph_test.cpp scan_to_scan_matcher_test.cpp
+    pose_graph_2d_test.cpp scan_collator_test.cpp constraint_builder_test.cpp map_state_test.cpp pose_graph_test.cpp scan_to_scan_matcher_test.cpp
   DEPS cairn::mapping cairn_mapping_testing)

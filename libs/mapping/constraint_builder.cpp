@@ -15,9 +15,29 @@ const FastCorrelativeScanMatcher* ConstraintBuilder::matcherFor(const Submap& su
   PerSubmap& state = it->second;
   if (!state.matcher) {
     state.matcher = std::make_unique<FastCorrelativeScanMatcher>(submap.grid(), options_.fast_correlative_scan_matcher);
+    ++num_matchers_built_;
   }
+  state.last_used = ++use_clock_;
   ++num_searches_;
   return state.matcher.get();
+}
+
+size_t ConstraintBuilder::matcherBytes() const {
+  size_t bytes = 0;
+  for (const auto& [id, state] : per_submap_) bytes += state.matcher ? state.matcher->memoryBytes() : 0;
+  return bytes;
+}
+
+void ConstraintBuilder::trimMatchers() {
+  for (size_t bytes = matcherBytes(); bytes > max_matcher_bytes_;) {
+    PerSubmap* oldest = nullptr;
+    for (auto& [id, state] : per_submap_) {
+      if (state.matcher && (oldest == nullptr || state.last_used < oldest->last_used)) oldest = &state;
+    }
+    if (oldest == nullptr) return;
+    bytes -= oldest->matcher->memoryBytes();
+    oldest->matcher.reset();
+  }
 }
 
 const FastCorrelativeScanMatcher* ConstraintBuilder::prepare(const Submap& submap, const Pose2& T_global_submap,

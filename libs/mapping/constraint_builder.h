@@ -62,7 +62,9 @@ struct LoopClosure {
 // Keeps one set of precomputed grids per submap it has searched.
 class ConstraintBuilder {
  public:
-  explicit ConstraintBuilder(const ConstraintBuilderOptions& options) : options_(options) {}
+  // max_matcher_bytes: the precomputed grids held at most (trimMatchers).
+  explicit ConstraintBuilder(const ConstraintBuilderOptions& options, size_t max_matcher_bytes = kMaxMatcherBytes)
+      : options_(options), max_matcher_bytes_(max_matcher_bytes) {}
 
   // `submap` must be finished. The guesses are the current global estimates.
   std::optional<LoopClosure> search(const Submap& submap, const Pose2& T_global_submap, const PointCloud& points_node,
@@ -81,6 +83,15 @@ class ConstraintBuilder {
   std::optional<LoopClosure> match(const FastCorrelativeScanMatcher& matcher, const Submap& submap,
                                    const Pose2& initial_T_submap_node, const PointCloud& points_node) const;
   int numSearches() const { return num_searches_; }
+  // The precomputed grids are a cache: rebuilt from the submap when needed again, so dropping
+  // them changes no result. Drops the least recently used ones beyond max_matcher_bytes; call
+  // it only when no matcher returned by matcherFor() is in use. A node's searches reach only
+  // submaps within max_constraint_distance_m, so in a large building the recently used ones
+  // are the ones needed again (bench/mapping_scale has how often grids were rebuilt).
+  void trimMatchers();
+  static constexpr size_t kMaxMatcherBytes = size_t{256} << 20;
+  int numMatchersBuilt() const { return num_matchers_built_; }
+  size_t matcherBytes() const;  // of the matchers held
 
   // Persistence (map_state.h): the sampling counters of every submap searched so far and the
   // search count; the precomputed grids are rebuilt when next needed.
@@ -91,11 +102,15 @@ class ConstraintBuilder {
   struct PerSubmap {
     FixedRatioSampler sampler;
     std::unique_ptr<FastCorrelativeScanMatcher> matcher;
+    long last_used = 0;  // use_clock_ at the last matcherFor()
   };
 
   ConstraintBuilderOptions options_;
+  size_t max_matcher_bytes_;
   std::map<int, PerSubmap> per_submap_;
   int num_searches_ = 0;
+  long use_clock_ = 0;
+  int num_matchers_built_ = 0;
 };
 
 }  // namespace cairn::mapping

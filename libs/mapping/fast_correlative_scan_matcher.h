@@ -28,6 +28,7 @@ class FastCorrelativeScanMatcher {
   // angular_step_range_m: see makeSearchWindow (0: the farthest point sets the step).
   ScanMatchResult match(const Pose2& initial_T_grid_node, const PointCloud& points_node, double min_score,
                         double angular_step_range_m = 0.0) const;
+  size_t memoryBytes() const { return stack_.memoryBytes(); }  // the precomputed grids
 
  private:
   struct Candidate {

@@ -181,6 +181,8 @@ MapperStatus GraphSlam::status() const {
   status.num_loop_closures = snapshot->num_loop_closures;
   status.num_loop_closures_dropped = snapshot->num_loop_closures_dropped;
   status.num_optimizations = snapshot->num_optimizations;
+  status.num_loop_closure_grids_built = snapshot->num_loop_closure_grids_built;
+  status.loop_closure_grids_mb = snapshot->loop_closure_grids_mb;
   status.last_optimization_s = snapshot->last_optimization_s;
   return status;
 }

@@ -49,6 +49,9 @@ struct MapperStatus {
   int num_extra_predictions_taken = 0;
   int num_extra_predictions_indistinct = 0;
   int num_scan_to_scan_rejected = 0;  // nodes whose scan-to-scan match was not trusted (this run)
+  // Loop closure's precomputed grids (a bounded cache): stacks built, and MB held now.
+  int num_loop_closure_grids_built = 0;
+  double loop_closure_grids_mb = 0.0;
   // A particle filter's own figures (SLAM_STATUS num_particles, effective_sample_size,
   // num_resamples); empty for graph SLAM.
   struct ParticleFilter {

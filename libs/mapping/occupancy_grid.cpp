@@ -65,40 +65,63 @@ std::optional<Layout> layoutOf(const std::vector<Box>& boxes, double resolution_
   return layout;
 }
 
-// Adds one submap's log-odds to the cells under its box.
+// Map cells [x0, x1] x [y0, y1] of a layout, inclusive; empty when x1 < x0 or y1 < y0.
+struct CellRange {
+  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+  int width() const { return x1 - x0 + 1; }
+  int height() const { return y1 - y0 + 1; }
+  bool empty() const { return x1 < x0 || y1 < y0; }
+};
+
+// The map cells under a submap's box.
+CellRange cellsUnder(const Box& box, const Layout& layout, double resolution_m) {
+  if (box.empty()) return {};
+  return {static_cast<int>((box.min.x() - layout.min.x()) / resolution_m),
+          static_cast<int>((box.min.y() - layout.min.y()) / resolution_m),
+          std::min(layout.width - 1, static_cast<int>((box.max.x() - layout.min.x()) / resolution_m)),
+          std::min(layout.height - 1, static_cast<int>((box.max.y() - layout.min.y()) / resolution_m))};
+}
+
+// Adds one submap's log-odds to the cells under its box that lie in `window`; log_odds and
+// known hold the window's cells only (row-major, window.width() per row).
 void accumulate(const Submap& submap, const Pose2& T_map_submap, const Box& box, const Layout& layout,
-                double resolution_m, std::vector<float>& log_odds, std::vector<uint8_t>& known) {
+                double resolution_m, const CellRange& window, std::vector<float>& log_odds,
+                std::vector<uint8_t>& known) {
   if (box.empty()) return;
   const ProbabilityGrid& grid = submap.grid();
   // The rotation once per submap, not per cell (Pose2 * p computes its sine and cosine).
   const Pose2 T_submap_map = T_map_submap.inverse();
   const Eigen::Matrix2d R_submap_map = T_submap_map.rotation();
   const Eigen::Vector2d t_submap_map = T_submap_map.translation();
-  const int x0 = static_cast<int>((box.min.x() - layout.min.x()) / resolution_m);
-  const int y0 = static_cast<int>((box.min.y() - layout.min.y()) / resolution_m);
-  const int x1 = std::min(layout.width - 1, static_cast<int>((box.max.x() - layout.min.x()) / resolution_m));
-  const int y1 = std::min(layout.height - 1, static_cast<int>((box.max.y() - layout.min.y()) / resolution_m));
+  const CellRange under = cellsUnder(box, layout, resolution_m);
+  const int x0 = std::max(under.x0, window.x0), x1 = std::min(under.x1, window.x1);
+  const int y0 = std::max(under.y0, window.y0), y1 = std::min(under.y1, window.y1);
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
       const Eigen::Vector2d center_map = layout.min + (Eigen::Vector2d(x, y) + Eigen::Vector2d::Constant(0.5)) * resolution_m;
       const Eigen::Array2i cell = grid.cellIndex((t_submap_map + R_submap_map * center_map).cast<float>());
       if (!grid.isKnown(cell)) continue;
       const float p = grid.probability(cell);
-      const size_t index = static_cast<size_t>(y) * layout.width + x;
+      const size_t index = static_cast<size_t>(y - window.y0) * window.width() + (x - window.x0);
       log_odds[index] += std::log(p / (1.f - p));
       known[index] = 1;
     }
   }
 }
 
+int8_t toCell(float log_odds) {
+  const float p = 1.f / (1.f + std::exp(-log_odds));
+  return static_cast<int8_t>(std::lround(100.f * p));
+}
+
 void toCells(const std::vector<float>& log_odds, const std::vector<uint8_t>& known, OccupancyGrid& map) {
   map.cells.assign(log_odds.size(), -1);
   for (size_t i = 0; i < log_odds.size(); ++i) {
-    if (!known[i]) continue;
-    const float p = 1.f / (1.f + std::exp(-log_odds[i]));
-    map.cells[i] = static_cast<int8_t>(std::lround(100.f * p));
+    if (known[i]) map.cells[i] = toCell(log_odds[i]);
   }
 }
+
+CellRange wholeMap(const Layout& layout) { return {0, 0, layout.width - 1, layout.height - 1}; }
 
 bool samePose(const Pose2& a, const Pose2& b) {
   const double pa[3] = {a.x(), a.y(), a.yaw()};
@@ -124,7 +147,7 @@ OccupancyGrid renderOccupancyGrid(const std::vector<std::shared_ptr<const Submap
   std::vector<float> log_odds(static_cast<size_t>(map.width) * map.height, 0.f);
   std::vector<uint8_t> known(log_odds.size(), 0);
   for (size_t s = 0; s < submaps.size(); ++s) {
-    accumulate(*submaps[s], T_map_submap[s], boxes[s], layout, resolution_m, log_odds, known);
+    accumulate(*submaps[s], T_map_submap[s], boxes[s], layout, resolution_m, wholeMap(layout), log_odds, known);
   }
   toCells(log_odds, known, map);
   return map;
@@ -193,20 +216,41 @@ OccupancyGrid IncrementalOccupancyRenderer::render(const std::vector<std::shared
   // Extend the cache by the finished submaps that follow it.
   size_t s = cached_submaps_.size();
   for (; s < submaps.size() && submaps[s]->finished(); ++s) {
-    accumulate(*submaps[s], T_map_submap[s], boxes[s], layout, resolution_m_, cached_log_odds_, cached_known_);
+    accumulate(*submaps[s], T_map_submap[s], boxes[s], layout, resolution_m_, wholeMap(layout), cached_log_odds_,
+               cached_known_);
     cached_submaps_.push_back(submaps[s]);
     cached_poses_.push_back(T_map_submap[s]);
   }
-  if (s == submaps.size()) {
-    toCells(cached_log_odds_, cached_known_, map);
-    return map;
+  toCells(cached_log_odds_, cached_known_, map);
+  if (s == submaps.size()) return map;
+  // The rest (the active submaps) on a copy of the cache under their cells only, not of the
+  // whole map: the same additions in the same order as a full render.
+  CellRange window;
+  for (size_t k = s; k < submaps.size(); ++k) {
+    const CellRange under = cellsUnder(boxes[k], layout, resolution_m_);
+    if (under.empty()) continue;
+    window = window.empty() ? under
+                            : CellRange{std::min(window.x0, under.x0), std::min(window.y0, under.y0),
+                                        std::max(window.x1, under.x1), std::max(window.y1, under.y1)};
   }
-  std::vector<float> log_odds = cached_log_odds_;
-  std::vector<uint8_t> known = cached_known_;
+  if (window.empty()) return map;
+  std::vector<float> log_odds(static_cast<size_t>(window.width()) * window.height());
+  std::vector<uint8_t> known(log_odds.size());
+  for (int y = window.y0; y <= window.y1; ++y) {
+    const size_t from = static_cast<size_t>(y) * layout.width + window.x0;
+    const size_t to = static_cast<size_t>(y - window.y0) * window.width();
+    std::copy_n(cached_log_odds_.begin() + static_cast<long>(from), window.width(), log_odds.begin() + static_cast<long>(to));
+    std::copy_n(cached_known_.begin() + static_cast<long>(from), window.width(), known.begin() + static_cast<long>(to));
+  }
   for (; s < submaps.size(); ++s) {
-    accumulate(*submaps[s], T_map_submap[s], boxes[s], layout, resolution_m_, log_odds, known);
+    accumulate(*submaps[s], T_map_submap[s], boxes[s], layout, resolution_m_, window, log_odds, known);
   }
-  toCells(log_odds, known, map);
+  for (int y = window.y0; y <= window.y1; ++y) {
+    for (int x = window.x0; x <= window.x1; ++x) {
+      const size_t local = static_cast<size_t>(y - window.y0) * window.width() + (x - window.x0);
+      if (known[local]) map.cells[static_cast<size_t>(y) * layout.width + x] = toCell(log_odds[local]);
+    }
+  }
   return map;
 }
 

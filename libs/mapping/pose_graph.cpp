@@ -187,6 +187,7 @@ void PoseGraph::searchLoopClosures(const std::vector<std::pair<int, int>>& pairs
   for (const Search& search : searches) {
     if (search.closure) constraints_.push_back({search.submap, search.node, search.closure->T_submap_node, true});
   }
+  constraint_builder_.trimMatchers();  // none of this batch's matchers is used any more
 }
 
 void PoseGraph::optimize(int max_num_iterations) {
@@ -271,6 +272,8 @@ void PoseGraph::publish() {
   for (const auto& c : constraints_) snapshot->num_loop_closures += c.loop_closure ? 1 : 0;
   snapshot->num_loop_closures_dropped = num_loop_closures_dropped_;
   snapshot->num_loop_closure_searches = constraint_builder_.numSearches();
+  snapshot->num_loop_closure_grids_built = constraint_builder_.numMatchersBuilt();
+  snapshot->loop_closure_grids_mb = static_cast<double>(constraint_builder_.matcherBytes()) / 1e6;
   snapshot->num_optimizations = num_optimizations_;
   snapshot->last_optimization_s = last_optimization_s_;
   snapshot->last_summary = last_summary_;

@@ -89,6 +89,8 @@ struct PoseGraphSnapshot {
   int num_loop_closures = 0;
   int num_loop_closures_dropped = 0;  // by max_loop_closure_residual_m; not in num_constraints
   int num_loop_closure_searches = 0;
+  int num_loop_closure_grids_built = 0;  // precomputed grid stacks built (again after being dropped)
+  double loop_closure_grids_mb = 0.0;    // held now (at most ConstraintBuilder::kMaxMatcherBytes)
   int num_optimizations = 0;
   double last_optimization_s = 0.0;
   SpaSummary last_summary;

@@ -28,6 +28,7 @@ class PrecomputationGrid {
   int64_t sum(const std::vector<Eigen::Array2i>& cells, const std::vector<int32_t>& flat, const Eigen::Array2i& lo,
               const Eigen::Array2i& hi, int x_offset, int y_offset, int64_t give_up_at) const;
   int stride() const { return stride_; }
+  size_t memoryBytes() const { return cells_.size(); }
   // The smallest sum over n points whose score exceeds `score` (for sum()'s give_up_at: a
   // sum at or below this minus one scores at most `score`).
   int64_t sumAbove(double score, size_t n) const;
@@ -52,6 +53,11 @@ class PrecomputationGridStack {
   const PrecomputationGrid& at(int level) const { return grids_[level]; }
   int depth() const { return static_cast<int>(grids_.size()); }
   int stride() const { return grids_.front().stride(); }
+  size_t memoryBytes() const {
+    size_t bytes = 0;
+    for (const PrecomputationGrid& grid : grids_) bytes += grid.memoryBytes();
+    return bytes;
+  }
 
  private:
   std::vector<PrecomputationGrid> grids_;

@@ -300,12 +300,14 @@ void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
   spdlog::info("mapper: {} scans, {} nodes, {} submaps, {} loop closures; local SLAM per scan median {:.2f} ms, "
                "p99 {:.2f} ms; peak RSS {:.0f} MB; beams: {} returns, {} misses, {} invalid; scans: {} out of order, "
                "{} without odometry, {} placed from an extra guess ({} indistinct guesses not taken); map rendered {} "
-               "times; {} loop closures dropped by the optimised graph; {} nodes without a trusted scan-to-scan match",
+               "times; {} loop closures dropped by the optimised graph; {} nodes without a trusted scan-to-scan match; "
+               "loop closure grids built {} times, {:.0f} MB held",
                s.num_scans, s.num_nodes, s.num_submaps, s.num_loop_closures, 1e3 * percentile(state.latencies_s, 0.5),
                1e3 * percentile(state.latencies_s, 0.99), usage.ru_maxrss / 1024.0, state.beams.returns,
                state.beams.misses, state.beams.invalid, s.num_dropped_scans, s.num_scans_without_odometry,
                s.num_extra_predictions_taken, s.num_extra_predictions_indistinct, state.num_map_renders,
-               s.num_loop_closures_dropped, s.num_scan_to_scan_rejected);
+               s.num_loop_closures_dropped, s.num_scan_to_scan_rejected, s.num_loop_closure_grids_built,
+               s.loop_closure_grids_mb);
   if (state.process.deskew.enabled) {
     const DeskewCounts& d = state.deskew_counts;
     spdlog::info("mapper: de-skew: {} sweeps de-skewed, {} without odometry covering them (as recorded), {} without "
@@ -339,8 +341,13 @@ void attach(bus::Runtime& rt, const std::shared_ptr<State>& state, const Outputs
   }
   rt.bus().subscribe<cairn::laser_scan_t>(state->process.scan_channel,
                                           [&rt, state](const cairn::laser_scan_t& msg) { onScan(rt, *state, msg); });
-  rt.every(state->process.map_period_s, [&rt, state] { publishMap(rt, *state); });
-  rt.every(state->process.trajectory_period_s, [&rt, state] { publishTrajectory(rt, *state); });
+  // Offline, the map and trajectory (which grow with the map) at a bounded rate in log time.
+  const ProcessOptions& p = state->process;
+  const double offline_period_s = p.offline_output_period_s;
+  rt.every(rt.offline() ? std::max(p.map_period_s, offline_period_s) : p.map_period_s,
+           [&rt, state] { publishMap(rt, *state); });
+  rt.every(rt.offline() ? std::max(p.trajectory_period_s, offline_period_s) : p.trajectory_period_s,
+           [&rt, state] { publishTrajectory(rt, *state); });
   rt.every(1.0, [&rt, state] { publishStatus(rt, *state); });
   if (outputs.checkpoint_every_s > 0) {
     // A checkpoint is the state as it stands (no final optimisation): a mapper restarted on

@@ -16,7 +16,11 @@ struct ProcessOptions {
   // odometry_estimate_t (ODOM_ESTIMATE) or pose2_stamped_t (POSE_ODOM), both in the odom frame.
   std::string odometry_type = "wheel_odometry_t";
   std::vector<double> lidar_mount_xyyaw{0.0, 0.0, 0.0};  // T_base_laser
-  double map_period_s = 2.0;           // MAP rendering and publishing
+  double map_period_s = 2.0;           // MAP rendering and publishing (live: wall time)
+  // Offline, MAP and TRAJECTORY go into the output log at most every this many seconds of log
+  // time (each grows with the map: at map_period_s the log outgrows its input many times over);
+  // the final map and trajectory always.
+  double offline_output_period_s = 60.0;
   double map_resolution_m = 0.05;
   double trajectory_period_s = 2.0;    // TRAJECTORY publishing
   bool background_when_offline = false;  // false: deterministic offline runs
@@ -33,6 +37,7 @@ struct ProcessOptions {
     v("odometry_type", odometry_type, options::OneOf{"wheel_odometry_t", "odometry_estimate_t", "pose2_stamped_t"});
     v("lidar_mount_xyyaw", lidar_mount_xyyaw, options::Size(3));
     v("map_period_s", map_period_s, options::Range(0.1, 3600.0));
+    v("offline_output_period_s", offline_output_period_s, options::Range(0.1, 1e6));
     v("map_resolution_m", map_resolution_m, options::Range(0.01, 1.0));
     v("trajectory_period_s", trajectory_period_s, options::Range(0.1, 3600.0));
     v("background_when_offline", background_when_offline);
