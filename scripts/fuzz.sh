@@ -96,7 +96,8 @@ if [[ -d $data ]]; then
     done
     # The mapper's state after the first seconds of MIT CSAIL, on 0.5 m cells to keep it small.
     head -n 33 "$data/slameval-mit-csail/mit-csail.clf" >"$tmp/csail30.clf"
-    printf 'extends: %s\nlocal_slam: {submaps: {grid: {resolution_m: 0.5}}}\n' "$PWD/configs/mapper/mit-csail.yaml" \
+    printf 'extends: %s\nlocal_slam: {submaps: {grid: {resolution_m: 0.5}}}\nprocess: {lidar_mount_xyyaw: [0.0, 0.0, 0.0]}\n' \
+      "$PWD/configs/mapper/imported.yaml" \
       >"$tmp/coarse.yaml"
     if "$build/bin/cairn-import" "$tmp/csail30.clf" -o "$tmp/csail30.lcmlog" >/dev/null 2>&1; then
       "$build/bin/cairn-mapper" --config "$tmp/coarse.yaml" --offline "$tmp/csail30.lcmlog" -o "$tmp/csail30_out.lcmlog" \

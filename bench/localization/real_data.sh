@@ -79,7 +79,7 @@ if [[ "${REUSE_MAP:-0}" != 1 || ! -f "$out/$map_file" || ! -f "$out/mapper.tum" 
   start=$(date +%s)
   state_args=()
   [[ $format == state ]] && state_args=(--save-state "$out/map.state")
-  "$bin/cairn-mapper" --config "configs/mapper/$name.yaml" --offline "$out/half.lcmlog" -o "$out/mapper.lcmlog" \
+  "$bin/cairn-mapper" --config configs/mapper/imported.yaml --offline "$out/half.lcmlog" -o "$out/mapper.lcmlog" \
     --trajectory-out "$out/mapper.tum" --map-out "$out/map.yaml" "${state_args[@]}" > "$out/mapper.txt" 2>&1
   echo "mapper over the first half: $(( $(date +%s) - start )) s wall"
 fi

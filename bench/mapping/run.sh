@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Graph SLAM on the Kuemmerle et al. 2009 benchmark: import the intel, fr079 and mit-csail
-# bags, map each offline with cairn-mapper (configs/mapper/<name>.yaml: only the sensor's
-# range and mount differ), score the trajectory at every scan against the relations, and
+# bags, map each offline with cairn-mapper (one config for all, configs/mapper/imported.yaml:
+# the lidar mount comes from each log's TF_STATIC), score the trajectory at every scan against the relations, and
 # print a table (ours vs Cartographer 2016 and GMapping) with wall time, peak memory and
 # local SLAM latency. JSON goes to BUILD/bench/mapping.json.
 #
@@ -31,7 +31,7 @@ for name in "${datasets[@]}"; do
   if [[ "${BENCH_REUSE:-0}" == 1 && -s "$out/$name.time.txt" && -s "$out/$name.tum" && -s "$out/$name.mapper.txt" ]]; then
     echo "$name: reusing the mapper run in $out"
   else
-    /usr/bin/time -v -o "$out/$name.time.txt" "$bin/cairn-mapper" --config "configs/mapper/$name.yaml" --offline "$out/$name.lcmlog" \
+    /usr/bin/time -v -o "$out/$name.time.txt" "$bin/cairn-mapper" --config configs/mapper/imported.yaml --offline "$out/$name.lcmlog" \
       -o "$out/$name.out.lcmlog" --trajectory-out "$out/$name.tum" --trajectory-frame lidar --map-out "$out/$name.map.yaml" > "$out/$name.mapper.txt" 2>&1
   fi
   "$bin/cairn-eval" relations --trajectory "$out/$name.tum" --relations "$data/slameval-relations/$name.relations" \

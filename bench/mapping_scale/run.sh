@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Graph SLAM at scale: the cost of mapping large logs with the one config for imported logs
-# (CONFIG, default configs/mapper/intel.yaml: the identity mount). Each dataset is
+# (configs/mapper/imported.yaml, the lidar mount from each log's TF_STATIC). Each dataset is
 # imported once, mapped offline under /usr/bin/time -v, and the table gives wall time, user
 # CPU, peak RSS, input and output log sizes, how often the map was rendered, the loop
 # closures, and (where the log has relations) the relation error. JSON goes to
@@ -18,7 +18,7 @@ build=${1:-${BUILD_DIR:-build}}
 shift || true
 datasets=("$@")
 [[ ${#datasets[@]} -gt 0 ]] || datasets=(killian intel)
-config=${CONFIG:-configs/mapper/intel.yaml}
+config=${CONFIG:-configs/mapper/imported.yaml}
 data=../shared/data
 if [[ ! -d "$data/slameval-rosbags" ]]; then
   echo "skip: $data/slameval-rosbags not found"

@@ -6,6 +6,7 @@ process:
   odometry_channel: ODOM_WHEEL
   odometry_type: wheel_odometry_t   # or fusion's odometry_estimate_t (ODOM_ESTIMATE), pose2_stamped_t (POSE_ODOM)
   lidar_mount_xyyaw: [0.1, 0.0, 0.0]
+  tf_static_channel: TF_STATIC     # lidar_mount_xyyaw [] takes the mount from there
   map_period_s: 2.0
   offline_output_period_s: 60.0    # offline: MAP and TRAJECTORY at most this often in log time (the final ones always)
   map_resolution_m: 0.05

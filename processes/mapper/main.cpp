@@ -1,6 +1,6 @@
 // cairn-mapper: graph SLAM or the particle filter (`algorithm: graph_slam | rbpf`) over the bus,
 // live or over a log:
-//   cairn-mapper --config configs/mapper/intel.yaml --offline IN.lcmlog -o OUT.lcmlog --trajectory-out traj.tum
+//   cairn-mapper --config configs/mapper/imported.yaml --offline IN.lcmlog -o OUT.lcmlog --trajectory-out traj.tum
 //     [--trajectory-frame base|lidar] [--map-out map.yaml]
 //     [--save-state map.state] [--load-state earlier.state] [--constraints-out constraints.txt]
 //     [--checkpoint-every S]

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,13 +10,25 @@
 
 namespace cairn::mapper {
 
+// lidar_mount_xyyaw: x, y, yaw, or none (empty: the mount comes from TF_STATIC).
+struct EmptyOrXyYaw {
+  std::optional<std::string> check(const std::vector<double>& value) const {
+    if (value.empty() || value.size() == 3) return std::nullopt;
+    return "expected [] (the mount from TF_STATIC) or [x, y, yaw], got " + std::to_string(value.size()) + " elements";
+  }
+};
+
 struct ProcessOptions {
   std::string scan_channel = "LIDAR_SCAN";
   std::string odometry_channel = "ODOM_WHEEL";
   // The motion prior's message type: the wheels' wheel_odometry_t (ODOM_WHEEL), or fusion's
   // odometry_estimate_t (ODOM_ESTIMATE) or pose2_stamped_t (POSE_ODOM), both in the odom frame.
   std::string odometry_type = "wheel_odometry_t";
-  std::vector<double> lidar_mount_xyyaw{0.0, 0.0, 0.0};  // T_base_laser
+  // T_base_laser. Empty: the static_transform_t on tf_static_channel whose parent is base_link
+  // and whose child is the scans' frame_id (or the only base_link child there is), as
+  // cairn-import writes it; scans before it arrives are dropped and counted.
+  std::vector<double> lidar_mount_xyyaw{0.0, 0.0, 0.0};
+  std::string tf_static_channel = "TF_STATIC";
   double map_period_s = 2.0;           // MAP rendering and publishing (live: wall time)
   // Offline, MAP and TRAJECTORY go into the output log at most every this many seconds of log
   // time (each grows with the map: at map_period_s the log outgrows its input many times over);
@@ -35,7 +48,8 @@ struct ProcessOptions {
     v("scan_channel", scan_channel);
     v("odometry_channel", odometry_channel);
     v("odometry_type", odometry_type, options::OneOf{"wheel_odometry_t", "odometry_estimate_t", "pose2_stamped_t"});
-    v("lidar_mount_xyyaw", lidar_mount_xyyaw, options::Size(3));
+    v("lidar_mount_xyyaw", lidar_mount_xyyaw, EmptyOrXyYaw{});
+    v("tf_static_channel", tf_static_channel);
     v("map_period_s", map_period_s, options::Range(0.1, 3600.0));
     v("offline_output_period_s", offline_output_period_s, options::Range(0.1, 1e6));
     v("map_resolution_m", map_resolution_m, options::Range(0.01, 1.0));

@@ -1,15 +1,20 @@
 // cairn-mapper offline over a simulated log into which bad input was written: odometry
 // 1e308 m away, NaN odometry, degenerate scans (one beam, no beam, every beam at one angle)
 // and a far-future scan. It must map on as if they were not there, and count each.
+// And with no lidar mount in its config, it takes the mount from TF_STATIC (as cairn-import
+// writes it) or drops and counts the scans when there is none.
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
 
 #include "bus/log_file.h"
 #include "cairn/laser_scan_t.hpp"
 #include "cairn/process_status_t.hpp"
 #include "cairn/slam_status_t.hpp"
+#include "cairn/static_transform_t.hpp"
 #include "cairn/wheel_odometry_t.hpp"
 #include "support/log_messages.h"
 #include "support/process.h"
@@ -75,7 +80,62 @@ const cairn::channel_status_t* channel(const cairn::process_status_t& status, co
   return nullptr;
 }
 
+// `in` with T_base_link_laser = (x, 0, 0) on TF_STATIC first, as cairn-import writes it.
+void withMount(const std::string& in, const std::string& out_path, double x) {
+  bus::LogReader reader(in);
+  bus::LogWriter out(out_path);
+  bool first = true;
+  while (auto event = reader.next()) {
+    if (first) {
+      static_transform_t mount{};
+      mount.utime = event->utime;
+      mount.frame_id = "base_link";
+      mount.child_frame_id = "laser";
+      mount.x_m = x;
+      put(out, event->utime, "TF_STATIC", mount);
+      first = false;
+    }
+    out.write(event->utime, event->channel, event->data.data(), event->data.size());
+  }
+}
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 }  // namespace
+
+TEST_CASE("cairn-mapper without a mount in its config takes it from TF_STATIC, or drops and counts the scans") {
+  const std::string dir = testing::tempPath("mapper_tf_static", "dir");
+  std::filesystem::create_directories(dir);
+  const std::string sim = dir + "/sim.lcmlog", mounted = dir + "/mounted.lcmlog", config = dir + "/no_mount.yaml";
+  const auto bin = [](const std::string& name) { return testing::binDir() + "/cairn-" + name; };
+  REQUIRE(testing::runToEnd({bin("sim"), "--config", "configs/sim.yaml", "--duration", "15", "-o", sim}, dir + "/log.txt", 60s) == 0);
+  withMount(sim, mounted, 0.1);  // cairn-sim's mount, as configs/mapper/sim.yaml declares it
+  std::ofstream(config) << "extends: " << std::filesystem::absolute("configs/mapper/sim.yaml").string()
+                        << "\nprocess: {lidar_mount_xyyaw: []}\n";
+  const auto map = [&](const std::string& cfg, const std::string& in, const std::string& name) {
+    REQUIRE(testing::runToEnd({bin("mapper"), "--config", cfg, "--offline", in, "-o", dir + "/" + name + ".lcmlog",
+                               "--trajectory-out", dir + "/" + name + ".tum", "--trajectory-frame", "lidar"},
+                              dir + "/log.txt", 120s) == 0);
+  };
+  map("configs/mapper/sim.yaml", sim, "configured");
+  map(config, mounted, "from_tf_static");
+  map(config, sim, "no_mount");
+  const std::string configured = readAll(dir + "/configured.tum");
+  CHECK(!configured.empty());
+  CHECK(readAll(dir + "/from_tf_static.tum") == configured);  // the same mount, pose for pose
+
+  const auto status = testing::logMessages<cairn::process_status_t>(dir + "/no_mount.lcmlog", "STATUS_MAPPER");
+  REQUIRE(!status.empty());
+  const auto* scan = channel(status.back(), "LIDAR_SCAN");
+  REQUIRE(scan);
+  CHECK(scan->received > 0);
+  CHECK(scan->dropped == scan->received);
+  CHECK(testing::logMessages<cairn::slam_status_t>(dir + "/no_mount.lcmlog", "SLAM_STATUS").back().num_nodes == 0);
+  std::filesystem::remove_all(dir);
+}
 
 TEST_CASE("cairn-mapper maps on through absurd odometry, degenerate scans and a far-future stamp, and counts them") {
   const std::string dir = testing::tempPath("mapper_bad_input", "dir");

@@ -1,0 +1,21 @@
+# cairn-mapper on any log cairn-import wrote (ROS bags, CARMEN logs, the Kuemmerle benchmark,
+# MIT Killian, the Freiburg hospital): graph SLAM with configs/mapper.yaml's defaults, and the
+# lidar mount from the log's TF_STATIC (lidar_mount_xyyaw: []), so no log needs its own config.
+#   cairn-mapper --config configs/mapper/imported.yaml --offline IN.lcmlog -o OUT.lcmlog
+extends: ../mapper.yaml
+process:
+  scan_channel: LIDAR_SCAN
+  odometry_channel: ODOM_WHEEL
+  odometry_type: wheel_odometry_t
+  lidar_mount_xyyaw: []            # from TF_STATIC (base_link -> the scans' frame); set [x, y, yaw] to override
+  tf_static_channel: TF_STATIC
+  map_period_s: 2.0                # live: MAP every this many seconds of wall time
+  # Offline, MAP and TRAJECTORY (each grows with the map) go into the output log at most every
+  # this many seconds of log time, the final ones always: the output log stays within a few
+  # times the input (MIT Killian: see bench/mapping_scale).
+  offline_output_period_s: 60.0
+  map_resolution_m: 0.05
+  trajectory_period_s: 2.0
+  background_when_offline: false
+  odometry_wait_s: 0.5
+  deskew: {enabled: true, max_extrapolation_s: 0.05}   # sweeps without beam timing (imported logs) pass as recorded
