@@ -33,9 +33,8 @@ SimRun simulate(const std::string& sim_config, double duration_s, double map_res
   const auto world = sim::loadWorld(options.world);
   SimRun run;
   const auto& start = options.initial_pose_xyyaw;
-  run.map = localizer::worldMap(*world, Eigen::Vector2d(start[0], start[1]), map_resolution_m);
-  const auto& mount = options.lidar.mount_xyyaw;
-  run.T_base_laser = Pose2(mount[0], mount[1], mount[2]);
+  run.map = localizer::worldMap(*world, Eigen::Vector2d(start.x, start.y), map_resolution_m);
+  run.T_base_laser = options.lidar.mount_xyyaw.pose();
   const Utime t0 = 1'700'000'000'000'000;
   sim::Simulator simulator(options, world, t0);
   Collector collector(&run);

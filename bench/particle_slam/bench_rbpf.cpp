@@ -40,7 +40,7 @@ using namespace cairn;
 struct State {
   explicit State(const bench::RbpfMapperConfig& c)
       : config(c),
-        T_base_laser(c.process.lidar_mount_xyyaw[0], c.process.lidar_mount_xyyaw[1], c.process.lidar_mount_xyyaw[2]),
+        T_base_laser(c.process.lidar_mount_xyyaw.pose()),
         mapper(c.slam.rbpf),
         collator(c.process.odometry_wait_s) {}
   bench::RbpfMapperConfig config;

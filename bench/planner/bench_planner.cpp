@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
   const cairn::planning::Costmap costmap(grid, planner.navigator.costmap);
 
   nlohmann::json json;
-  const Eigen::Vector2d inside(sim_options.initial_pose_xyyaw[0], sim_options.initial_pose_xyyaw[1]);
+  const Eigen::Vector2d inside(sim_options.initial_pose_xyyaw.x, sim_options.initial_pose_xyyaw.y);
   json["planning"] = cairn::bench::planningTimes(costmap, planner.navigator.global_planner, inside, pairs, 1);
   const auto& p = json["planning"];
   std::cout << "## Global planning, " << pairs << " random pairs in the free space of " << sim_options.world.segments_file << " ("

@@ -38,11 +38,11 @@ nlohmann::json routeDeviation(const sim::SimOptions& sim_options, std::shared_pt
   sim::SimOptions drive = sim_options;
   drive.route.waypoints_xy_m.clear();  // the navigator commands the robot
   const std::vector<std::vector<double>>& route = sim_options.route.waypoints_xy_m;
-  const Pose2 T_world_odom(drive.initial_pose_xyyaw[0], drive.initial_pose_xyyaw[1], drive.initial_pose_xyyaw[2]);
+  const Pose2 T_world_odom = drive.initial_pose_xyyaw.pose();
   options.local_planner.limits.max_speed_mps = speed_mps;
   planning::Navigator navigator(options);
   navigator.setMap(grid);
-  const Pose2 T_laser = Pose2(drive.lidar.mount_xyyaw[0], drive.lidar.mount_xyyaw[1], drive.lidar.mount_xyyaw[2]);
+  const Pose2 T_laser = drive.lidar.mount_xyyaw.pose();
   const Utime start = 1'000'000'000'000'000;
   sim::Simulator simulator(drive, world, start);
   Sink sink;

@@ -10,6 +10,7 @@
 #include "calib/selection.h"
 #include "calib/sensor_effects.h"
 #include "core/angles.h"
+#include "core/options_check.h"
 
 namespace cairn::calib {
 namespace {
@@ -237,6 +238,7 @@ std::vector<Window> observedWindows(const PreparedData& data, const WindowOption
 
 CalibrationResult calibrate(const PreparedData& data, const DeclaredModel& declared,
                             const CalibrationOptions& options) {
+  options::check(options, "calibration options");  // options built in code are checked as a config is
   CalibrationResult result;
   const Predictor predictor(data.wheels, positionsAt(data.reference, data.wheels), declared.odometry.track_width_m,
                             &data.gyro);

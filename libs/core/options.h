@@ -28,6 +28,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/pose2.h"
+
 namespace cairn::options {
 
 class Error : public std::runtime_error {
@@ -79,6 +81,15 @@ struct Size {
   }
 };
 
+// An [x, y, yaw] option (m, m, rad: a sensor's mount, a start pose), written in YAML as a
+// list of three finite numbers and used as the Pose2 it yields.
+struct XyYaw {
+  double x = 0.0;
+  double y = 0.0;
+  double yaw = 0.0;
+  Pose2 pose() const { return Pose2(x, y, yaw); }
+};
+
 namespace detail {
 
 template <class T, class = void> struct HasVisit : std::false_type {};
@@ -99,6 +110,7 @@ template <class T> const char* typeName() {
   else if constexpr (std::is_floating_point_v<T>) return "a number";
   else if constexpr (std::is_same_v<T, std::string>) return "a string";
   else if constexpr (IsVector<T>::value) return "a list";
+  else if constexpr (std::is_same_v<T, XyYaw>) return "[x, y, yaw]";
   else return "a map";
 }
 
@@ -139,6 +151,13 @@ class Reader {
         read(node[i], path + "[" + std::to_string(i) + "]", element);
         value.push_back(std::move(element));
       }
+    } else if constexpr (std::is_same_v<T, XyYaw>) {
+      if (!node.IsSequence() || node.size() != 3) {
+        failAt(node.Mark(), path, "expected [x, y, yaw], a list of three numbers (m, m, rad)");
+      }
+      read(node[0], path + "[0]", value.x);
+      read(node[1], path + "[1]", value.y);
+      read(node[2], path + "[2]", value.yaw);
     } else {
       if (!node.IsScalar()) failAt(node.Mark(), path, std::string("expected ") + detail::typeName<T>());
       if (!convertScalar(node, value)) failAt(node.Mark(), path, std::string("expected ") + detail::typeName<T>() + ", got '" + node.Scalar() + "'");
@@ -203,6 +222,8 @@ class Writer {
       YAML::Node list(YAML::NodeType::Sequence);
       for (const auto& element : value) list.push_back(toNode(element));
       return list;
+    } else if constexpr (std::is_same_v<T, XyYaw>) {
+      return toNode(std::vector<double>{value.x, value.y, value.yaw});
     } else {
       return YAML::Node(value);
     }

@@ -36,6 +36,10 @@ class Checker {
       }
     } else if constexpr (detail::IsVector<T>::value) {
       for (size_t i = 0; i < value.size(); ++i) checkValue(value[i], path + "[" + std::to_string(i) + "]");
+    } else if constexpr (std::is_same_v<T, XyYaw>) {
+      checkValue(value.x, path + "[0]");
+      checkValue(value.y, path + "[1]");
+      checkValue(value.yaw, path + "[2]");
     } else if constexpr (std::is_floating_point_v<T>) {
       if (!std::isfinite(value)) throw Error(path + ": expected a finite number");
     }

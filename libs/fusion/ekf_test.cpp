@@ -4,6 +4,7 @@
 
 #include <Eigen/LU>
 
+#include "fusion/filter_factory.h"
 #include "fusion/testing_models.h"
 #include "fusion/ukf.h"
 #include "testing/catch.h"
@@ -81,6 +82,13 @@ TEST_CASE("a measurement beyond the Mahalanobis gate leaves the estimate unchang
   CHECK(outlier.nis > 9.0);
   CHECK(ekf.state().isZero());
   CHECK(ekf.update(h, Eigen::Vector2d(0.1, 0.0), s.R, 3.0, 0).accepted);
+}
+
+TEST_CASE("fusion filter options built in code with a wrong-sized list get options::Error, not a read past it") {
+  FilterOptions options;
+  options.initial_state = {0.0, 0.0, 0.0};
+  CHECK_THROWS_MATCHES(makeFilter(options), options::Error,
+                       Catch::Matchers::Message("fusion filter options: initial_state: expected 8 elements, got 3"));
 }
 
 }  // namespace cairn::fusion

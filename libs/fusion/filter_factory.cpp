@@ -1,5 +1,6 @@
 #include "fusion/filter_factory.h"
 
+#include "core/options_check.h"
 #include "fusion/adaptive_ukf.h"
 #include "fusion/ekf.h"
 #include "fusion/planar_motion_model.h"
@@ -13,6 +14,7 @@ StateVector toState(const std::vector<double>& values) { return StateVector(Eige
 }  // namespace
 
 std::unique_ptr<Filter> makeFilter(const FilterOptions& options) {
+  options::check(options, "fusion filter options");  // options built in code are checked as a config is
   auto model = std::make_shared<PlanarMotionModel>(toState(options.process_noise_density));
   std::unique_ptr<Filter> filter;
   if (options.type == "ukf") {

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/angles.h"
+#include "core/options_check.h"
 
 namespace cairn::landmarks {
 namespace {
@@ -49,14 +50,13 @@ bool LandmarkExtractorOptions::isValid(std::string* error) const {
 }
 
 LandmarkScan extractLandmarks(const LaserScan& scan, const LandmarkExtractorOptions& options, ExtractorCounts* counts) {
-  std::string error;
-  if (!options.isValid(&error)) throw std::invalid_argument("landmark extractor: " + error);
+  options::check(options, "landmark extractor options");  // options built in code are checked as a config is
   ExtractorCounts local;
   ExtractorCounts& c = counts ? *counts : local;
   c = ExtractorCounts{};
   LandmarkScan out;
   out.utime = scan.utime;
-  out.T_base_sensor = Pose2(options.mount_xyyaw[0], options.mount_xyyaw[1], options.mount_xyyaw[2]);
+  out.T_base_sensor = options.mount_xyyaw.pose();
   out.max_range_m = std::min<double>(options.max_range_m, scan.range_max_m);
   const size_t n = scan.size();
   if (n < 2 || scan.angles_rad.size() != n) return out;

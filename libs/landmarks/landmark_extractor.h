@@ -26,7 +26,7 @@ struct LandmarkExtractorOptions {
   double min_intensity = 0.0;       // > 0: reflectors only (the brightest return of the cluster reaches it)
   double range_sigma_m = 0.05;      // of the centre estimate, reported with every observation
   double bearing_sigma_rad = 0.01;
-  std::vector<double> mount_xyyaw{0.0, 0.0, 0.0};  // T_base_sensor
+  options::XyYaw mount_xyyaw{0.0, 0.0, 0.0};  // T_base_sensor
   template <class V> void visit(V& v) {
     v("min_range_m", min_range_m, options::Range(0.0, 1000.0));
     v("max_range_m", max_range_m, options::Range(0.01, 1000.0));
@@ -38,7 +38,7 @@ struct LandmarkExtractorOptions {
     v("min_intensity", min_intensity, options::AtLeast(0.0));
     v("range_sigma_m", range_sigma_m, options::Range(1e-4, 10.0));
     v("bearing_sigma_rad", bearing_sigma_rad, options::Range(1e-5, 1.0));
-    v("mount_xyyaw", mount_xyyaw, options::Size(3));
+    v("mount_xyyaw", mount_xyyaw);
   }
   bool isValid(std::string* error) const;
 };

@@ -111,7 +111,7 @@ TEST_CASE("the extractor reports its mount and refuses inconsistent options") {
   CHECK(out.T_base_sensor.x() == 0.3);
   CHECK(out.T_base_sensor.yaw() == Approx(0.05));
   o.min_range_m = 50.0;
-  CHECK_THROWS_AS(extractLandmarks(sweep({}, 5.0, kPi, 11), o), std::invalid_argument);
+  CHECK_THROWS_AS(extractLandmarks(sweep({}, 5.0, kPi, 11), o), options::Error);
 }
 
 }  // namespace cairn::landmarks

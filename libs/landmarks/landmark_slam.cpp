@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "core/options_check.h"
 #include "landmarks/ekf_slam.h"
 #include "landmarks/fastslam.h"
 
@@ -19,8 +20,7 @@ void UpdateSummary::add(const UpdateSummary& other) {
 }
 
 std::unique_ptr<LandmarkSlam> makeLandmarkSlam(const LandmarkSlamOptions& options, const Pose2& T_map_base) {
-  std::string error;
-  if (!options.association.isValid(&error)) throw std::invalid_argument("landmark slam: association: " + error);
+  options::check(options, "landmark slam options");  // options built in code are checked as a config is
   if (options.algorithm == "ekf") return std::make_unique<EkfSlam>(options, T_map_base);
   if (options.algorithm == "fastslam") return std::make_unique<FastSlam>(options, T_map_base);
   throw std::invalid_argument("landmark slam: unknown algorithm '" + options.algorithm + "' (ekf, fastslam)");

@@ -7,6 +7,7 @@
 #include <Eigen/Cholesky>
 
 #include "core/angles.h"
+#include "core/options_check.h"
 
 namespace cairn::localization {
 namespace {
@@ -17,7 +18,7 @@ constexpr double kGoodMatchFraction = 0.7;
 }  // namespace
 
 Amcl::Amcl(const AmclOptions& options, LocalizationMap map, UpdateGate gate)
-    : options_(options),
+    : options_(options::checked(options, "AMCL options")),
       map_(std::move(map)),
       sensor_(makeSensorModel(options.sensor, map_)),
       motion_(options.motion),

@@ -216,5 +216,11 @@ TEST_CASE("AMCL rejects bad initial poses and empty scans, keeping the last good
   CHECK_FALSE(amcl.estimate().stale);
 }
 
+TEST_CASE("AMCL options built in code with an out-of-range value get options::Error") {
+  AmclOptions options = smallFilter();
+  options.min_particles = 0;
+  CHECK_THROWS_AS(Amcl(options, testing::makeRoom(), UpdateGate{0.2, 0.2}), options::Error);
+}
+
 }  // namespace
 }  // namespace cairn::localization

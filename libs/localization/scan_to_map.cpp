@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/angles.h"
+#include "core/options_check.h"
 #include "localization/map_grid.h"
 
 namespace cairn::localization {
@@ -20,7 +21,7 @@ mapping::FastCorrelativeScanMatcherOptions wholeMap(const LocalizationMap& map, 
 }  // namespace
 
 ScanToMap::ScanToMap(const ScanToMapOptions& options, LocalizationMap map, UpdateGate gate)
-    : options_(options),
+    : options_(options::checked(options, "scan-to-map options")),
       map_(std::move(map)),
       gate_(gate),
       grid_(toProbabilityGrid(map_)),

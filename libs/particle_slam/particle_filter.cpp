@@ -7,6 +7,7 @@
 #include <Eigen/Cholesky>
 
 #include "core/angles.h"
+#include "core/options_check.h"
 #include "particle_slam/resampling.h"
 
 namespace cairn::particle_slam {
@@ -17,7 +18,7 @@ TrajectoryNode::~TrajectoryNode() {
 }
 
 ParticleFilter::ParticleFilter(const ParticleFilterOptions& options)
-    : options_(options),
+    : options_(options::checked(options, "particle filter options")),
       motion_(options.motion_model),
       matcher_(options.scan_matcher),
       rng_(static_cast<uint64_t>(options.seed)) {}

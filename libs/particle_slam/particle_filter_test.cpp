@@ -174,4 +174,11 @@ TEST_CASE("the filter is deterministic for one seed") {
   CHECK(a.mean_error_m != c.mean_error_m);
 }
 
+TEST_CASE("particle filter options built in code with an out-of-range value get options::Error") {
+  ParticleFilterOptions options;
+  options.num_particles = 0;
+  CHECK_THROWS_MATCHES(ParticleFilter(options), options::Error,
+                       Catch::Matchers::Message("particle filter options: num_particles: value 0 is out of range [1, 100000]"));
+}
+
 }  // namespace cairn::particle_slam

@@ -5,6 +5,7 @@
 #include <unordered_set>
 
 #include "core/angles.h"
+#include "core/options_check.h"
 
 namespace cairn::particle_slam {
 namespace {
@@ -16,7 +17,7 @@ constexpr double kGoodMatchFraction = 0.7;
 }  // namespace
 
 RbpfMapper::RbpfMapper(const RbpfOptions& options)
-    : options_(options),
+    : options_(options::checked(options, "particle filter mapper options")),
       filter_(options.filter),
       matcher_(options.filter.scan_matcher),
       refine_matcher_([&] {

@@ -1,5 +1,6 @@
 #include "planning/global_planner.h"
 
+#include "core/options_check.h"
 #include "planning/astar_planner.h"
 #include "planning/path_smoothing.h"
 #include "planning/rrt_connect_planner.h"
@@ -85,6 +86,7 @@ PlanResult SearchPlanner::plan(const Costmap& costmap, const Eigen::Vector2d& st
 }
 
 std::unique_ptr<GlobalPlanner> makeGlobalPlanner(const GlobalPlannerOptions& options) {
+  options::check(options, "global planner options");  // options built in code are checked as a config is
   if (options.planner == "astar") return std::make_unique<AStarPlanner>(options);
   auto rrt = std::make_unique<RrtConnectPlanner>(options);
   if (!options.fallback_to_astar) return rrt;

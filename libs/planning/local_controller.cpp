@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <limits>
 
+#include "core/options_check.h"
 #include "planning/potential_field_controller.h"
 #include "planning/pure_pursuit_controller.h"
 
 namespace cairn::planning {
 
 std::unique_ptr<LocalController> makeLocalController(const LocalControllerOptions& options) {
+  options::check(options, "local planner options");  // options built in code are checked as a config is
   if (options.controller == "pure_pursuit") return std::make_unique<PurePursuitController>(options.pure_pursuit, options.limits);
   return std::make_unique<PotentialFieldController>(options.potential_field, options.limits);
 }

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "core/angles.h"
+#include "core/options_check.h"
 #include "planning/path_smoothing.h"
 
 namespace cairn::planning {
@@ -22,7 +23,7 @@ bool sameMap(const OccupancyGrid& a, const OccupancyGrid& b) {
 }  // namespace
 
 Navigator::Navigator(const NavigatorOptions& options)
-    : options_(options),
+    : options_(options::checked(options, "navigator options")),
       global_(makeGlobalPlanner(options.global_planner)),
       local_(makeLocalController(options.local_planner)),
       limiter_(options.local_planner.limits),

@@ -364,4 +364,17 @@ TEST_CASE("an obstacle that comes within the robot's radius makes it back off, r
   CHECK(nav.step(0.1).vx_mps < 0.0);  // backs away from the obstacle ahead
 }
 
+TEST_CASE("navigator options built in code with an out-of-range value get options::Error") {
+  NavigatorOptions options = testOptions();
+  options.replan.deviation_m = 0.0;
+  CHECK_THROWS_MATCHES(Navigator(options), options::Error,
+                       Catch::Matchers::Message("navigator options: replan.deviation_m: value 0 is out of range [0.01, 100]"));
+  options = testOptions();
+  options.local_planner.controller = "dwa";
+  CHECK_THROWS_AS(makeLocalController(options.local_planner), options::Error);
+  options = testOptions();
+  options.global_planner.planner = "prm";
+  CHECK_THROWS_AS(makeGlobalPlanner(options.global_planner), options::Error);
+}
+
 }  // namespace cairn::planning

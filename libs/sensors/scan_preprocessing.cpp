@@ -6,6 +6,8 @@
 #include <map>
 #include <numeric>
 
+#include "core/options_check.h"
+
 namespace cairn::sensors {
 namespace {
 
@@ -254,6 +256,7 @@ std::vector<FeaturePoint> voxelFilter(const std::vector<FeaturePoint>& points, c
 
 ScanFeatures preprocessScan(LaserScan* scan, const PoseSource& poses, const Pose2& T_base_laser,
                             const ScanPreprocessingOptions& options, PreprocessingCounts* counts) {
+  options::check(options, "scan preprocessing options");  // options built in code are checked as a config is
   PreprocessingCounts local;
   local.invalid = removeInvalidBeams(scan, options.range);
   local.occluded = removeOccludedBeams(scan, options.occlusion);

@@ -34,7 +34,7 @@ struct EffectsOptions {
   double pwm_gain_scale = 1.0;  // tracked base: true speed per PWM unit
   std::vector<SlipRegion> slip_regions;
   // Lidar: true mount = declared mount * offset; measured = true * scale + bias.
-  std::vector<double> lidar_mount_offset_xyyaw{0.0, 0.0, 0.0};
+  options::XyYaw lidar_mount_offset_xyyaw{0.0, 0.0, 0.0};
   bool motion_distortion = true;  // beams captured over the sweep (false: all at once)
   // > 0: the beams are captured one after another, first to last, over this many seconds,
   // but the published scan carries no beam times (all zero), as a driver that does not
@@ -58,7 +58,7 @@ struct EffectsOptions {
     v("track_width_scale", track_width_scale, options::Range(0.5, 2.0));
     v("pwm_gain_scale", pwm_gain_scale, options::Range(0.5, 1.5));
     v("slip_regions", slip_regions);
-    v("lidar_mount_offset_xyyaw", lidar_mount_offset_xyyaw, options::Size(3));
+    v("lidar_mount_offset_xyyaw", lidar_mount_offset_xyyaw);
     v("motion_distortion", motion_distortion);
     v("unstamped_sweep_s", unstamped_sweep_s, options::Range(0.0, 1.0));
     v("range_scale", range_scale, options::Range(0.5, 1.5));

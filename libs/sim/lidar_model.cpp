@@ -33,9 +33,7 @@ LidarSpec LidarOptions::spec() const {
 LidarModel::LidarModel(LidarOptions options, const EffectsOptions& effects, uint32_t seed)
     : options_(std::move(options)),
       spec_(options_.spec()),
-      true_mount_(options_.declaredMount() * Pose2(effects.lidar_mount_offset_xyyaw[0],
-                                                  effects.lidar_mount_offset_xyyaw[1],
-                                                  effects.lidar_mount_offset_xyyaw[2])),
+      true_mount_(options_.declaredMount() * effects.lidar_mount_offset_xyyaw.pose()),
       range_scale_(effects.range_scale),
       range_bias_m_(effects.range_bias_m),
       latency_us_(secondsToUtime(effects.lidar_latency_s)),

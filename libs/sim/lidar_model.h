@@ -45,17 +45,17 @@ struct LidarOptions {
   double range_noise_m = 0.01;
   double dropout_probability = 0.0;
   double sunlight_probability = 0.0;  // a beam returns a random short range
-  std::vector<double> mount_xyyaw{0.0, 0.0, 0.0};  // declared T_base_laser
+  options::XyYaw mount_xyyaw{0.0, 0.0, 0.0};  // declared T_base_laser
   template <class V> void visit(V& v) {
     v("model", model, options::OneOf{"rplidar_a2", "sick_lms", "sick_lms_1deg", "hokuyo_urg", "custom"});
     v("custom", custom);
     v("range_noise_m", range_noise_m, options::Range(0.0, 1.0));
     v("dropout_probability", dropout_probability, options::Range(0.0, 1.0));
     v("sunlight_probability", sunlight_probability, options::Range(0.0, 1.0));
-    v("mount_xyyaw", mount_xyyaw, options::Size(3));
+    v("mount_xyyaw", mount_xyyaw);
   }
   LidarSpec spec() const;
-  Pose2 declaredMount() const { return Pose2(mount_xyyaw[0], mount_xyyaw[1], mount_xyyaw[2]); }
+  Pose2 declaredMount() const { return mount_xyyaw.pose(); }
 };
 
 // Builds one sweep beam by beam; the simulator calls castBeam as time reaches each

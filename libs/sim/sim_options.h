@@ -33,7 +33,7 @@ struct SimOptions {
   double encoder_rate_hz = 50.0;
   double ground_truth_rate_hz = 50.0;
   double cmd_timeout_s = 0.5;
-  std::vector<double> initial_pose_xyyaw{0.0, 0.0, 0.0};
+  options::XyYaw initial_pose_xyyaw{0.0, 0.0, 0.0};
   WorldOptions world;
   RobotOptions robot;
   LidarOptions lidar;
@@ -48,7 +48,7 @@ struct SimOptions {
     v("encoder_rate_hz", encoder_rate_hz, options::Range(0.1, 10000.0));
     v("ground_truth_rate_hz", ground_truth_rate_hz, options::Range(0.1, 10000.0));
     v("cmd_timeout_s", cmd_timeout_s, options::Range(0.01, 60.0));
-    v("initial_pose_xyyaw", initial_pose_xyyaw, options::Size(3));
+    v("initial_pose_xyyaw", initial_pose_xyyaw);
     v("world", world);
     v("robot", robot);
     v("lidar", lidar);

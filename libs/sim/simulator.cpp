@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "core/angles.h"
+#include "core/options_check.h"
 
 namespace cairn::sim {
 namespace {
@@ -13,6 +14,7 @@ Utime periodUs(double rate_hz) { return std::max<Utime>(1, secondsToUtime(1.0 / 
 }  // namespace
 
 std::shared_ptr<const World> loadWorld(const WorldOptions& options) {
+  options::check(options, "world options");  // options built in code are checked as a config is
   if (!options.map_yaml.empty()) return loadOccupancyMap(options.map_yaml);
   return std::make_shared<SegmentWorld>(loadSegmentFile(options.segments_file));
 }
@@ -26,7 +28,7 @@ sensors::DiffDriveParameters declaredOdometry(const RobotOptions& robot) {
 }
 
 Simulator::Simulator(const SimOptions& options, std::shared_ptr<const World> world, Utime start_utime)
-    : options_(options),
+    : options_(options::checked(options, "simulator options")),
       world_(std::move(world)),
       robot_(options.robot, options.effects),
       lidar_(options.lidar, options.effects, static_cast<uint32_t>(options.seed) * 3 + 1),
@@ -38,7 +40,7 @@ Simulator::Simulator(const SimOptions& options, std::shared_ptr<const World> wor
       start_utime_(start_utime),
       now_(start_utime),
       dt_us_(periodUs(options.physics_rate_hz)),
-      T_world_base_(options.initial_pose_xyyaw[0], options.initial_pose_xyyaw[1], options.initial_pose_xyyaw[2]) {
+      T_world_base_(options.initial_pose_xyyaw.pose()) {
   next_sweep_ = next_encoder_ = next_imu_ = next_gps_ = next_truth_ = next_sonar_ = last_imu_ = start_utime;
 }
 

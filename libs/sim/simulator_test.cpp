@@ -46,6 +46,7 @@ std::shared_ptr<const World> room() {
 
 SimOptions squareRoute() {
   SimOptions o;
+  o.world.segments_file = "room()";  // the world is passed built; its options still name one source
   o.initial_pose_xyyaw = {-4, -4, 0};
   o.route.waypoints_xy_m = {{-4, -4}, {4, -4}, {4, 4}, {-4, 4}};
   o.route.speed_mps = 0.6;
@@ -221,6 +222,17 @@ TEST_CASE("the same seed gives the same data") {
   const Recorder b = run(squareRoute(), 5.0);
   CHECK(a.scans.back().ranges_m == b.scans.back().ranges_m);
   CHECK(a.imu.back().angular_velocity_radps[2] == b.imu.back().angular_velocity_radps[2]);
+}
+
+TEST_CASE("simulator options built in code with an out-of-range or non-finite value get options::Error") {
+  SimOptions o = squareRoute();
+  o.physics_rate_hz = 1.0;
+  CHECK_THROWS_MATCHES(Simulator(o, room(), kStart), options::Error,
+                       Catch::Matchers::Message("simulator options: physics_rate_hz: value 1 is out of range [10, 100000]"));
+  o = squareRoute();
+  o.initial_pose_xyyaw.yaw = std::nan("");
+  CHECK_THROWS_MATCHES(Simulator(o, room(), kStart), options::Error,
+                       Catch::Matchers::Message("simulator options: initial_pose_xyyaw[2]: expected a finite number"));
 }
 
 }  // namespace cairn::sim

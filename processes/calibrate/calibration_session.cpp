@@ -36,8 +36,7 @@ Session::Session(const std::string& log_path, const std::string& config_dir, con
     if (name == "region_slip") continue;  // needs a box: proposed from the residuals
     calib::makeEffect(name, {});          // throws for an unknown name before any work is done
   }
-  const auto& m = mapper_.process.lidar_mount_xyyaw;
-  declared_ = calib::DeclaredModel{odometry_, Pose2(m[0], m[1], m[2]), config_.stack.lidar_latency_correction_s,
+  declared_ = calib::DeclaredModel{odometry_, mapper_.process.lidar_mount_xyyaw.pose(), config_.stack.lidar_latency_correction_s,
                                    config_.stack.lidar_range_scale, config_.stack.lidar_range_bias_m};
   input_ = readLogInput(log_path, config_.channels, mapper_.process.scan_channel, mapper_.process.odometry_channel,
                         odometry_);

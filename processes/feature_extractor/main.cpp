@@ -24,14 +24,14 @@ struct ProcessOptions {
   std::string odometry_channel = "ODOM_WHEEL";
   std::string filtered_channel = "SCAN_FILTERED";
   std::string features_channel = "SCAN_FEATURES";
-  std::vector<double> lidar_mount_xyyaw{0.0, 0.0, 0.0};  // T_base_laser
+  options::XyYaw lidar_mount_xyyaw{0.0, 0.0, 0.0};  // T_base_laser
   double odometry_wait_s = 0.5;  // a scan waits this long (in odometry time) for poses covering its sweep
   template <class V> void visit(V& v) {
     v("scan_channel", scan_channel);
     v("odometry_channel", odometry_channel);
     v("filtered_channel", filtered_channel);
     v("features_channel", features_channel);
-    v("lidar_mount_xyyaw", lidar_mount_xyyaw, options::Size(3));
+    v("lidar_mount_xyyaw", lidar_mount_xyyaw);
     v("odometry_wait_s", odometry_wait_s, options::Range(0.0, 5.0));
   }
 };
@@ -99,8 +99,7 @@ void drain(bus::Runtime& rt, State& state, bool all) {
 void attach(bus::Runtime& rt, const Options& options) {
   auto state = std::make_shared<State>();
   state->options = options;
-  const auto& m = options.process.lidar_mount_xyyaw;
-  state->T_base_laser = Pose2(m[0], m[1], m[2]);
+  state->T_base_laser = options.process.lidar_mount_xyyaw.pose();
   state->pending = sensors::SweepQueue<cairn::laser_scan_t>(options.process.odometry_wait_s);
   rt.bus().subscribe<cairn::wheel_odometry_t>(options.process.odometry_channel,
                                               [&rt, state](const cairn::wheel_odometry_t& msg) {

@@ -54,9 +54,8 @@ void onScan(bus::Runtime& rt, State& state, const cairn::laser_scan_t& msg) {
     return;
   }
   state.last_scan_utime = msg.utime;
-  const auto& m = p.lidar_mount_xyyaw;
   localization::BeamCounts counts;
-  const auto beams = localization::selectBeams(scan, Pose2(m[0], m[1], m[2]), state.options.localizer.beams, &counts);
+  const auto beams = localization::selectBeams(scan, p.lidar_mount_xyyaw.pose(), state.options.localizer.beams, &counts);
   state.beams_total.valid += counts.valid;
   state.beams_total.no_return += counts.no_return;
   state.beams_total.invalid += counts.invalid;
@@ -93,9 +92,8 @@ void start(State& state) {
   if (p.start == "global") {
     state.localizer->startGlobalLocalization();
   } else if (p.start == "pose") {
-    const auto& x = p.initial_pose_xyyaw;
     const auto& s = p.initial_sigma_xyyaw;
-    if (!state.localizer->setInitialPose(Pose2(x[0], x[1], x[2]), Eigen::Vector3d(s[0] * s[0], s[1] * s[1], s[2] * s[2]).asDiagonal())) {
+    if (!state.localizer->setInitialPose(p.initial_pose_xyyaw.pose(), Eigen::Vector3d(s[0] * s[0], s[1] * s[1], s[2] * s[2]).asDiagonal())) {
       spdlog::warn("localizer: configured {}; waiting for {}", state.localizer->status().last_problem,
                    p.initial_pose_channel);
     }

@@ -29,9 +29,9 @@ struct LocalizerChannels {
 struct ProcessOptions : LocalizerChannels {
   std::string map_file;  // map_server PGM+YAML or a cairn-mapper --save-state file (see localization::loadMap)
   std::string scan_channel = "LIDAR_SCAN";
-  std::vector<double> lidar_mount_xyyaw{0.0, 0.0, 0.0};  // T_base_laser
+  options::XyYaw lidar_mount_xyyaw{0.0, 0.0, 0.0};  // T_base_laser
   std::string start = "global";  // "global": search the whole map; "pose": initial_pose_xyyaw; "wait": INITIAL_POSE
-  std::vector<double> initial_pose_xyyaw{0.0, 0.0, 0.0};
+  options::XyYaw initial_pose_xyyaw{0.0, 0.0, 0.0};
   // Initial-pose uncertainty, also for an INITIAL_POSE whose covariance is all zero (the dashboard's).
   std::vector<double> initial_sigma_xyyaw{0.5, 0.5, 0.26};
   double max_odometry_gap_s = 0.5;  // a scan further than this from any odometry is dropped
@@ -39,9 +39,9 @@ struct ProcessOptions : LocalizerChannels {
     v("map_file", map_file);
     v("scan_channel", scan_channel);
     visitChannels(v);
-    v("lidar_mount_xyyaw", lidar_mount_xyyaw, options::Size(3));
+    v("lidar_mount_xyyaw", lidar_mount_xyyaw);
     v("start", start, options::OneOf{"global", "pose", "wait"});
-    v("initial_pose_xyyaw", initial_pose_xyyaw, options::Size(3));
+    v("initial_pose_xyyaw", initial_pose_xyyaw);
     v("initial_sigma_xyyaw", initial_sigma_xyyaw, options::Size(3));
     v("max_odometry_gap_s", max_odometry_gap_s, options::Range(0.0, 60.0));
   }

@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
       const auto options = cairn::options::loadFile<cairn::sim::SimOptions>(sim_config);
       const auto world = cairn::sim::loadWorld(options.world);
       const auto& start = options.initial_pose_xyyaw;
-      map = cairn::localizer::worldMap(*world, Eigen::Vector2d(start[0], start[1]), resolution_m);
+      map = cairn::localizer::worldMap(*world, Eigen::Vector2d(start.x, start.y), resolution_m);
     } else if (!log.empty()) {
       map = cairn::localizer::lastMapInLog(log, channel);
     } else {

@@ -42,8 +42,7 @@ struct DeskewCounts {
 struct State {
   State(const ProcessOptions& p, std::string name)
       : process(p), algorithm(std::move(name)), collator(p.odometry_wait_s), sweeps(p.odometry_wait_s) {
-    const auto& m = p.lidar_mount_xyyaw;
-    T_base_laser = Pose2(m[0], m[1], m[2]);
+    T_base_laser = p.lidar_mount_xyyaw.pose();
   }
   ProcessOptions process;
   Pose2 T_base_laser;

@@ -15,7 +15,7 @@ struct ProcessOptions {
   // The motion prior's message type: the wheels' wheel_odometry_t (ODOM_WHEEL), or fusion's
   // odometry_estimate_t (ODOM_ESTIMATE) or pose2_stamped_t (POSE_ODOM), both in the odom frame.
   std::string odometry_type = "wheel_odometry_t";
-  std::vector<double> lidar_mount_xyyaw{0.0, 0.0, 0.0};  // T_base_laser
+  options::XyYaw lidar_mount_xyyaw{0.0, 0.0, 0.0};  // T_base_laser
   double map_period_s = 2.0;           // MAP rendering and publishing
   double map_resolution_m = 0.05;
   double trajectory_period_s = 2.0;    // TRAJECTORY publishing
@@ -31,7 +31,7 @@ struct ProcessOptions {
     v("scan_channel", scan_channel);
     v("odometry_channel", odometry_channel);
     v("odometry_type", odometry_type, options::OneOf{"wheel_odometry_t", "odometry_estimate_t", "pose2_stamped_t"});
-    v("lidar_mount_xyyaw", lidar_mount_xyyaw, options::Size(3));
+    v("lidar_mount_xyyaw", lidar_mount_xyyaw);
     v("map_period_s", map_period_s, options::Range(0.1, 3600.0));
     v("map_resolution_m", map_resolution_m, options::Range(0.01, 1.0));
     v("trajectory_period_s", trajectory_period_s, options::Range(0.1, 3600.0));

@@ -17,7 +17,7 @@ PlannerNode::PlannerNode(bus::Runtime& rt, PlannerProcessOptions options)
     : rt_(rt),
       options_(std::move(options)),
       navigator_(options_.navigator),
-      T_base_laser_(options_.lidar_mount_xyyaw[0], options_.lidar_mount_xyyaw[1], options_.lidar_mount_xyyaw[2]) {
+      T_base_laser_(options_.lidar_mount_xyyaw.pose()) {
   if (!options_.map_file.empty()) {
     try {
       navigator_.setMap(planning::loadMapFile(options_.map_file));

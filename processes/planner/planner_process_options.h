@@ -36,13 +36,13 @@ struct ChannelOptions {
 struct PlannerProcessOptions {
   std::string map_file;  // a map_server PGM+YAML; empty: the map comes on channels.map
   double control_rate_hz = 20.0;
-  std::vector<double> lidar_mount_xyyaw{0.1, 0.0, 0.0};  // T_base_laser
+  options::XyYaw lidar_mount_xyyaw{0.1, 0.0, 0.0};  // T_base_laser
   ChannelOptions channels;
   planning::NavigatorOptions navigator;
   template <class V> void visit(V& v) {
     v("map_file", map_file);
     v("control_rate_hz", control_rate_hz, options::Range(1.0, 1000.0));
-    v("lidar_mount_xyyaw", lidar_mount_xyyaw, options::Size(3));
+    v("lidar_mount_xyyaw", lidar_mount_xyyaw);
     v("channels", channels);
     v("navigator", navigator);
   }

@@ -59,8 +59,8 @@ struct Stack {
   explicit Stack(int port_offset, const std::string& sim_config = kSimConfig)
       : bus("udpm://239.255.76.67:" + std::to_string(20000 + (getpid() + port_offset) % 20000) + "?ttl=0") {
     const auto sim_options = options::loadFile<sim::SimOptions>(sim_config);
-    p_world_odom = {sim_options.initial_pose_xyyaw[0], sim_options.initial_pose_xyyaw[1]};
-    REQUIRE(sim_options.initial_pose_xyyaw[2] == 0.0);  // the grid cannot rotate
+    p_world_odom = {sim_options.initial_pose_xyyaw.x, sim_options.initial_pose_xyyaw.y};
+    REQUIRE(sim_options.initial_pose_xyyaw.yaw == 0.0);  // the grid cannot rotate
     world = sim::loadWorld(sim_options.world);
     map = planner::toMsg(0, planner_test::worldGrid(sim_options.world.segments_file, -p_world_odom), true);
     bus.subscribe<cairn::planner_status_t>("PLANNER_STATUS", [this](const auto& msg) {
