@@ -89,14 +89,14 @@ Pgm readPgm(const std::string& path) {
 
 }  // namespace
 
-MapServerGrid readMapServer(const std::string& yaml_path) {
+core::GridMap readMapServer(const std::string& yaml_path) {
   YAML::Node yaml;
   try {
     yaml = options::parseYaml(options::readFile(yaml_path, kMaxMapYamlBytes), yaml_path);
   } catch (const options::Error& e) {
     throw std::runtime_error(e.what());
   }
-  MapServerGrid grid;
+  core::GridMap grid;
   double occupied = 0.65, free = 0.196;
   bool negate = false;
   std::string image;
@@ -131,10 +131,9 @@ MapServerGrid readMapServer(const std::string& yaml_path) {
   return grid;
 }
 
-void writeMapServer(const std::string& yaml_path, const MapServerGrid& grid) {
-  if (grid.cells.size() != static_cast<size_t>(grid.width) * static_cast<size_t>(grid.height)) {
-    throw std::runtime_error(yaml_path + ": grid has " + std::to_string(grid.cells.size()) + " cells, not width x height");
-  }
+void writeMapServer(const std::string& yaml_path, const core::GridMap& grid) {
+  std::string error;
+  if (!grid.isValid(&error)) throw std::runtime_error(yaml_path + ": " + error);
   const std::filesystem::path yaml(yaml_path);
   const std::filesystem::path pgm_path = std::filesystem::path(yaml).replace_extension(".pgm");
   std::ofstream pgm(pgm_path, std::ios::binary);

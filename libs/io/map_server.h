@@ -5,27 +5,19 @@
 // trinary grid: row-major, row 0 at origin_y_m (the image's bottom row), cells -1
 // unknown, 0 free, 100 occupied.
 
-#include <cstdint>
 #include <string>
-#include <vector>
+
+#include "core/grid_map.h"
 
 namespace cairn::io {
 
-struct MapServerGrid {
-  int width = 0;
-  int height = 0;
-  double resolution_m = 0.05;
-  double origin_x_m = 0.0;
-  double origin_y_m = 0.0;
-  std::vector<int8_t> cells;
-};
-
 // Throws std::runtime_error naming the file and the reason.
-MapServerGrid readMapServer(const std::string& yaml_path);
+core::GridMap readMapServer(const std::string& yaml_path);
 
 // Writes `yaml_path` and a binary PGM beside it (same stem), as map_saver does: cells
 // (-1 unknown, else 0..100 occupancy) become 0 (occupied, >= 65), 254 (free, <= 19)
-// or 205 (unknown or in between). Throws std::runtime_error when a file cannot be written.
-void writeMapServer(const std::string& yaml_path, const MapServerGrid& grid);
+// or 205 (unknown or in between). Throws std::runtime_error when a file cannot be written or
+// the grid is not valid (core::GridMap::isValid).
+void writeMapServer(const std::string& yaml_path, const core::GridMap& grid);
 
 }  // namespace cairn::io

@@ -10,7 +10,7 @@ namespace cairn::io {
 TEST_CASE("a map written as PGM+YAML reads back cell for cell, in map_server's trinary values") {
   const auto dir = std::filesystem::temp_directory_path() / "cairn_map_server_test";
   std::filesystem::create_directories(dir);
-  MapServerGrid grid;
+  core::GridMap grid;
   grid.width = 3;
   grid.height = 2;
   grid.resolution_m = 0.05;
@@ -19,7 +19,7 @@ TEST_CASE("a map written as PGM+YAML reads back cell for cell, in map_server's t
   grid.cells = {-1, 0, 100, 80, 10, 50};  // row 0 (bottom) then row 1
   const std::string yaml = (dir / "map.yaml").string();
   writeMapServer(yaml, grid);
-  const MapServerGrid back = readMapServer(yaml);
+  const core::GridMap back = readMapServer(yaml);
   CHECK(back.width == 3);
   CHECK(back.height == 2);
   CHECK(back.resolution_m == Approx(0.05));
@@ -34,11 +34,11 @@ TEST_CASE("a map written as PGM+YAML reads back cell for cell, in map_server's t
 }
 
 TEST_CASE("writing a grid whose cells do not match its size is refused") {
-  MapServerGrid grid;
+  core::GridMap grid;
   grid.width = 2;
   grid.height = 2;
   grid.cells = {0, 0, 0};
-  CHECK_THROWS_WITH(writeMapServer("/tmp/cairn_bad_map.yaml", grid), Catch::Contains("not width x height"));
+  CHECK_THROWS_WITH(writeMapServer("/tmp/cairn_bad_map.yaml", grid), Catch::Contains("3 cells for 2 x 2"));
 }
 
 TEST_CASE("a map of a device, an endless header or more pixels than the image holds is refused at once") {

@@ -1,5 +1,6 @@
 #include "localization/localization_map.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -10,59 +11,34 @@
 
 namespace cairn::localization {
 
-Eigen::Array2i LocalizationMap::cellOf(double x_m, double y_m) const {
-  return {static_cast<int>(std::floor((x_m - origin_x_m) / resolution_m)),
-          static_cast<int>(std::floor((y_m - origin_y_m) / resolution_m))};
-}
-
-Eigen::Vector2d LocalizationMap::cellCenter(int x, int y) const {
-  return {origin_x_m + (x + 0.5) * resolution_m, origin_y_m + (y + 0.5) * resolution_m};
-}
-
 bool LocalizationMap::isFreeAt(double x_m, double y_m) const {
   if (!std::isfinite(x_m) || !std::isfinite(y_m)) return false;
   const Eigen::Array2i cell = cellOf(x_m, y_m);
   return free(cell.x(), cell.y());
 }
 
-Eigen::Vector2d LocalizationMap::center() const {
-  return {origin_x_m + 0.5 * width * resolution_m, origin_y_m + 0.5 * height * resolution_m};
-}
+namespace {
 
-bool LocalizationMap::isValid(std::string* error) const {
-  if (width <= 0 || height <= 0) {
+// A map a robot can localize on: a valid grid, not empty, with a free cell.
+bool usable(const LocalizationMap& map, std::string* error) {
+  if (map.empty()) {
     *error = "the map is empty";
     return false;
   }
-  if (cells.size() != static_cast<size_t>(width) * static_cast<size_t>(height)) {
-    *error = "the map has " + std::to_string(cells.size()) + " cells for " + std::to_string(width) + " x " +
-             std::to_string(height);
+  if (!map.isValid(error)) return false;
+  if (std::find(map.cells.begin(), map.cells.end(), 0) == map.cells.end()) {
+    *error = "the map has no free cell";
     return false;
   }
-  if (!(resolution_m > 0.0) || !std::isfinite(origin_x_m) || !std::isfinite(origin_y_m)) {
-    *error = "the map has a bad resolution or origin";
-    return false;
-  }
-  for (int8_t c : cells) {
-    if (c == 0) return true;
-  }
-  *error = "the map has no free cell";
-  return false;
+  return true;
 }
-
-namespace {
 
 // The map the mapper's --map-out would have written from this state, as read back from it.
 LocalizationMap fromMapState(const std::string& path) {
-  const mapping::OccupancyGrid grid = mapping::renderMapState(mapping::loadMapState(path));
-  return fromOccupancyPercent(grid.width, grid.height, grid.resolution_m, grid.T_map_origin.x(), grid.T_map_origin.y(),
-                              grid.cells);
+  return fromOccupancyPercent(mapping::renderMapState(mapping::loadMapState(path)));
 }
 
-LocalizationMap fromMapServer(const std::string& path) {
-  io::MapServerGrid grid = io::readMapServer(path);
-  return {grid.width, grid.height, grid.resolution_m, grid.origin_x_m, grid.origin_y_m, std::move(grid.cells)};
-}
+LocalizationMap fromMapServer(const std::string& path) { return {io::readMapServer(path)}; }
 
 }  // namespace
 
@@ -71,7 +47,7 @@ MapLoadResult loadMap(const std::string& path) {
   try {
     LocalizationMap map = mapping::isMapStateFile(path) ? fromMapState(path) : fromMapServer(path);
     std::string error;
-    if (!map.isValid(&error)) {
+    if (!usable(map, &error)) {
       result.error = path + ": " + error;
       return result;
     }
@@ -82,11 +58,10 @@ MapLoadResult loadMap(const std::string& path) {
   return result;
 }
 
-LocalizationMap fromOccupancyPercent(int width, int height, double resolution_m, double origin_x_m, double origin_y_m,
-                                     const std::vector<int8_t>& cells, int occupied_percent, int free_percent) {
-  LocalizationMap map{width, height, resolution_m, origin_x_m, origin_y_m, {}};
-  map.cells.reserve(cells.size());
-  for (int8_t c : cells) {
+LocalizationMap fromOccupancyPercent(const core::GridMap& grid, int occupied_percent, int free_percent) {
+  LocalizationMap map{{grid.width, grid.height, grid.resolution_m, grid.origin_x_m, grid.origin_y_m, {}}};
+  map.cells.reserve(grid.cells.size());
+  for (int8_t c : grid.cells) {
     if (c < 0) map.cells.push_back(-1);
     else if (c >= occupied_percent) map.cells.push_back(100);
     else if (c <= free_percent) map.cells.push_back(0);

@@ -64,8 +64,7 @@ TEST_CASE("a mapper state loads as the same map as the mapper's PGM+YAML export"
   mapping::saveMapState(dir + "/loop.state", slam.captureState());
   // What cairn-mapper --map-out writes.
   const mapping::OccupancyGrid grid = slam.occupancyGrid();
-  io::writeMapServer(dir + "/loop.yaml",
-                     {grid.width, grid.height, grid.resolution_m, grid.T_map_origin.x(), grid.T_map_origin.y(), grid.cells});
+  io::writeMapServer(dir + "/loop.yaml", grid);
 
   const MapLoadResult from_state = loadMap(dir + "/loop.state");
   const MapLoadResult from_yaml = loadMap(dir + "/loop.yaml");

@@ -42,8 +42,8 @@ void requireSameGrid(const OccupancyGrid& a, const OccupancyGrid& b) {
   CHECK(a.width == b.width);
   CHECK(a.height == b.height);
   CHECK(a.resolution_m == b.resolution_m);
-  CHECK(a.T_map_origin.x() == b.T_map_origin.x());
-  CHECK(a.T_map_origin.y() == b.T_map_origin.y());
+  CHECK(a.origin_x_m == b.origin_x_m);
+  CHECK(a.origin_y_m == b.origin_y_m);
   CHECK(a.cells == b.cells);
 }
 

@@ -59,7 +59,8 @@ std::optional<Layout> layoutOf(const std::vector<Box>& boxes, double resolution_
   layout.min = all.min;
   layout.width = static_cast<int>(std::ceil((all.max.x() - all.min.x()) / resolution_m)) + 1;
   layout.height = static_cast<int>(std::ceil((all.max.y() - all.min.y()) / resolution_m)) + 1;
-  map.T_map_origin = Pose2(layout.min.x(), layout.min.y(), 0.0);
+  map.origin_x_m = layout.min.x();
+  map.origin_y_m = layout.min.y();
   map.width = layout.width;
   map.height = layout.height;
   return layout;

@@ -16,8 +16,8 @@ TEST_CASE("occupancy grid fuses placed submaps in map_server layout") {
   const OccupancyGrid map = renderOccupancyGrid({submap, submap}, {Pose2(), Pose2(0.0, 0.0, kPi / 2)}, 0.05);
   REQUIRE(map.width > 0);
   auto valueAt = [&](double x, double y) {
-    const int cx = static_cast<int>(std::floor((x - map.T_map_origin.x()) / map.resolution_m));
-    const int cy = static_cast<int>(std::floor((y - map.T_map_origin.y()) / map.resolution_m));
+    const int cx = static_cast<int>(std::floor((x - map.origin_x_m) / map.resolution_m));
+    const int cy = static_cast<int>(std::floor((y - map.origin_y_m) / map.resolution_m));
     return static_cast<int>(map.at(cx, cy));
   };
   CHECK(valueAt(1.01, 0.01) > 70);
@@ -26,8 +26,8 @@ TEST_CASE("occupancy grid fuses placed submaps in map_server layout") {
   CHECK(valueAt(0.5, 0.01) >= 0);
   CHECK(valueAt(0.7, 0.7) == -1);
   // The box of known cells: the rotated ray runs along x in [-0.05, 0), the first along y in [0, 0.05).
-  CHECK(map.T_map_origin.x() == Approx(-0.05).margin(1e-6));
-  CHECK(map.T_map_origin.y() == Approx(0.0).margin(1e-6));
+  CHECK(map.origin_x_m == Approx(-0.05).margin(1e-6));
+  CHECK(map.origin_y_m == Approx(0.0).margin(1e-6));
 }
 
 namespace {
@@ -46,8 +46,8 @@ RangeData ringScan(const Eigen::Vector2f& center, float radius, float phase) {
 void requireSameGrid(const OccupancyGrid& a, const OccupancyGrid& b) {
   REQUIRE(a.width == b.width);
   REQUIRE(a.height == b.height);
-  REQUIRE(a.T_map_origin.x() == b.T_map_origin.x());
-  REQUIRE(a.T_map_origin.y() == b.T_map_origin.y());
+  REQUIRE(a.origin_x_m == b.origin_x_m);
+  REQUIRE(a.origin_y_m == b.origin_y_m);
   REQUIRE(a.resolution_m == b.resolution_m);
   size_t num_different = 0;
   size_t num_known = 0;

@@ -129,7 +129,8 @@ mapping::OccupancyGrid CowGrid::toOccupancyGrid() const {
   if (min_x > max_x) return grid;
   grid.width = max_x - min_x + 1;
   grid.height = max_y - min_y + 1;
-  grid.T_map_origin = Pose2(min_x * resolution_, min_y * resolution_, 0.0);
+  grid.origin_x_m = min_x * resolution_;
+  grid.origin_y_m = min_y * resolution_;
   grid.cells.assign(static_cast<size_t>(grid.width) * grid.height, -1);
   for (int y = 0; y < grid.height; ++y) {
     for (int x = 0; x < grid.width; ++x) {

@@ -15,11 +15,6 @@ bool isFinal(PlanStatus status) {
   return status == PlanStatus::kGoalOutsideMap || status == PlanStatus::kInvalidInput || status == PlanStatus::kNoMap;
 }
 
-bool sameMap(const OccupancyGrid& a, const OccupancyGrid& b) {
-  return a.width == b.width && a.height == b.height && a.resolution_m == b.resolution_m && a.origin_x_m == b.origin_x_m &&
-         a.origin_y_m == b.origin_y_m && a.cells == b.cells;
-}
-
 }  // namespace
 
 Navigator::Navigator(const NavigatorOptions& options)
@@ -38,7 +33,7 @@ bool Navigator::setMap(const OccupancyGrid& grid) {
     status_.reason = "map rejected: " + error;
     return false;
   }
-  if (sameMap(grid, grid_)) return true;  // a mapper republishing the same map changes nothing
+  if (grid == grid_) return true;  // a mapper republishing the same map changes nothing
   grid_ = grid;
   static_costmap_ = Costmap(grid, options_.costmap);
   if (!goal_) return true;

@@ -1,25 +1,14 @@
 #pragma once
 
-#include <cstdint>
 #include <string>
-#include <vector>
+
+#include "core/grid_map.h"
 
 namespace cairn::planning {
 
-// A static occupancy grid in map_server layout: row-major, row 0 at origin_y_m, cells
-// -1 unknown or 0..100 occupancy percent. The origin is the corner of cell (0, 0).
-struct OccupancyGrid {
-  int width = 0;
-  int height = 0;
-  double resolution_m = 0.05;
-  double origin_x_m = 0.0;
-  double origin_y_m = 0.0;
-  std::vector<int8_t> cells;
-
-  bool empty() const { return width <= 0 || height <= 0; }
-  // False with a reason for sizes that disagree, a bad resolution or out-of-range cells.
-  bool isValid(std::string* error) const;
-};
+// The static map the planner plans on: the stack's one grid (map_server layout, cells -1
+// unknown or 0..100 occupancy percent).
+using OccupancyGrid = core::GridMap;
 
 // Loads a map_server PGM (P5/P2) + YAML map (image, resolution, origin, negate,
 // occupied_thresh, free_thresh). Throws std::runtime_error naming the file and reason.

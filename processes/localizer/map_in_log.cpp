@@ -18,11 +18,10 @@ localization::LocalizationMap lastMapInLog(const std::string& log_path, const st
     if (bus::decodeEvent(event->data, &msg)) last = std::move(msg);
   }
   if (!last) throw std::runtime_error(log_path + ": no " + channel + " message");
-  std::vector<int8_t> cells;
+  core::GridMap grid{last->width, last->height, last->resolution_m, last->origin_x_m, last->origin_y_m, {}};
   std::string error;
-  if (!bus::gridCells(*last, &cells, &error)) throw std::runtime_error(log_path + ": " + channel + ": " + error);
-  return localization::fromOccupancyPercent(last->width, last->height, last->resolution_m, last->origin_x_m,
-                                            last->origin_y_m, cells);
+  if (!bus::gridCells(*last, &grid.cells, &error)) throw std::runtime_error(log_path + ": " + channel + ": " + error);
+  return localization::fromOccupancyPercent(grid);
 }
 
 }  // namespace cairn::localizer

@@ -78,9 +78,9 @@ cairn::occupancy_grid_t toMsg(Utime utime, const mapping::OccupancyGrid& grid) {
   bus::GridHeader header;
   header.utime = utime;
   header.resolution_m = grid.resolution_m;
-  header.origin_x_m = grid.T_map_origin.x();
-  header.origin_y_m = grid.T_map_origin.y();
-  header.origin_yaw_rad = grid.T_map_origin.yaw();
+  header.origin_x_m = grid.origin_x_m;
+  header.origin_y_m = grid.origin_y_m;
+  header.origin_yaw_rad = 0.0;  // grids are not rotated
   header.width = grid.width;
   header.height = grid.height;
   return bus::toGridMsg(header, grid.cells);
@@ -216,14 +216,7 @@ void onScan(bus::Runtime& rt, State& state, const cairn::laser_scan_t& msg) {
 }
 
 void writeMap(const mapping::OccupancyGrid& grid, const std::string& path) {
-  io::MapServerGrid out;
-  out.width = grid.width;
-  out.height = grid.height;
-  out.resolution_m = grid.resolution_m;
-  out.origin_x_m = grid.T_map_origin.x();
-  out.origin_y_m = grid.T_map_origin.y();
-  out.cells = grid.cells;
-  io::writeMapServer(path, out);
+  io::writeMapServer(path, grid);
   spdlog::info("mapper: wrote a {}x{} map to {}", grid.width, grid.height, path);
 }
 
