@@ -1,6 +1,7 @@
 #include "calibration_session.h"
 
 #include <filesystem>
+#include <stdexcept>
 
 #include <spdlog/spdlog.h>
 
@@ -36,8 +37,11 @@ Session::Session(const std::string& log_path, const std::string& config_dir, con
     if (name == "region_slip") continue;  // needs a box: proposed from the residuals
     calib::makeEffect(name, {});          // throws for an unknown name before any work is done
   }
-  const auto& m = mapper_.process.lidar_mount_xyyaw;
-  declared_ = calib::DeclaredModel{odometry_, Pose2(m[0], m[1], m[2]), config_.stack.lidar_latency_correction_s,
+  // The calibrator needs the declared mount itself (it estimates corrections to it): an empty
+  // one (the mapper's "from TF_STATIC") is a configuration error here.
+  const auto mount = mapper_.process.declaredMount();
+  if (!mount) throw std::runtime_error("mapper.yaml: process.lidar_mount_xyyaw must be declared ([x, y, yaw]) for calibration");
+  declared_ = calib::DeclaredModel{odometry_, *mount, config_.stack.lidar_latency_correction_s,
                                    config_.stack.lidar_range_scale, config_.stack.lidar_range_bias_m};
   input_ = readLogInput(log_path, config_.channels, mapper_.process.scan_channel, mapper_.process.odometry_channel,
                         odometry_);

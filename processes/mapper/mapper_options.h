@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/options.h"
+#include "core/pose2.h"
 #include "sensors/scan_preprocessing.h"
 #include "slam/mapper_factory.h"
 
@@ -44,6 +45,12 @@ struct ProcessOptions {
   // time offsets are all zero (the imported Kuemmerle logs, SCAN_FILTERED, cairn-calibrate's
   // de-skewed logs) pass unchanged.
   sensors::DeskewOptions deskew;
+  // The configured mount; nullopt when the config leaves it to TF_STATIC.
+  std::optional<Pose2> declaredMount() const {
+    const auto& m = lidar_mount_xyyaw;
+    if (m.size() != 3) return std::nullopt;
+    return Pose2(m[0], m[1], m[2]);
+  }
   template <class V> void visit(V& v) {
     v("scan_channel", scan_channel);
     v("odometry_channel", odometry_channel);
