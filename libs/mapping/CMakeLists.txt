@@ -10,7 +10,7 @@ cairn_library(mapping
     relative_pose_cost.cpp sparse_pose_adjustment.cpp
     constraint_builder.cpp pose_graph.cpp local_slam.cpp occupancy_grid.cpp mapper_interface.cpp graph_slam.cpp
     pose_graph_2d.cpp sesync_objective.cpp chordal_initialization.cpp scan_collator.cpp scan_to_scan_matcher.cpp
-    map_state.cpp map_state_decode.cpp slam_state.cpp
+    map_state.cpp map_state_decode.cpp
   DEPS cairn::core Ceres::ceres Eigen3::Eigen)
 target_link_libraries(cairn_mapping PRIVATE msgpackc-cxx)  # map_state.cpp only; the header has no msgpack
 target_include_directories(cairn_mapping PRIVATE ${NANOFLANN_INCLUDE_DIR})

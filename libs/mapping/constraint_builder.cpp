@@ -44,4 +44,21 @@ std::optional<LoopClosure> ConstraintBuilder::search(const Submap& submap, const
   return match(*matcher, submap, T_global_submap.between(T_global_node), points_node);
 }
 
+std::vector<SubmapSamplerCounts> ConstraintBuilder::samplerCounts() const {
+  std::vector<SubmapSamplerCounts> counts;
+  for (const auto& [id, per_submap] : per_submap_) {
+    counts.push_back({id, per_submap.sampler.numPulses(), per_submap.sampler.numSamples()});
+  }
+  return counts;
+}
+
+void ConstraintBuilder::restoreCounters(const std::vector<SubmapSamplerCounts>& counts, int num_searches) {
+  per_submap_.clear();
+  for (const SubmapSamplerCounts& c : counts) {
+    per_submap_.try_emplace(c.submap, PerSubmap{FixedRatioSampler(options_.sampling_ratio, c.num_pulses, c.num_samples),
+                                                nullptr});
+  }
+  num_searches_ = num_searches;
+}
+
 }  // namespace cairn::mapping

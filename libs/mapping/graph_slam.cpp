@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/options_check.h"
+#include "mapping/map_state.h"
 
 namespace cairn::mapping {
 
@@ -183,6 +184,49 @@ MapperStatus GraphSlam::status() const {
   status.num_optimizations = snapshot->num_optimizations;
   status.last_optimization_s = snapshot->last_optimization_s;
   return status;
+}
+
+namespace {
+
+// Local SLAM's own copies of the active submaps (oldest first): it keeps filling them.
+ActiveSubmaps restoreActiveSubmaps(const MapState& state) {
+  std::vector<std::shared_ptr<Submap>> active;
+  for (int id : state.local_slam.active_submaps) {
+    active.push_back(std::make_shared<Submap>(*state.pose_graph.submaps[static_cast<size_t>(id)].submap));
+  }
+  return ActiveSubmaps(state.options.local_slam.submaps, std::move(active),
+                       static_cast<int>(state.pose_graph.submaps.size()));
+}
+
+}  // namespace
+
+GraphSlam::GraphSlam(const MapState& state, const GraphSlamOptions& options)
+    : options_(options::checked(options, "graph SLAM options")),
+      local_slam_(options.local_slam, state.local_slam.motion_filter, restoreActiveSubmaps(state), state.local_slam.last_node),
+      pose_graph_(options.pose_graph, state.pose_graph, local_slam_.activeSubmaps().submaps()),
+      odometry_(state.odometry.begin(), state.odometry.end()),
+      num_dropped_scans_(state.num_dropped_scans),
+      num_scans_without_odometry_(state.num_scans_without_odometry),
+      last_odometry_at_scan_(state.last_odometry_at_scan) {
+  for (const NodeData& node : state.pose_graph.nodes) nodes_.push_back({node.utime, node.T_local_node});
+  for (const ScanData& scan : state.scans) scans_.push_back({scan.utime, scan.T_local_base, scan.nearest_node});
+  for (const SubmapData& s : state.pose_graph.submaps) submaps_.push_back(s.submap);
+  for (const auto& submap : local_slam_.activeSubmaps().submaps()) submaps_[static_cast<size_t>(submap->id())] = submap;
+}
+
+MapState GraphSlam::captureState() {
+  MapState state;
+  state.options = options_;
+  state.pose_graph = pose_graph_.captureState();
+  state.local_slam.motion_filter = local_slam_.motionFilterState();
+  state.local_slam.last_node = local_slam_.lastNode();
+  for (const auto& submap : local_slam_.activeSubmaps().submaps()) state.local_slam.active_submaps.push_back(submap->id());
+  state.odometry.assign(odometry_.begin(), odometry_.end());
+  for (const ScanRecord& scan : scans_) state.scans.push_back({scan.utime, scan.T_local_base, scan.nearest_node});
+  state.num_dropped_scans = num_dropped_scans_;
+  state.num_scans_without_odometry = num_scans_without_odometry_;
+  state.last_odometry_at_scan = last_odometry_at_scan_;
+  return state;
 }
 
 }  // namespace cairn::mapping

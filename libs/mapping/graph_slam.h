@@ -35,7 +35,7 @@ class GraphSlam : public Mapper {
   OccupancyGrid occupancyGrid() const override;
   MapperStatus status() const override;
 
-  // Persistence (map_state.h, slam_state.cpp): graph SLAM continuing from a saved state
+  // Persistence (map_state.h): graph SLAM continuing from a saved state
   // (`options` normally state.options), and the whole state (Mapper::captureState).
   GraphSlam(const MapState& state, const GraphSlamOptions& options);
   bool savesState() const override { return true; }

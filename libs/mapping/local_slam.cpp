@@ -14,6 +14,14 @@ LocalSlam::LocalSlam(const LocalSlamOptions& options)
       motion_filter_(options.motion_filter),
       active_submaps_(options.submaps) {}
 
+LocalSlam::LocalSlam(const LocalSlamOptions& options, const MotionFilterState& motion_filter,
+                     ActiveSubmaps active_submaps, std::optional<NodeScan> last_node)
+    : LocalSlam(options) {
+  last_node_ = std::move(last_node);
+  motion_filter_ = MotionFilter(options.motion_filter, motion_filter);
+  active_submaps_ = std::move(active_submaps);
+}
+
 RangeData LocalSlam::filterRanges(const RangeData& scan_base) const {
   RangeData filtered;
   filtered.origin = scan_base.origin;

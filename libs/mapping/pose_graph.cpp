@@ -4,6 +4,8 @@
 #include <atomic>
 #include <chrono>
 
+#include "mapping/map_state.h"
+
 namespace cairn::mapping {
 
 PoseGraph::PoseGraph(const PoseGraphOptions& options)
@@ -277,6 +279,56 @@ void PoseGraph::publish() {
   std::lock_guard<std::mutex> lock(snapshot_mutex_);
   snapshot_ = std::move(snapshot);
   if (lagged()) history_.emplace_back(num_worker_nodes_, snapshot_);
+}
+
+namespace {
+
+// Unfinished submaps keep changing while mapping goes on: the state gets its own copy.
+std::shared_ptr<const Submap> stableCopy(const std::shared_ptr<const Submap>& submap) {
+  return submap->finished() ? submap : std::make_shared<const Submap>(*submap);
+}
+
+}  // namespace
+
+PoseGraph::PoseGraph(const PoseGraphOptions& options, const PoseGraphState& state,
+                     const std::vector<std::shared_ptr<Submap>>& active_submaps)
+    : PoseGraph(options) {
+  std::lock_guard<std::mutex> lock(queue_mutex_);  // the worker reads its state only after taking this lock
+  for (const NodeData& n : state.nodes) {
+    nodes_.push_back({n.utime, n.T_local_node, n.T_global_node, n.points_node, n.submaps, n.T_previous_node});
+  }
+  for (const SubmapData& s : state.submaps) submaps_.push_back({s.submap, s.T_global_submap, s.submap->finished()});
+  for (const auto& submap : active_submaps) submaps_[static_cast<size_t>(submap->id())].submap = submap;
+  for (const ConstraintData& c : state.constraints) {
+    constraints_.push_back({c.submap, c.node, c.T_submap_node, c.loop_closure});
+  }
+  constraint_builder_.restoreCounters(state.samplers, state.num_loop_closure_searches);
+  T_global_local_ = state.T_global_local;
+  nodes_since_optimization_ = state.nodes_since_optimization;
+  num_optimizations_ = state.num_optimizations;
+  num_loop_closures_dropped_ = state.num_loop_closures_dropped;
+  last_optimization_s_ = state.last_optimization_s;
+  publish();
+}
+
+PoseGraphState PoseGraph::captureState() {
+  std::unique_lock<std::mutex> lock(queue_mutex_);
+  // Held to the end: the worker takes no new work while the state is copied.
+  queue_changed_.wait(lock, [this] { return queue_.empty() && !busy_; });
+  PoseGraphState state;
+  for (const NodeState& n : nodes_) {
+    state.nodes.push_back({n.utime, n.T_local_node, n.T_global_node, n.points, n.submaps, n.T_previous_node});
+  }
+  for (const SubmapState& s : submaps_) state.submaps.push_back({stableCopy(s.submap), s.T_global_submap});
+  for (const Constraint& c : constraints_) state.constraints.push_back({c.submap, c.node, c.T_submap_node, c.loop_closure});
+  state.samplers = constraint_builder_.samplerCounts();
+  state.T_global_local = T_global_local_;
+  state.nodes_since_optimization = nodes_since_optimization_;
+  state.num_optimizations = num_optimizations_;
+  state.num_loop_closure_searches = constraint_builder_.numSearches();
+  state.num_loop_closures_dropped = num_loop_closures_dropped_;
+  state.last_optimization_s = last_optimization_s_;
+  return state;
 }
 
 }  // namespace cairn::mapping

@@ -110,7 +110,7 @@ class PoseGraph {
   void runFinalOptimization();
   std::shared_ptr<const PoseGraphSnapshot> snapshot() const;
 
-  // Persistence (map_state.h, slam_state.cpp): a graph restored from a saved state, and a
+  // Persistence (map_state.h): a graph restored from a saved state, and a
   // copy of the whole graph taken once queued nodes are processed. `active_submaps` (local
   // SLAM's, which it keeps filling) replace the state's submaps of the same id.
   PoseGraph(const PoseGraphOptions& options, const PoseGraphState& state,
