@@ -14,6 +14,9 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(CAIRN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CAIRN_WERROR "Treat warnings as errors" OFF)
+# The recorded data (its README.md describes every recording) of the tests labelled data and of the
+# benches, which skip (exit 77) where it is absent; bench/lib.sh has the same default.
+set(CAIRN_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Folder of the recorded data (tests labelled data, benches)")
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow=local -Wnon-virtual-dtor)
 if(CAIRN_WERROR)
@@ -38,6 +41,11 @@ include(CTest)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(CairnHelpers)
 include(AddSubdirectories)
+
+# CAIRN_DATA_DIR as a string literal for the C++ tests and benches that read the data.
+add_library(cairn_data_dir INTERFACE)
+target_compile_definitions(cairn_data_dir INTERFACE CAIRN_DATA_DIR="${CAIRN_DATA_DIR}")
+add_library(cairn::data_dir ALIAS cairn_data_dir)
 
 add_subdirectory(lcmtypes)
 add_subdirectory(libs)

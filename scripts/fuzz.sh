@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # scripts/fuzz.sh [SECONDS_PER_TARGET [TARGET...]]: builds the libFuzzer targets of tests/fuzz
 # (clang, ASan + UBSan) into build-fuzz/, makes seed corpora from small slices of
-# ../shared/data (CAIRN_DATA to use another folder), runs each target for SECONDS_PER_TARGET
+# the data folder (CAIRN_DATA_DIR, bench/lib.sh), runs each target for SECONDS_PER_TARGET
 # (default 60) and prints a table of executions, coverage and crashes. FUZZ_KEEP_GOING=1 (the
 # long runs of bench/fuzz/run.sh) fuzzes on past a crash (libFuzzer's -fork=1), so one run
 # collects every crash of a target instead of its first. Found inputs stay in
@@ -18,7 +18,8 @@ seconds=${1:-60}
 shift $(($# > 0 ? 1 : 0))
 fuzz_build=${FUZZ_BUILD_DIR:-build-fuzz}
 build=${BUILD_DIR:-build}
-data=${CAIRN_DATA:-../shared/data}
+source bench/lib.sh
+data=$CAIRN_DATA_DIR
 all_targets=(bag carmen mines pose_graph tum relations map_server map_state options log_file lcm_message log_messages)
 [[ $# -gt 0 ]] && targets=("$@") || targets=("${all_targets[@]}")
 

@@ -1,40 +1,39 @@
 #!/usr/bin/env bash
 # Raw-odometry baseline on the Kuemmerle et al. 2009 benchmark: import the intel, fr079
-# and mit-csail bags, take the nearest /odom at every /scan stamp (the method of
-# ../shared/data/README.md §6), score it against the relations, print a table and write
-# JSON to BUILD/bench/baseline.json.
+# and mit-csail bags (once per build directory, bench/lib.sh), take the nearest /odom at
+# every /scan stamp (the method of the data README, CAIRN_DATA_DIR/README.md §6), score it
+# against the relations, print a table and write JSON to BUILD/bench/baseline.json. The
+# import speed is that of the import the cache holds (BENCH_REIMPORT=1 imports again).
 #
 #   bench/baseline/run.sh [--check] [BUILD_DIR]     (BUILD_DIR default: $BUILD_DIR or build)
 #
 # --check: exit 1 unless the numbers equal the README's raw-odometry column to its printed
-# precision. Exits 77 (skip) when ../shared/data is absent.
+# precision. Exits 77 (skip) when the data folder (CAIRN_DATA_DIR) is absent.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
 check=0
 if [[ "${1:-}" == "--check" ]]; then check=1; shift; fi
 build=${1:-${BUILD_DIR:-build}}
-data=../shared/data
-if [[ ! -d "$data/slameval-rosbags" || ! -d "$data/slameval-relations" ]]; then
-  echo "skip: $data/slameval-rosbags or slameval-relations not found"
-  exit 77
-fi
+source bench/lib.sh
+bench_need_data slameval-rosbags slameval-relations
 bin=$build/bin
 out=$build/bench/baseline
 mkdir -p "$out"
 
 for name in intel fr079 mit-csail; do
-  "$bin/cairn-import" "$data/slameval-rosbags/$name.sort.bag" -o "$out/$name.lcmlog" > "$out/$name.import.txt"
-  "$bin/cairn-trajectory" "$out/$name.lcmlog" --channel ODOM_WHEEL --at LIDAR_SCAN --lookup nearest --tolerance 1.0 \
+  log=$(bench_import "$build" "slameval-rosbags/$name.sort.bag")
+  cp "${log%.lcmlog}.import.txt" "$out/$name.import.txt"
+  "$bin/cairn-trajectory" "$log" --channel ODOM_WHEEL --at LIDAR_SCAN --lookup nearest --tolerance 1.0 \
     -o "$out/$name.odom.tum" 2> "$out/$name.trajectory.txt"
-  "$bin/cairn-eval" relations --trajectory "$out/$name.odom.tum" --relations "$data/slameval-relations/$name.relations" \
+  "$bin/cairn-eval" relations --trajectory "$out/$name.odom.tum" --relations "$CAIRN_DATA_DIR/slameval-relations/$name.relations" \
     --lookup nearest --tolerance 0.001 --json > "$out/$name.eval.json"
 done
 
 python3 - "$out" "$build/bench/baseline.json" "$check" <<'PY'
 import json, re, sys
 out, json_path, check = sys.argv[1], sys.argv[2], sys.argv[3] == "1"
-# ../shared/data/README.md §6, raw odometry (computed): mean ± std m, mean deg.
+# The data README §6, raw odometry (computed): mean ± std m, mean deg.
 readme = {"intel": (7.376, 14.346, 39.3), "mit-csail": (1.681, 5.292, 5.1), "fr079": (6.507, 13.661, 30.4)}
 rows, ok = {}, True
 print(f"{'dataset':10} {'relations':>9} {'missing':>7} {'trans (m)':>18} {'rot (deg)':>16} {'max (m)':>8} "

@@ -17,7 +17,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"cairn-bench-fusion: EKF, UKF and adaptive UKF against ground truth and robot_localization"};
   double duration_s = 300.0;
-  std::string out_dir = "build/bench", bag = "../shared/data/robot-localization-bags/test1.bag";
+  std::string out_dir = "build/bench", bag = CAIRN_DATA_DIR "/robot-localization-bags/test1.bag";
   bool skip_husky = false;
   app.add_option("--duration", duration_s, "simulated seconds")->check(CLI::Range(170.0, 3600.0));
   app.add_option("--out-dir", out_dir, "where logs and fusion.json go");

@@ -8,6 +8,7 @@
 # to tests/fuzz/regressions/TARGET/. On the shared machine: /work/bin/heavy bench/fuzz/run.sh 60.
 set -uo pipefail
 cd "$(dirname "$0")/../.."
+source bench/lib.sh
 seconds=${1:-60}
 stamp=$(date -u +%Y-%m-%dT%H%M)
 out=bench/fuzz/results
@@ -22,7 +23,7 @@ rc=${PIPESTATUS[0]}
   echo
   echo "Command: \`/work/bin/heavy bench/fuzz/run.sh ${*:-60}\` (= \`FUZZ_KEEP_GOING=1 scripts/fuzz.sh ${*:-60}\`), commit $commit at the start,"
   echo "$(nproc) cores, $(clang++-14 --version | head -1). Corpus: files in build-fuzz/fuzz/corpus/TARGET after the run"
-  echo "(seeds from /work/shared/data slices and the inputs found by earlier runs). Exit status $rc."
+  echo "(seeds from slices of the data folder, CAIRN_DATA_DIR=$CAIRN_DATA_DIR, and the inputs found by earlier runs). Exit status $rc."
   echo
   echo '```'
   sed -n '/^target  *executions/,/^fuzz: .* in all$/p' "$log"

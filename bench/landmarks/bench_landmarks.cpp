@@ -2,7 +2,7 @@
 // seeded simulated pole world, against the optimised landmark graph (Victoria Park) and the
 // ground truth (simulation), with timing. Prints tables and writes JSON:
 //
-//   cairn-bench-landmarks [--data /work/shared/data] [--json out.json]
+//   cairn-bench-landmarks [--data DIR (CMake's CAIRN_DATA_DIR)] [--json out.json]
 //                         [--tune-seeds 1,2,3] [--report-seeds 4,...,13] [--particles 50]
 //
 // The one parameter chosen here is the filters' odometry noise: a scale on the default
@@ -164,7 +164,7 @@ std::vector<uint64_t> parseSeeds(const std::string& text) {
 
 int main(int argc, char** argv) {
   CLI::App app{"EKF-SLAM and FastSLAM on Victoria Park and a simulated pole world"};
-  std::string data = "/work/shared/data", json_path, tune = "1,2,3", report = "4,5,6,7,8,9,10,11,12,13";
+  std::string data = CAIRN_DATA_DIR, json_path, tune = "1,2,3", report = "4,5,6,7,8,9,10,11,12,13";
   int particles = 50;
   app.add_option("--data", data, "the shared data directory");
   app.add_option("--json", json_path, "write the results here");

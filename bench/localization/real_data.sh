@@ -9,23 +9,23 @@
 #
 #   bench/localization/real_data.sh [fr079|mit-csail|intel] [BUILD_DIR]
 #   REUSE_MAP=1 ...        keeps an earlier run's first-half map
-#   FULL_LOG=path ...      the imported log (default: BUILD_DIR/bench/baseline/NAME.lcmlog,
-#                          then build/bench/baseline/NAME.lcmlog, else cairn-import of the bag)
+#   FULL_LOG=path ...      the imported log (default: the bag imported once per build
+#                          directory, bench/lib.sh)
 #   REFERENCE=path.tum ... a whole-log trajectory for the in-map split (default: the graph
 #                          mapper's, build/bench/mapping/NAME.tum, when it exists)
 #   VARIANTS="a b" ...     localizer configs under configs/localizer/ (default NAME NAME_scan_to_map)
 #   MAP_FORMAT=state ...   the localizer loads the mapper's saved state (--save-state, msgpack)
 #                          instead of its PGM+YAML export; outputs in BUILD_DIR/bench/localization/NAME-state/
 #
-# Exits 77 (skip) when ../shared/data is absent. Outputs land in BUILD_DIR/bench/localization/NAME/
+# Exits 77 (skip) when the data (CAIRN_DATA_DIR) is absent. Outputs land in BUILD_DIR/bench/localization/NAME/
 # (NAME.json, NAME.md).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 name=${1:-fr079}
 build=${2:-${BUILD_DIR:-build}}
-data=../shared/data
-relations=$data/slameval-relations/$name.relations
-[[ -f "$relations" ]] || { echo "skip: $relations not found"; exit 77; }
+source bench/lib.sh
+bench_need_data "slameval-relations/$name.relations"
+relations=$CAIRN_DATA_DIR/slameval-relations/$name.relations
 bin=$build/bin
 format=${MAP_FORMAT:-pgm}
 case $format in
@@ -39,40 +39,11 @@ for variant in $variants; do
   [[ -f configs/localizer/$variant.yaml ]] || { echo "no configs/localizer/$variant.yaml"; exit 2; }
 done
 
-full=${FULL_LOG:-}
-if [[ -z "$full" ]]; then
-  for candidate in "$build/bench/baseline/$name.lcmlog" "build/bench/baseline/$name.lcmlog"; do
-    [[ -f "$candidate" ]] && { full=$candidate; break; }
-  done
-fi
-if [[ -z "$full" ]]; then
-  bag=$data/slameval-rosbags/$name.sort.bag
-  [[ -f "$bag" ]] || { echo "skip: $bag not found"; exit 77; }
-  full=$out/full.lcmlog
-  "$bin/cairn-import" "$bag" -o "$full" > "$out/import.txt"
-fi
+full=${FULL_LOG:-$(bench_import "$build" "slameval-rosbags/$name.sort.bag")}
 echo "log: $full"
 
-# The first half by log time (LCM log events: 28-byte big-endian header, channel, data).
-t_half=$(python3 - "$full" "$out/half.lcmlog" <<'PY'
-import struct, sys
-src, dst = sys.argv[1], sys.argv[2]
-data = open(src, "rb").read()
-events, i = [], 0
-while i + 28 <= len(data):
-    sync, num, utime, clen, dlen = struct.unpack(">IqqII", data[i:i + 28])
-    assert sync == 0xEDA1DA01, f"bad sync at {i}"
-    events.append((i, i + 28 + clen + dlen, utime))
-    i += 28 + clen + dlen
-t_half = (events[0][2] + events[-1][2]) // 2
-with open(dst, "wb") as f:
-    for begin, end, utime in events:
-        if utime > t_half:
-            break
-        f.write(data[begin:end])
-print(f"{t_half / 1e6:.6f}")
-PY
-)
+# The first half by log time.
+t_half=$(python3 bench/tools/lcmlog.py first-half "$full" "$out/half.lcmlog")
 echo "first half: log time up to $t_half s"
 
 if [[ "${REUSE_MAP:-0}" != 1 || ! -f "$out/$map_file" || ! -f "$out/mapper.tum" ]]; then
@@ -85,8 +56,7 @@ if [[ "${REUSE_MAP:-0}" != 1 || ! -f "$out/$map_file" || ! -f "$out/mapper.tum" 
 fi
 
 # The localizer starts where the mapper started: its first pose is the map frame's.
-read -r _ x y _ _ _ qz qw < <(grep -v '^#' "$out/mapper.tum" | head -1)
-yaw=$(python3 -c "import math; print(2 * math.atan2($qz, $qw))")
+read -r x y yaw < <(python3 bench/tools/trajectory.py first-pose "$out/mapper.tum")
 localize() {  # localize RUN CONFIG [extra process lines]
   local run=$1 cfg=$2 extra=${3:-}
   printf 'extends: %s\nprocess:\n  map_file: %s\n  initial_pose_xyyaw: [%s, %s, %s]\n  initial_sigma_xyyaw: [0.1, 0.1, 0.05]\n%s' \

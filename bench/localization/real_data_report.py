@@ -27,20 +27,9 @@ import subprocess
 import sys
 import tempfile
 
-LCM_SYNC = 0xEDA1DA01
-
-
-def log_events(path):
-    with open(path, "rb") as f:
-        data = f.read()
-    i = 0
-    while i + 28 <= len(data):
-        sync, _, utime, clen, dlen = struct.unpack(">IqqII", data[i:i + 28])
-        if sync != LCM_SYNC:
-            raise ValueError(f"{path}: bad LCM sync at byte {i}")
-        channel = data[i + 28:i + 28 + clen].decode()
-        yield utime, channel, data[i + 28 + clen:i + 28 + clen + dlen]
-        i += 28 + clen + dlen
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+from lcmlog import log_events  # noqa: E402
+from trajectory import read_tum  # noqa: E402
 
 
 class Decoder:
@@ -95,17 +84,6 @@ def status_summary(log, channel="LOCALIZATION_STATUS"):
             "stale_fraction": stale_s / total_s if total_s > 0 else 0.0, "final_state": last["state"],
             "num_scans": last["num_scans"], "num_updates": last["num_updates"],
             "num_bad_scans": last["num_bad_scans"], "num_recoveries": last["num_recoveries"]}
-
-
-def read_tum(path):
-    poses = []
-    with open(path) as f:
-        for line in f:
-            if line.startswith("#") or not line.strip():
-                continue
-            v = [float(x) for x in line.split()]
-            poses.append((v[0], v[1], v[2], 2.0 * math.atan2(v[6], v[7])))
-    return poses
 
 
 def read_relations(path):

@@ -7,34 +7,31 @@
 #
 #   bench/mapping/run.sh [BUILD_DIR] [DATASET ...]   (BUILD_DIR default: $BUILD_DIR or build)
 #
-# An imported log already at BUILD_DIR/bench/mapping/<name>.lcmlog (or a symlink to one, e.g.
-# to build/bench/baseline/<name>.lcmlog) is not imported again. BENCH_REUSE=1 keeps a
-# dataset's existing mapper run (its .time.txt, .mapper.txt and .tum) and only scores it, so
-# the table of several datasets can be put together from runs made one at a time.
-# Exits 77 (skip) when ../shared/data is absent.
+# The bags are imported once per build directory (bench/lib.sh, BUILD_DIR/bench/data/).
+# BENCH_REUSE=1 keeps a dataset's existing mapper run (its .time.txt, .mapper.txt and .tum)
+# and only scores it, so the table of several datasets can be put together from runs made
+# one at a time.
+# Exits 77 (skip) when the data folder (CAIRN_DATA_DIR, bench/lib.sh) is absent.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${1:-${BUILD_DIR:-build}}
 shift || true
 datasets=("$@")
 [[ ${#datasets[@]} -gt 0 ]] || datasets=(mit-csail fr079 intel)
-data=../shared/data
-if [[ ! -d "$data/slameval-rosbags" || ! -d "$data/slameval-relations" ]]; then
-  echo "skip: $data/slameval-rosbags or slameval-relations not found"
-  exit 77
-fi
+source bench/lib.sh
+bench_need_data slameval-rosbags slameval-relations
 bin=$build/bin
 out=$build/bench/mapping
 mkdir -p "$out"
 for name in "${datasets[@]}"; do
-  [[ -s "$out/$name.lcmlog" ]] || "$bin/cairn-import" "$data/slameval-rosbags/$name.sort.bag" -o "$out/$name.lcmlog" > "$out/$name.import.txt"
+  log=$(bench_import "$build" "slameval-rosbags/$name.sort.bag")
   if [[ "${BENCH_REUSE:-0}" == 1 && -s "$out/$name.time.txt" && -s "$out/$name.tum" && -s "$out/$name.mapper.txt" ]]; then
     echo "$name: reusing the mapper run in $out"
   else
-    /usr/bin/time -v -o "$out/$name.time.txt" "$bin/cairn-mapper" --config "configs/mapper/$name.yaml" --offline "$out/$name.lcmlog" \
+    /usr/bin/time -v -o "$out/$name.time.txt" "$bin/cairn-mapper" --config "configs/mapper/$name.yaml" --offline "$log" \
       -o "$out/$name.out.lcmlog" --trajectory-out "$out/$name.tum" --trajectory-frame lidar --map-out "$out/$name.map.yaml" > "$out/$name.mapper.txt" 2>&1
   fi
-  "$bin/cairn-eval" relations --trajectory "$out/$name.tum" --relations "$data/slameval-relations/$name.relations" \
+  "$bin/cairn-eval" relations --trajectory "$out/$name.tum" --relations "$CAIRN_DATA_DIR/slameval-relations/$name.relations" \
     --lookup nearest --tolerance 0.001 --json > "$out/$name.eval.json"
 done
 

@@ -24,42 +24,19 @@ import argparse
 import bisect
 import json
 import math
+import os
 import re
 import sys
 
-
-def wrap(a):
-    return math.atan2(math.sin(a), math.cos(a))
-
-
-def compose(a, b):
-    x, y, t = a
-    c, s = math.cos(t), math.sin(t)
-    return (x + c * b[0] - s * b[1], y + s * b[0] + c * b[1], wrap(t + b[2]))
-
-
-def inverse(a):
-    x, y, t = a
-    c, s = math.cos(t), math.sin(t)
-    return (-(c * x + s * y), s * x - c * y, wrap(-t))
-
-
-def between(a, b):
-    return compose(inverse(a), b)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+import trajectory  # noqa: E402
+from trajectory import between, wrap  # noqa: E402
 
 
 def read_tum(path):
-    stamps, poses = [], []
-    with open(path) as f:
-        for line in f:
-            parts = line.split()
-            if not parts or parts[0].startswith("#"):
-                continue
-            t, x, y = float(parts[0]), float(parts[1]), float(parts[2])
-            qz, qw = float(parts[6]), float(parts[7])
-            stamps.append(t)
-            poses.append((x, y, wrap(2.0 * math.atan2(qz, qw))))
-    return stamps, poses
+    """Stamps and poses (x, y, yaw wrapped to (-pi, pi]) of a TUM file."""
+    poses = trajectory.read_tum(path)
+    return [p[0] for p in poses], [(p[1], p[2], wrap(p[3])) for p in poses]
 
 
 class Truth:

@@ -16,7 +16,7 @@ import sys
 
 DATASETS = ["intel", "fr079", "mit-csail"]
 LABELS = {"intel": "Intel", "fr079": "Freiburg 079", "mit-csail": "MIT CSAIL"}
-# Kuemmerle et al. 2009, RBPF (GMapping) with 50 particles, via ../shared/data/README.md §6.
+# Kuemmerle et al. 2009, RBPF (GMapping) with 50 particles, via the data README (CAIRN_DATA_DIR) §6.
 GMAPPING = {"intel": (0.070, 0.083), "fr079": (0.061, 0.044), "mit-csail": (0.049, 0.049)}
 GRID_PARTICLES = [30, 50, 70, 90, 120]
 GRID_SCORES = [0, 25, 50]
@@ -208,7 +208,7 @@ def main():
     json.dump({"method": "cairn-bench-rbpf offline over the imported benchmark bag; best particle's pose at every scan; "
                          "cairn-eval relations (nearest stamp within 0.001 s, population std); wall time, CPU time and "
                          "peak RSS from /usr/bin/time -v; x real time = log duration / CPU time",
-               "reference": {d: {"translation_mean_m": m, "translation_std_m": s, "source": "K09 via ../shared/data/README.md"}
+               "reference": {d: {"translation_mean_m": m, "translation_std_m": s, "source": "K09 via the data README"}
                              for d, (m, s) in GMAPPING.items()},
                "cells": all_cells}, open(os.path.join(out, "study.json"), "w"), indent=2)
     open(os.path.join(out, "study.svg"), "w").write(svg(cells, current))

@@ -12,7 +12,8 @@
 # The defaults run the full grid. Output: BUILD/bench/particle_slam/{study.md,study.json,study.svg}
 # and one folder per cell. --seeds (default 1) also runs rbpf.filter.seed 2, 3, ...: cells
 # <name>-p<n>-s<score>-seed<k>, summarised per seed in the report (seed 1 is the study cell).
-# Exits 77 (skip) when ../shared/data is absent.
+# The bags are imported once per build directory (bench/lib.sh). Exits 77 (skip) when the
+# data folder (CAIRN_DATA_DIR) is absent.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 
@@ -34,20 +35,15 @@ while [[ $# -gt 0 ]]; do
   esac
 done
 build=${1:-${BUILD_DIR:-build}}
-data=../shared/data
-if [[ ! -d "$data/slameval-rosbags" || ! -d "$data/slameval-relations" ]]; then
-  echo "skip: $data/slameval-rosbags or slameval-relations not found"
-  exit 77
-fi
+source bench/lib.sh
+bench_need_data slameval-rosbags slameval-relations
 bin=$build/bin
 out=$build/bench/particle_slam
-mkdir -p "$out/logs"
+mkdir -p "$out"
 
 if [[ $report_only == 0 ]]; then
-  for name in $datasets; do
-    log=$out/logs/$name.lcmlog
-    [[ -s $log ]] || "$bin/cairn-import" "$data/slameval-rosbags/$name.sort.bag" -o "$log" > "$out/logs/$name.import.txt"
-  done
+  declare -A logs
+  for name in $datasets; do logs[$name]=$(bench_import "$build" "slameval-rosbags/$name.sort.bag"); done
   # Cheapest cells first: every dataset at the first particle count before the next count.
   for n in $particles; do
     for s in $scores; do
@@ -63,10 +59,10 @@ if [[ $report_only == 0 ]]; then
           echo "$commit" > "$cell/commit.txt"
           echo "$(date -u +%H:%M:%S) $name particles=$n minimum_score=$s seed=$seed"
           /usr/bin/time -v "$bin/cairn-bench-rbpf" --config "configs/mapper/rbpf_$name.yaml" \
-            --offline "$out/logs/$name.lcmlog" -o "$cell/out.lcmlog" --particles "$n" --minimum-score "$s" --seed "$seed" \
+            --offline "${logs[$name]}" -o "$cell/out.lcmlog" --particles "$n" --minimum-score "$s" --seed "$seed" \
             --trajectory-out "$cell/trajectory.tum" --trajectory-frame lidar --stats-out "$cell/stats.json" > "$cell/run.txt" 2> "$cell/time.txt"
           "$bin/cairn-eval" relations --trajectory "$cell/trajectory.tum" \
-            --relations "$data/slameval-relations/$name.relations" --lookup nearest --tolerance 0.001 --json \
+            --relations "$CAIRN_DATA_DIR/slameval-relations/$name.relations" --lookup nearest --tolerance 0.001 --json \
             > "$cell/eval.json"
           rm -f "$cell/out.lcmlog"
         done

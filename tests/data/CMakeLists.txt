@@ -1,4 +1,4 @@
-# Tests on the real recordings in ../shared/data (label "data"). Each exits 77 when the
+# Tests on the real recordings in CAIRN_DATA_DIR (label "data"). Each exits 77 when the
 # folder is absent, which ctest reports as skipped.
 
 # cairn_data_test(NAME "ctest name" COMMAND ...) with the data label and skip code.
@@ -12,7 +12,7 @@ endfunction()
 function(cairn_data_executable name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE Catch2::Catch2 ${ARG_DEPS})
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 cairn::data_dir ${ARG_DEPS})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 endfunction()
 
@@ -24,4 +24,5 @@ cairn_data_executable(data_readers_test SOURCES readers_test.cpp DEPS cairn::io)
 cairn_data_test(NAME "pose graph and relations readers match the data README" COMMAND data_readers_test)
 
 cairn_data_test(NAME "raw-odometry baseline reproduces the data README"
-  COMMAND ${CMAKE_SOURCE_DIR}/bench/baseline/run.sh --check ${CMAKE_BINARY_DIR})
+  COMMAND ${CMAKE_COMMAND} -E env CAIRN_DATA_DIR=${CAIRN_DATA_DIR}
+          ${CMAKE_SOURCE_DIR}/bench/baseline/run.sh --check ${CMAKE_BINARY_DIR})

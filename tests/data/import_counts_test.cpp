@@ -1,4 +1,4 @@
-// cairn-import on every recording in ../shared/data: the messages per channel in the
+// cairn-import on every recording in CAIRN_DATA_DIR: the messages per channel in the
 // written LCM log must match the data README, event times must be the messages' own
 // utimes, in order. Exits 77 (ctest skip) when the data folder is absent.
 
@@ -16,7 +16,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kData = "../shared/data";
+const fs::path kData = CAIRN_DATA_DIR;  // CMake cache variable
 
 using Counts = std::map<std::string, int64_t>;
 

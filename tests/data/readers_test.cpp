@@ -1,4 +1,4 @@
-// libs/io readers on the pose graphs and relations in ../shared/data: vertex, edge and
+// libs/io readers on the pose graphs and relations in CAIRN_DATA_DIR: vertex, edge and
 // relation counts of the data README §1a, §3 and §3a. Exits 77 (ctest skip) when the
 // data folder is absent.
 
@@ -13,7 +13,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kData = "../shared/data";
+const fs::path kData = CAIRN_DATA_DIR;  // CMake cache variable
 
 void checkGraph(const std::string& file, cairn::io::PoseGraphFormat format, size_t vertices, size_t edges,
                 int64_t skipped = 0) {

@@ -1,4 +1,4 @@
-// cairn-fusion over robot_localization's Husky bag (../shared/data, README section 5):
+// cairn-fusion over robot_localization's Husky bag (CAIRN_DATA_DIR, README section 5):
 // with the IMU mount of robot_localization's test applied, the final x, y of the EKF and
 // UKF fall within robot_localization's own regression tolerance of its EKF/UKF results;
 // the mount's yaw taken from TF_STATIC gives the same path as the configured one.
@@ -21,7 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
-const fs::path kBag = "../shared/data/robot-localization-bags/test1.bag";
+const fs::path kBag = fs::path(CAIRN_DATA_DIR) / "robot-localization-bags/test1.bag";
 
 std::string tempPath(const std::string& name) { return cairn::testing::tempPath("fusion_husky", name); }
 
