@@ -1,5 +1,5 @@
 # The process manager: control/ is a plain library (spawn, watch, restart, stop, the
-# deputy's and sheriff's logic) with no bus; bus/ adds LCM; the mains are thin.
+# deputy's and sheriff's logic) with no bus; nodes/ puts them on LCM; the mains are thin.
 add_library(cairn_procman_control STATIC
   control/command_spec.cpp control/output_buffer.cpp control/restart_policy.cpp control/child_process.cpp
   control/managed_command.cpp control/lcm_url.cpp control/deputy.cpp control/deployment.cpp control/sheriff.cpp)
@@ -11,11 +11,11 @@ cairn_tests(procman
           control/deputy_test.cpp control/lcm_url_test.cpp control/deployment_test.cpp control/sheriff_test.cpp
   DEPS cairn::procman_control)
 
-add_library(cairn_procman_bus STATIC bus/procman_messages.cpp bus/deputy_node.cpp bus/sheriff_node.cpp)
-target_include_directories(cairn_procman_bus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cairn_procman_bus PUBLIC cairn::procman_control cairn::bus)
-add_library(cairn::procman_bus ALIAS cairn_procman_bus)
+add_library(cairn_procman_nodes STATIC nodes/procman_messages.cpp nodes/deputy_node.cpp nodes/sheriff_node.cpp)
+target_include_directories(cairn_procman_nodes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cairn_procman_nodes PUBLIC cairn::procman_control cairn::bus)
+add_library(cairn::procman_nodes ALIAS cairn_procman_nodes)
 
-cairn_process(deputy SOURCES deputy/main.cpp DEPS cairn::procman_bus)
-cairn_process(sheriff SOURCES sheriff/main.cpp DEPS cairn::procman_bus)
-cairn_process(procman SOURCES up/main.cpp DEPS cairn::procman_bus)
+cairn_process(deputy SOURCES deputy/main.cpp DEPS cairn::procman_nodes)
+cairn_process(sheriff SOURCES sheriff/main.cpp DEPS cairn::procman_nodes)
+cairn_process(procman SOURCES up/main.cpp DEPS cairn::procman_nodes)

@@ -1,6 +1,6 @@
 // cairn-deputy --host NAME: runs the commands that the sheriff's orders give this host.
 
-#include "bus/deputy_node.h"
+#include "nodes/deputy_node.h"
 
 int main(int argc, char** argv) {
   std::string host = "localhost";

@@ -1,7 +1,7 @@
 // cairn-sheriff --config configs/procman/FILE.yaml: publishes the deployment's orders,
 // follows the deputies' reports, and takes commands from the terminal or a script.
 
-#include "bus/sheriff_node.h"
+#include "nodes/sheriff_node.h"
 
 int main(int argc, char** argv) {
   cairn::procman::SheriffConsoleOptions console;

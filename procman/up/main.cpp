@@ -4,8 +4,8 @@
 #include <cstring>
 #include <vector>
 
-#include "bus/deputy_node.h"
-#include "bus/sheriff_node.h"
+#include "nodes/deputy_node.h"
+#include "nodes/sheriff_node.h"
 
 int main(int argc, char** argv) {
   // "cairn-procman up FILE [flags]" is "--config FILE [flags]" for the runtime.

@@ -1,4 +1,4 @@
-#include "bus/procman_messages.h"
+#include "nodes/procman_messages.h"
 
 namespace cairn::procman {
 namespace {

@@ -1,4 +1,4 @@
-#include "bus/sheriff_node.h"
+#include "nodes/sheriff_node.h"
 
 #include "control/monotonic_clock.h"
 
@@ -14,7 +14,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include "bus/procman_messages.h"
+#include "nodes/procman_messages.h"
 #include "cairn/pm_output_t.hpp"
 #include "cairn/pm_sheriff_command_t.hpp"
 

@@ -1,4 +1,4 @@
-#include "bus/deputy_node.h"
+#include "nodes/deputy_node.h"
 
 #include "control/monotonic_clock.h"
 
@@ -6,7 +6,7 @@
 
 #include <chrono>
 
-#include "bus/procman_messages.h"
+#include "nodes/procman_messages.h"
 #include "cairn/pm_output_t.hpp"
 
 namespace cairn::procman {
