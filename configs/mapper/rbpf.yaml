@@ -29,7 +29,9 @@ rbpf:
       refinements: 5             # iterations
       beam_skip: 0               # lskip
     proposal:                    # llsamplerange, llsamplestep, lasamplerange, lasamplestep
-      tracked_start: true        # not in GMapping: each match also starts from the increment the between-step scans tracked; the better one stands
+      # Not in GMapping: each match also starts from the increment the between-step scans tracked; the better one
+      # stands. A fast turn the odometry misses by 0.5 rad otherwise loses the map (Freiburg 079 seed 3: 0.422 -> 0.070 m).
+      tracked_start: true
       # Not in GMapping (iterations 0: off): each particle's match refined by Gauss-Newton on point-to-line
       # distances (lines fitted to the cell means) before the Gaussian is fitted around it; hill climbing on
       # the flat score stops ~3 cm off, and the scans go into the maps there. 30 / 0, seeds 1-3, with
@@ -52,7 +54,9 @@ rbpf:
     angular_update_rad: 0.5      # angularUpdate
     temporal_update_s: -1.0      # temporalUpdate (off)
     match_between_steps: true    # GMapping: false (other scans placed by odometry alone)
-    refine_sigma: 0.01           # not in GMapping (0: off): the between-step match refined with this sharper score sigma (m^2) before it decides the increment and places the scan
+    # Not in GMapping (0: off): the between-step match refined with this sharper score sigma (m^2) before it decides
+    # the increment and places the scan (Freiburg 079, 30 particles: 0.078 -> 0.071 m); the proposal keeps the flat score.
+    refine_sigma: 0.01
     refine_lines:                # not in GMapping (iterations 0: off): then refined by Gauss-Newton on point-to-line distances (lines fitted to the cell means), as filter.proposal.refine_lines
       iterations: 10
       neighbourhood_cells: 2     # line fit over the occupied means in 5 x 5 cells
@@ -62,10 +66,13 @@ rbpf:
       max_rotation_rad: 0.05
       min_beams: 20
   extra_predictions:             # not in GMapping: odometry increments tried besides the measured one
-    reversed_odometry: {enabled: true, min_score_gain: 0.02}   # translation reversed (speed without sign)
+    # Translation reversed: Freiburg 079's odometry reports backing up as forward motion (30 particles 2.93 -> 0.100 m).
+    reversed_odometry: {enabled: true, min_score_gain: 0.02}
     constant_velocity: {enabled: false, min_score_gain: 0.1}   # the previous increment continued (on: MIT CSAIL 1.86 m)
     clearly_off_floor_m: 0.05    # another guess replaces the measured increment only when the match is this far off it (and 3 sigma)
-    max_acceleration_mps2: 8.0   # as graph SLAM (0: off): a reversal needing more is not tried (MIT CSAIL corridors at 1.3 m/s, Intel scan-stamp bursts)
+    # As graph SLAM (0: off): a reversal needing more is not tried (MIT CSAIL corridors at 1.3 m/s, Intel scan-stamp
+    # bursts; with tracked_start MIT CSAIL seed 3 0.251 -> 0.049 m).
+    max_acceleration_mps2: 8.0
 process:
   scan_channel: LIDAR_SCAN
   odometry_channel: ODOM_WHEEL

@@ -12,7 +12,7 @@
 namespace cairn::mapping {
 
 // Cartographer's trajectory_builder_2d defaults, except that online correlative matching is
-// on (the issue asks for it as the initial guess) and the Ceres weights (below).
+// on (the Ceres match's initial guess) and the Ceres weights (below).
 // Guesses searched besides the odometry prediction, for odometry that fails in ways real
 // logs show: it stalls and then jumps (MIT CSAIL), or reports speed without its sign when
 // the robot backs up (Freiburg 079). The best correlative score wins.
@@ -33,7 +33,7 @@ struct ExtraPredictionOptions {
   // physical and is not searched (a corridor scores a reversed step almost as well as the
   // true one; a real robot that backs up slows down first). Reversing at 1.2 m/s within
   // one 0.2 s scan period (MIT CSAIL's false reversals) needs about 12 m/s^2; scan-matching
-  // jitter while turning on the spot (Freiburg 079) reaches about 6, and 3 broke that log.
+  // jitter while turning on the spot (Freiburg 079) reaches about 6 (a limit of 3 breaks it).
   double max_acceleration_mps2 = 8.0;
   // A guess that wins must also score this much better than the poses half its distance to
   // the prediction ahead of it and behind it. Where it does not, the scan cannot tell poses
