@@ -69,7 +69,7 @@ fi
 data=${3:-}
 graphs=$data/pose-graphs-2d-sesync
 [[ -f $graphs/intel.g2o && -f $graphs/CSAIL.g2o ]] || { echo "SKIP: $graphs absent"; exit 77; }
-# name optimum (SE-Sync IJRR 2019 Table 1, as in ../shared/data/README.md)
+# name optimum (SE-Sync IJRR 2019 Table 1, as in the data README, CAIRN_DATA_DIR/README.md)
 for case in "intel 52.35" "CSAIL 31.70"; do
   read -r name optimum <<<"$case"
   for init in file chordal; do
