@@ -21,18 +21,80 @@ std::string detail::where(const std::string& file, const YAML::Mark& mark) {
   return out.str();
 }
 
-Reader::Reader(std::string file, YAML::Node node, std::string path)
-    : file_(std::move(file)), node_(std::move(node)), path_(std::move(path)) {}
+std::optional<std::string> detail::closestWord(const std::string& word, const std::vector<std::string>& known) {
+  // Optimal string alignment distance: insertions, deletions, substitutions and swaps of
+  // two neighbouring letters ("rnage") each count one.
+  const auto distance = [](const std::string& a, const std::string& b) {
+    std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
+    for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+    for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+      for (size_t j = 1; j <= b.size(); ++j) {
+        d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
+    }
+    return d[a.size()][b.size()];
+  };
+  std::optional<std::string> best;
+  size_t best_distance = 0;
+  for (const auto& candidate : known) {
+    // A third of the letters may be wrong, at least one: "x_m" may be "y_m", "speed" is not "seed_m".
+    const size_t limit = std::max<size_t>(1, candidate.size() / 3);
+    const size_t d = distance(word, candidate);
+    if (d > limit || d >= std::max(word.size(), candidate.size())) continue;
+    if (!best || d < best_distance) {
+      best = candidate;
+      best_distance = d;
+    }
+  }
+  return best;
+}
 
-void Reader::finish() const {
-  for (const auto& entry : node_) {
-    const std::string key = entry.first.Scalar();
-    if (std::find(seen_.begin(), seen_.end(), key) == seen_.end()) fail(entry.first.Mark(), key, "unknown key");
+void Origins::add(const YAML::Node& node, const std::string& file) {
+  nodes_.emplace_back(node, file);
+  if (node.IsSequence()) {
+    for (const auto& element : node) add(element, file);
+  } else if (node.IsMap()) {
+    for (const auto& entry : node) {
+      nodes_.emplace_back(entry.first, file);
+      add(entry.second, file);
+    }
   }
 }
 
-void Reader::failAt(const YAML::Mark& mark, const std::string& path, const std::string& reason) const {
-  throw Error(detail::where(file_, mark) + ": " + (path.empty() ? "<root>" : path) + ": " + reason);
+const std::string* Origins::fileOf(const YAML::Node& node) const {
+  for (const auto& [known, file] : nodes_) {
+    if (known.is(node)) return &file;
+  }
+  return nullptr;
+}
+
+Reader::Reader(std::string file, YAML::Node node, std::string path, const Origins* origins)
+    : file_(std::move(file)), node_(std::move(node)), path_(std::move(path)), origins_(origins) {}
+
+void Reader::finish() const {
+  std::vector<std::pair<std::string, YAML::Node>> unknown;
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.Scalar();
+    if (std::find(seen_.begin(), seen_.end(), key) == seen_.end()) unknown.emplace_back(key, entry.first);
+  }
+  // A misspelt key is both unknown and missing: name it where it is written, with the key
+  // it was meant to be, rather than only the key that is missing.
+  for (const auto& [key, at] : unknown) {
+    const auto meant = detail::closestWord(key, missing_);
+    if (meant) fail(at, key, "unknown key; did you mean `" + *meant + "`?");
+  }
+  if (!missing_.empty()) fail(node_, missing_.front(), "missing key");
+  for (const auto& [key, at] : unknown) {
+    const auto meant = detail::closestWord(key, seen_);
+    fail(at, key, meant ? "unknown key; did you mean `" + *meant + "`?" : "unknown key");
+  }
+}
+
+void Reader::failAt(const YAML::Node& at, const std::string& path, const std::string& reason) const {
+  const std::string* base = origins_ ? origins_->fileOf(at) : nullptr;
+  throw Error(detail::where(base ? *base : file_, at.Mark()) + ": " + (path.empty() ? "<root>" : path) + ": " + reason);
 }
 
 namespace {
@@ -87,32 +149,48 @@ std::string readFile(const std::string& path, size_t max_bytes) {
 
 namespace {
 
-// Values of `over` replace those of `base`; maps merge key by key.
-YAML::Node merge(const YAML::Node& base, const YAML::Node& over) {
-  if (!base.IsMap() || !over.IsMap()) return over;
-  YAML::Node merged(YAML::NodeType::Map);
-  for (const auto& entry : base) merged[entry.first.Scalar()] = entry.second;
-  for (const auto& entry : over) {
+// Lays `base` under `over`: keys of `over` keep their values, maps merge key by key. The
+// nodes keep their marks (and, through `origins`, their files), so that an error names
+// where a key was written.
+void mergeUnder(YAML::Node over, const YAML::Node& base) {
+  if (!over.IsMap() || !base.IsMap()) return;
+  const YAML::Node& lookup = over;  // const: looking a key up must not insert it
+  for (const auto& entry : base) {
     const std::string key = entry.first.Scalar();
-    merged[key] = base[key] ? merge(base[key], entry.second) : entry.second;
+    if (lookup[key]) {
+      mergeUnder(over[key], entry.second);
+    } else {
+      over.force_insert(entry.first, entry.second);
+    }
   }
-  return merged;
 }
 
-YAML::Node parseYamlFileDepth(const std::string& path, int depth) {
+YAML::Node parseYamlFileDepth(const std::string& path, int depth, Origins* origins) {
   YAML::Node node = parseYaml(readFile(path), path);
+  if (origins && depth > 0) origins->add(node, path);
   const YAML::Node extends = node.IsMap() ? node["extends"] : YAML::Node();
   if (!extends) return node;
-  if (!extends.IsScalar()) throw Error(detail::where(path, extends.Mark()) + ": extends: expected a file name");
-  if (depth > 8) throw Error(detail::where(path, extends.Mark()) + ": extends: nested too deeply");
+  const std::string at = detail::where(path, extends.Mark()) + ": extends: ";
+  if (!extends.IsScalar()) throw Error(at + "expected a file name");
+  if (depth > 8) throw Error(at + "nested too deeply");
   const std::string dir = path.find('/') == std::string::npos ? "" : path.substr(0, path.rfind('/') + 1);
   const std::string base_path = extends.Scalar().front() == '/' ? extends.Scalar() : dir + extends.Scalar();
   node.remove("extends");
-  return merge(parseYamlFileDepth(base_path, depth + 1), node);
+  YAML::Node base;
+  try {
+    base = parseYamlFileDepth(base_path, depth + 1, origins);
+  } catch (const Error& e) {
+    // The base's own errors name its file and line already; a base that cannot be read
+    // is named where the extends: is.
+    if (std::string(e.what()).rfind(base_path + ": ", 0) == 0) throw Error(at + e.what());
+    throw;
+  }
+  mergeUnder(node, base);
+  return node;
 }
 
 }  // namespace
 
-YAML::Node parseYamlFile(const std::string& path) { return parseYamlFileDepth(path, 0); }
+YAML::Node parseYamlFile(const std::string& path, Origins* origins) { return parseYamlFileDepth(path, 0, origins); }
 
 }  // namespace cairn::options

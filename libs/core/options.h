@@ -14,7 +14,8 @@
 //
 // Loading is strict: unknown, missing, duplicate, ill-typed or out-of-range keys and numbers
 // that are not finite (.nan, .inf, also inside lists) throw options::Error naming the file,
-// line, column, key and reason.
+// line, column, key and reason; an unknown key close to one the struct asks for names it
+// ("did you mean `num_beams`?"), and an error inside an `extends:` base names that file.
 
 #include <cmath>
 #include <map>
@@ -104,35 +105,61 @@ template <class T> const char* typeName() {
 
 std::string where(const std::string& file, const YAML::Mark& mark);
 
+// The word of `known` closest to `word` by edit distance (a swap of two neighbours counts
+// as one edit), when it is close enough to be a misspelling of it; nullopt otherwise.
+std::optional<std::string> closestWord(const std::string& word, const std::vector<std::string>& known);
+
 }  // namespace detail
+
+// The file each node of a merged configuration came from (a file and the `extends:` bases
+// it lays its keys over), so that an error inside a base names the base's file and line.
+// Nodes not listed are from the file that was loaded.
+class Origins {
+ public:
+  // Lists `node` and every node under it (keys too) as coming from `file`.
+  void add(const YAML::Node& node, const std::string& file);
+  const std::string* fileOf(const YAML::Node& node) const;
+
+ private:
+  std::vector<std::pair<YAML::Node, std::string>> nodes_;
+};
+
+// Loads options of type T from a parsed node; `file` is used in error messages (and
+// `origins` for the nodes that came from another file).
+template <class T> T loadNode(const YAML::Node& node, const std::string& file, const Origins* origins = nullptr);
 
 // Reads one YAML map into an options struct; `path` is the dotted key of `node`.
 class Reader {
  public:
-  Reader(std::string file, YAML::Node node, std::string path);
+  Reader(std::string file, YAML::Node node, std::string path, const Origins* origins = nullptr);
 
   template <class T, class C = NoConstraint>
   void operator()(const char* key, T& value, const C& constraint = C()) {
     seen_.push_back(key);
     const YAML::Node child = node_[key];
-    if (!child) fail(node_.Mark(), key, "missing key");
+    if (!child) {
+      // Reported by finish(), which knows every key the struct asks for: a misspelt key
+      // is then named as such, with the key it was meant to be.
+      missing_.push_back(key);
+      return;
+    }
     read(child, join(key), value);
-    if (auto problem = constraint.check(value)) fail(child.Mark(), key, *problem);
+    if (auto problem = constraint.check(value)) fail(child, key, *problem);
   }
 
-  // Checks that the map has no keys the struct did not ask for.
+  // Checks that the map has every key the struct asked for and no others.
   void finish() const;
 
  private:
   template <class T> void read(const YAML::Node& node, const std::string& path, T& value) {
     if constexpr (HasVisitT<T>) {
-      if (!node.IsMap()) failAt(node.Mark(), path, "expected a map");
-      Reader nested(file_, node, path);
+      if (!node.IsMap()) failAt(node, path, "expected a map");
+      Reader nested(file_, node, path, origins_);
       value.visit(nested);
       nested.finish();
-      checkValid(value, node.Mark(), path);
+      checkValid(value, node, path);
     } else if constexpr (detail::IsVector<T>::value) {
-      if (!node.IsSequence()) failAt(node.Mark(), path, "expected a list");
+      if (!node.IsSequence()) failAt(node, path, "expected a list");
       value.clear();
       for (size_t i = 0; i < node.size(); ++i) {
         typename T::value_type element{};
@@ -140,10 +167,10 @@ class Reader {
         value.push_back(std::move(element));
       }
     } else {
-      if (!node.IsScalar()) failAt(node.Mark(), path, std::string("expected ") + detail::typeName<T>());
-      if (!convertScalar(node, value)) failAt(node.Mark(), path, std::string("expected ") + detail::typeName<T>() + ", got '" + node.Scalar() + "'");
+      if (!node.IsScalar()) failAt(node, path, std::string("expected ") + detail::typeName<T>());
+      if (!convertScalar(node, value)) failAt(node, path, std::string("expected ") + detail::typeName<T>() + ", got '" + node.Scalar() + "'");
       if constexpr (std::is_floating_point_v<T>) {
-        if (!std::isfinite(value)) failAt(node.Mark(), path, "expected a finite number, got '" + node.Scalar() + "'");
+        if (!std::isfinite(value)) failAt(node, path, "expected a finite number, got '" + node.Scalar() + "'");
       }
     }
   }
@@ -164,25 +191,28 @@ class Reader {
     }
   }
 
-  template <class T> void checkValid(const T& value, const YAML::Mark& mark, const std::string& path) {
+  template <class T> void checkValid(const T& value, const YAML::Node& at, const std::string& path) {
     if constexpr (detail::HasIsValid<T>::value) {
       std::string error;
-      if (!value.isValid(&error)) failAt(mark, path, error);
+      if (!value.isValid(&error)) failAt(at, path, error);
     }
   }
 
   std::string join(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-  [[noreturn]] void fail(const YAML::Mark& mark, const std::string& key, const std::string& reason) const {
-    failAt(mark, join(key), reason);
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& reason) const {
+    failAt(at, join(key), reason);
   }
-  [[noreturn]] void failAt(const YAML::Mark& mark, const std::string& path, const std::string& reason) const;
+  // Throws Error naming the file `at` came from, its line and column, `path` and `reason`.
+  [[noreturn]] void failAt(const YAML::Node& at, const std::string& path, const std::string& reason) const;
 
-  template <class T> friend T loadNode(const YAML::Node&, const std::string&);
+  template <class T> friend T loadNode(const YAML::Node&, const std::string&, const Origins*);
 
   std::string file_;
   YAML::Node node_;
   std::string path_;
+  const Origins* origins_;
   std::vector<std::string> seen_;
+  std::vector<std::string> missing_;
 };
 
 // Writes an options struct back to YAML (for printing the effective configuration).
@@ -212,10 +242,9 @@ class Writer {
   YAML::Node node_{YAML::NodeType::Map};
 };
 
-// Loads options of type T from a parsed node; `file` is used in error messages.
-template <class T> T loadNode(const YAML::Node& node, const std::string& file) {
+template <class T> T loadNode(const YAML::Node& node, const std::string& file, const Origins* origins) {
   T options;
-  Reader reader(file, node, "");
+  Reader reader(file, node, "", origins);
   reader.read(node, "", options);
   return options;
 }
@@ -226,15 +255,19 @@ template <class T> T loadNode(const YAML::Node& node, const std::string& file) {
 YAML::Node parseYaml(const std::string& text, const std::string& file);
 // Parses a file. A top-level `extends: BASE.yaml` (relative to the file) loads BASE
 // first and lays this file's keys over it, maps merging key by key: presets name only
-// what they change.
-YAML::Node parseYamlFile(const std::string& path);
+// what they change. `origins`, when given, learns which nodes came from a base.
+YAML::Node parseYamlFile(const std::string& path, Origins* origins = nullptr);
 
 // The whole of a regular file of at most max_bytes (not a device, a FIFO or a folder, which
 // could block or never end). Throws Error naming the file.
 constexpr size_t kMaxFileBytes = 16 << 20;
 std::string readFile(const std::string& path, size_t max_bytes = kMaxFileBytes);
 
-template <class T> T loadFile(const std::string& path) { return loadNode<T>(parseYamlFile(path), path); }
+template <class T> T loadFile(const std::string& path) {
+  Origins origins;
+  const YAML::Node node = parseYamlFile(path, &origins);
+  return loadNode<T>(node, path, &origins);
+}
 template <class T> T loadString(const std::string& text, const std::string& name = "<string>") {
   return loadNode<T>(parseYaml(text, name), name);
 }

@@ -96,9 +96,37 @@ TEST_CASE("options round-trip through YAML") {
   CHECK(again.max_speed_mps == robot.max_speed_mps);
 }
 
-TEST_CASE("an unknown key stops loading with file, line and key") {
+TEST_CASE("an unknown key stops loading with file, line and key, and the known key closest to it") {
   const auto error = errorOf(replace(kGood, "num_beams: 400", "num_beams: 400, num_beam: 3"));
-  CHECK(error == "robot.yaml:5:43: lidar.num_beam: unknown key");
+  CHECK(error == "robot.yaml:5:43: lidar.num_beam: unknown key; did you mean `num_beams`?");
+}
+
+TEST_CASE("a misspelt key is named where it is written, with the key it was meant to be") {
+  // The misspelling is also a missing key: the unknown one is what the user has to fix.
+  CHECK(errorOf(replace(kGood, "num_beams: 400", "num_beam: 400")) ==
+        "robot.yaml:5:27: lidar.num_beam: unknown key; did you mean `num_beams`?");
+  CHECK(errorOf(replace(kGood, "max_speed_mps: 1.5", "max_sped_mps: 1.5")) ==
+        "robot.yaml:9:1: max_sped_mps: unknown key; did you mean `max_speed_mps`?");
+  // Two letters swapped count as one edit.
+  CHECK(errorOf(replace(kGood, "range_max_m: 8.0", "rnage_max_m: 8.0")).find("did you mean `range_max_m`?") !=
+        std::string::npos);
+}
+
+TEST_CASE("an unknown key far from every known key gets no suggestion") {
+  CHECK(errorOf(std::string(kGood) + "wheel_base_m: 0.3\n") == "robot.yaml:10:1: wheel_base_m: unknown key");
+  // A missing key with an unrelated unknown key beside it: the missing one is reported.
+  CHECK(errorOf(replace(kGood, "simulate: true", "colour: red")).find(": simulate: missing key") != std::string::npos);
+}
+
+TEST_CASE("the closest word is offered only when it is close") {
+  const std::vector<std::string> known{"range_max_m", "num_beams", "model", "x_m", "y_m"};
+  CHECK(options::detail::closestWord("num_beam", known) == "num_beams");
+  CHECK(options::detail::closestWord("rnage_max_m", known) == "range_max_m");
+  CHECK(options::detail::closestWord("modle", known) == "model");
+  CHECK(options::detail::closestWord("z_m", known).has_value());
+  CHECK_FALSE(options::detail::closestWord("beams", known).has_value());
+  CHECK_FALSE(options::detail::closestWord("a", {"b"}).has_value());
+  CHECK_FALSE(options::detail::closestWord("anything", {}).has_value());
 }
 
 TEST_CASE("a missing key stops loading") {
@@ -158,6 +186,31 @@ TEST_CASE("a preset extends a base file and overrides single keys") {
   std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("an error inside an extends: base names the base file, its line and column") {
+  const std::string dir = "/tmp/cairn_options_test_base_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/base.yaml") << replace(kGood, "num_beams: 400", "num_beam: 400");
+  std::ofstream(dir + "/preset.yaml") << "extends: base.yaml\nmax_speed_mps: 2.0\n";
+  CHECK_THROWS_WITH(options::loadFile<RobotOptions>(dir + "/preset.yaml"),
+                    dir + "/base.yaml:5:27: lidar.num_beam: unknown key; did you mean `num_beams`?");
+  // The base of a base, and a value error rather than a key error.
+  std::ofstream(dir + "/root.yaml") << replace(kGood, "range_max_m: 8.0", "range_max_m: 800");
+  std::ofstream(dir + "/middle.yaml") << "extends: root.yaml\nname: r2\n";
+  std::ofstream(dir + "/top.yaml") << "extends: middle.yaml\nlidar: {num_beams: 720}\n";
+  CHECK_THROWS_WITH(options::loadFile<RobotOptions>(dir + "/top.yaml"),
+                    dir + "/root.yaml:5:22: lidar.range_max_m: value 800 is out of range [0.1, 100]");
+  // A key of the preset itself, inside a map that merges with the base's, keeps its line.
+  std::ofstream(dir + "/good.yaml") << kGood;
+  std::ofstream(dir + "/typo.yaml") << "extends: good.yaml\nlidar: {num_beams: 720, rnage_max_m: 3}\n";
+  CHECK_THROWS_WITH(options::loadFile<RobotOptions>(dir + "/typo.yaml"),
+                    dir + "/typo.yaml:2:25: lidar.rnage_max_m: unknown key; did you mean `range_max_m`?");
+  // A base that cannot be read is named where it is extended.
+  std::ofstream(dir + "/orphan.yaml") << "name: r3\nextends: nowhere.yaml\n";
+  CHECK_THROWS_WITH(options::loadFile<RobotOptions>(dir + "/orphan.yaml"),
+                    dir + "/orphan.yaml:2:10: extends: " + dir + "/nowhere.yaml: cannot open file");
+  std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("a missing file is a clear error") {
   CHECK_THROWS_WITH(options::loadFile<RobotOptions>("/nonexistent/robot.yaml"), "/nonexistent/robot.yaml: cannot open file");
 }
@@ -168,7 +221,7 @@ TEST_CASE("a device, a folder or an oversized file is refused, not read forever"
   const std::string dir = "/tmp/cairn_options_test_dev_" + std::to_string(::getpid());
   std::filesystem::create_directories(dir);
   std::ofstream(dir + "/zero.yaml") << "extends: /dev/zero\n";
-  CHECK_THROWS_WITH(options::loadFile<RobotOptions>(dir + "/zero.yaml"), "/dev/zero: not a regular file");
+  CHECK_THROWS_WITH(options::loadFile<RobotOptions>(dir + "/zero.yaml"), Catch::EndsWith("/dev/zero: not a regular file"));
   std::ofstream(dir + "/big.yaml") << std::string(100, '#');
   CHECK_THROWS_WITH(options::readFile(dir + "/big.yaml", 64), Catch::Contains("big.yaml: larger than 64 bytes"));
   CHECK(options::readFile(dir + "/big.yaml", 100).size() == 100);
