@@ -7,7 +7,7 @@ target_include_directories(cairn_procman_control PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(cairn_procman_control PUBLIC cairn::core)
 add_library(cairn::procman_control ALIAS cairn_procman_control)
 cairn_tests(procman
-  SOURCES control/command_spec_test.cpp control/child_process_test.cpp control/managed_command_test.cpp
+  SOURCES control/command_spec_test.cpp control/child_process_test.cpp control/managed_command_test.cpp control/restart_policy_test.cpp
           control/deputy_test.cpp control/lcm_url_test.cpp control/deployment_test.cpp control/sheriff_test.cpp
   DEPS cairn::procman_control)
 
