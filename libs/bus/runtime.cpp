@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cctype>
 #include <chrono>
 #include <csignal>
 
@@ -56,11 +55,7 @@ void Runtime::every(double period_s, std::function<void()> fn) {
 
 void Runtime::onShutdown(std::function<void()> fn) { shutdown_hooks_.push_back(std::move(fn)); }
 
-std::string Runtime::statusChannel() const {
-  std::string channel = "STATUS_" + name_;
-  for (char& c : channel) c = c == '-' ? '_' : static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return channel;
-}
+std::string Runtime::statusChannel() const { return statusChannelOf(name_); }
 
 void Runtime::publishStatus() {
   const double uptime_s = utimeToSeconds(now() - start_utime_);
@@ -166,22 +161,11 @@ int Runtime::runOffline() {
   return exit_code_;
 }
 
-int runProcess(int argc, char** argv, const std::string& name, const std::function<void(Runtime&)>& setup,
+int runProcess(int argc, char** argv, const ProcessInfo& info, const std::function<void(Runtime&)>& setup,
                const std::function<void(CLI::App&)>& add_flags) {
-  CLI::App app{"cairn-" + name};
+  CLI::App app{helpText(info), "cairn-" + info.program};
   ProcessFlags flags;
-  app.add_option("--config", flags.config_path, "YAML options file")->check(CLI::ExistingFile);
-  app.add_option("--offline", flags.offline_input, "run over this LCM log instead of the live bus")
-      ->check(CLI::ExistingFile);
-  app.add_option("-o,--output", flags.offline_output, "offline: log to write published messages to");
-  app.add_option("--duration", flags.duration_s, "offline without input: seconds of log time to generate")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--start-utime", flags.start_utime, "log time at which a --duration run starts");
-  app.add_flag("--copy-input", flags.copy_input, "offline: copy the input events to the output log too");
-  app.add_option("--lcm-url", flags.lcm_url, "LCM URL (default $LCM_DEFAULT_URL or udpm with ttl=0)");
-  app.add_option("--name", flags.name, "process name (status channel STATUS_<NAME>)");
-  app.add_option("--log-level", flags.log_level, "trace, debug, info, warn, error")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
+  addStandardFlags(app, info, flags);
   if (add_flags) add_flags(app);
   try {
     app.parse(argc, argv);
@@ -191,16 +175,21 @@ int runProcess(int argc, char** argv, const std::string& name, const std::functi
   spdlog::set_level(spdlog::level::from_str(flags.log_level));
   spdlog::set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
   try {
-    Runtime runtime(name, flags);
+    Runtime runtime(info.program, flags);
     setup(runtime);
     return runtime.run();
   } catch (const options::Error& e) {
     spdlog::error("{}", e.what());
     return 2;
   } catch (const std::exception& e) {
-    spdlog::error("cairn-{}: {}", name, e.what());
+    spdlog::error("cairn-{}: {}", info.program, e.what());
     return 1;
   }
+}
+
+int runProcess(int argc, char** argv, const std::string& name, const std::function<void(Runtime&)>& setup,
+               const std::function<void(CLI::App&)>& add_flags) {
+  return runProcess(argc, argv, ProcessInfo{name, "", {}, {}, kReplaysLog | kGenerates}, setup, add_flags);
 }
 
 }  // namespace cairn::bus

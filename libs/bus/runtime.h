@@ -16,24 +16,13 @@
 #include <CLI/CLI.hpp>
 
 #include "bus/bus.h"
+#include "bus/command_line.h"
 #include "core/options.h"
 
 namespace cairn::bus {
 
 class LogWriter;
 class OfflineBus;
-
-struct ProcessFlags {
-  std::string config_path;     // --config
-  std::string offline_input;   // --offline
-  std::string offline_output;  // -o
-  double duration_s = 0.0;     // --duration: offline without input, timers only (sources)
-  Utime start_utime = 1'700'000'000'000'000;  // --start-utime: log time of a --duration run
-  bool copy_input = false;     // --copy-input: also copy the input events to the output
-  std::string lcm_url;         // --lcm-url (live only)
-  std::string name;            // --name: status channel and log name
-  std::string log_level = "info";
-};
 
 class Runtime {
  public:
@@ -98,8 +87,12 @@ class Runtime {
   int exit_code_ = 0;
 };
 
-// Parses the standard flags (plus any the process adds), builds the runtime, calls
-// setup, and runs. Exit codes: 0 done, 1 runtime failure, 2 bad flags or configuration.
+// Parses the standard flags that `info`'s modes call for (plus any the process adds),
+// builds the runtime, calls setup, and runs. Exit codes: 0 done, 1 runtime failure, 2 bad
+// flags or configuration.
+int runProcess(int argc, char** argv, const ProcessInfo& info, const std::function<void(Runtime&)>& setup,
+               const std::function<void(CLI::App&)>& add_flags = nullptr);
+// The same for a program that has not declared its ProcessInfo: every standard flag.
 int runProcess(int argc, char** argv, const std::string& name, const std::function<void(Runtime&)>& setup,
                const std::function<void(CLI::App&)>& add_flags = nullptr);
 

@@ -28,7 +28,7 @@ std::string besideThisExecutable(const std::string& name) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"cairn-calibrate: find, fit and report the effects the declared model lacks"};
+  CLI::App app{"cairn-calibrate: find, fit and report the effects the declared model lacks", "cairn-calibrate"};
   cairn::calibrate::LoopRequest request;
   std::string report_dir;
   request.mapper_executable = besideThisExecutable("cairn-mapper");

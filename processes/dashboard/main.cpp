@@ -4,10 +4,17 @@
 #include "bus/runtime.h"
 #include "dashboard_node.h"
 
+// What --help says.
+const cairn::bus::ProcessInfo kInfo{
+    "dashboard", "the map, scans, poses, plots, channels and processes in a browser, over HTTP and a WebSocket on one port",
+    {"every channel"},
+    {"GOAL", "INITIAL_POSE", "CMD_VEL (teleop)", "PM_SHERIFF_COMMAND"},
+    cairn::bus::kLiveOnly};
+
 int main(int argc, char** argv) {
   int port = -1;
   return cairn::bus::runProcess(
-      argc, argv, "dashboard",
+      argc, argv, kInfo,
       [&port](cairn::bus::Runtime& rt) {
         auto options = rt.loadOptions<cairn::dashboard::DashboardOptions>();
         if (port >= 0) options.port = port;

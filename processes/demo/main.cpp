@@ -40,10 +40,17 @@ double rangeToCircle(double px, double py, double dx, double dy, double r) {
 
 }  // namespace
 
+// What --help says.
+const cairn::bus::ProcessInfo kInfo{
+    "demo", "a robot driving a circle in a round room (wheel odometry and scans), to exercise the bus",
+    {},
+    {"ODOM_WHEEL", "LIDAR_SCAN"},
+    cairn::bus::kReplaysLog | cairn::bus::kGenerates};
+
 int main(int argc, char** argv) {
   int count = 0;
   return cairn::bus::runProcess(
-      argc, argv, "demo",
+      argc, argv, kInfo,
       [&count](cairn::bus::Runtime& rt) {
         const auto opts = rt.loadOptions<DemoOptions>();
         auto published = std::make_shared<int>(0);

@@ -72,7 +72,7 @@ void print(const Common& c, const cairn::eval::LookupOptions& lookup, nlohmann::
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"cairn-eval: trajectory accuracy metrics"};
+  CLI::App app{"cairn-eval: trajectory accuracy metrics", "cairn-eval"};
   app.require_subcommand(1);
   Common common;
   std::string relations_path, ground_truth_path;

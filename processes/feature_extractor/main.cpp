@@ -122,8 +122,14 @@ void attach(bus::Runtime& rt, const Options& options) {
 
 }  // namespace cairn::feature_extractor
 
+// What --help says.
+const cairn::bus::ProcessInfo kInfo{
+    "feature-extractor", "filters, de-skews and extracts corner and flat points from every lidar sweep",
+    {"LIDAR_SCAN", "ODOM_WHEEL"},
+    {"SCAN_FILTERED", "SCAN_FEATURES"}};
+
 int main(int argc, char** argv) {
-  return cairn::bus::runProcess(argc, argv, "feature_extractor", [](cairn::bus::Runtime& rt) {
+  return cairn::bus::runProcess(argc, argv, kInfo, [](cairn::bus::Runtime& rt) {
     cairn::feature_extractor::attach(rt, rt.loadOptions<cairn::feature_extractor::Options>());
   });
 }

@@ -6,8 +6,14 @@
 #include "bus/runtime.h"
 #include "fusion_node.h"
 
+// What --help says.
+const cairn::bus::ProcessInfo kInfo{
+    "fusion", "wheel odometry, IMU, GPS and pose corrections fused by an EKF, UKF or adaptive UKF",
+    {"ODOM_WHEEL", "IMU", "GPS", "POSE_CORRECTION", "TF_STATIC"},
+    {"POSE_ODOM", "ODOM_ESTIMATE", "FUSION_STATUS"}};
+
 int main(int argc, char** argv) {
-  return cairn::bus::runProcess(argc, argv, "fusion", [](cairn::bus::Runtime& rt) {
+  return cairn::bus::runProcess(argc, argv, kInfo, [](cairn::bus::Runtime& rt) {
     const auto options = rt.loadOptions<cairn::fusion::FusionProcessOptions>();
     auto node = std::make_shared<cairn::fusion::FusionNode>(rt, options);
     rt.every(1.0 / options.publish_rate_hz, [node] { node->publishEstimate(); });

@@ -36,7 +36,7 @@ std::string formatFromPath(const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"cairn-import: convert a recording into an LCM log"};
+  CLI::App app{"cairn-import: convert a recording into an LCM log", "cairn-import"};
   std::string input, output, format, config_path;
   double reorder_window_s = 1.0;
   app.add_option("input", input, "ROS bag (.bag), CARMEN log (.clf, .log, .log.gz) or Mines log (.dat)")

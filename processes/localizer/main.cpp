@@ -35,8 +35,14 @@ struct LocalizerConfig {
 
 }  // namespace cairn::localizer
 
+// What --help says.
+const cairn::bus::ProcessInfo kInfo{
+    "localizer", "AMCL or scan-to-map localization on a saved map, or ArUco markers fused with odometry",
+    {"LIDAR_SCAN", "ODOM_WHEEL", "INITIAL_POSE", "CAMERA_MARKERS (aruco)", "CAMERA_IMAGE (aruco with the CNN)"},
+    {"POSE_LOCALIZED", "TF_MAP_ODOM", "LOCALIZATION_STATUS", "MARKER_LOCALIZER_STATUS (aruco)"}};
+
 int main(int argc, char** argv) {
-  return cairn::bus::runProcess(argc, argv, "localizer", [](cairn::bus::Runtime& rt) {
+  return cairn::bus::runProcess(argc, argv, kInfo, [](cairn::bus::Runtime& rt) {
     const auto config = rt.loadOptions<cairn::localizer::LocalizerConfig>();
 #ifdef CAIRN_LOCALIZER_ARUCO
     if (config.algorithm == "aruco") {

@@ -15,7 +15,7 @@
 #include "world_map.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"cairn-map-export: a PGM+YAML map from a simulated world or a MAP in a log"};
+  CLI::App app{"cairn-map-export: a PGM+YAML map from a simulated world or a MAP in a log", "cairn-map-export"};
   std::string sim_config, log, channel = "MAP", output;
   double resolution_m = 0.05;
   auto* sim = app.add_option("--sim-config", sim_config, "simulator config whose world to rasterize");

@@ -9,11 +9,17 @@
 #include "bus/runtime.h"
 #include "mapper_node.h"
 
+// What --help says.
+const cairn::bus::ProcessInfo kInfo{
+    "mapper", "graph SLAM or the particle filter: the map and the robot's pose in it",
+    {"LIDAR_SCAN", "ODOM_WHEEL"},
+    {"MAP", "POSE_MAP", "TRAJECTORY", "SLAM_STATUS"}};
+
 int main(int argc, char** argv) {
   cairn::mapper::Outputs outputs;
   std::string load_state;
   return cairn::bus::runProcess(
-      argc, argv, "mapper",
+      argc, argv, kInfo,
       [&](cairn::bus::Runtime& rt) {
         cairn::mapper::attachMapper(rt, rt.loadOptions<cairn::mapper::MapperProcessOptions>(), outputs, load_state);
       },

@@ -78,8 +78,15 @@ struct CameraSim {
 
 }  // namespace
 
+// What --help says.
+const cairn::bus::ProcessInfo kInfo{
+    "camera-sim", "a simulated robot camera driving a closed loop on the marker field",
+    {},
+    {"CAMERA_IMAGE", "ODOM_WHEEL", "GROUND_TRUTH"},
+    cairn::bus::kGenerates};
+
 int main(int argc, char** argv) {
-  return cairn::bus::runProcess(argc, argv, "camera_sim", [](cairn::bus::Runtime& rt) {
+  return cairn::bus::runProcess(argc, argv, kInfo, [](cairn::bus::Runtime& rt) {
     auto sim = std::make_shared<CameraSim>(rt.loadOptions<CameraSimOptions>(), rt.flags().config_path);
     rt.every(1.0 / sim->options.odometry_rate_hz, [&rt, sim] { sim->step(rt); });
   });

@@ -8,9 +8,15 @@
 #include "marker_messages.h"
 #include "marker_process_options.h"
 
+// What --help says.
+const cairn::bus::ProcessInfo kInfo{
+    "marker-detector", "ArUco markers in camera images, with their poses in the camera",
+    {"CAMERA_IMAGE"},
+    {"CAMERA_MARKERS"}};
+
 int main(int argc, char** argv) {
   using namespace cairn::markers;
-  return cairn::bus::runProcess(argc, argv, "marker_detector", [](cairn::bus::Runtime& rt) {
+  return cairn::bus::runProcess(argc, argv, kInfo, [](cairn::bus::Runtime& rt) {
     const auto options = rt.loadOptions<DetectorProcessOptions>();
     auto setup = std::make_shared<Setup>(makeSetup(options.setup, rt.flags().config_path));
     auto detector = std::make_shared<MarkerDetector>(*setup->layout, *setup->camera, options.detector);

@@ -44,7 +44,7 @@ cairn::io::PoseGraph toPoseGraph(const cairn::mapping::Graph2d& graph) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"cairn-posegraph: optimise a 2D pose graph (g2o or TORO) and write it as g2o"};
+  CLI::App app{"cairn-posegraph: optimise a 2D pose graph (g2o or TORO) and write it as g2o", "cairn-posegraph"};
   std::string input, output, init = "file", cost = "sesync";
   int iterations = 100;
   bool skip_bad_lines = false;

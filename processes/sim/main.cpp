@@ -9,10 +9,17 @@
 #include "sim/simulator.h"
 #include "sim_publisher.h"
 
+// What --help says.
+const cairn::bus::ProcessInfo kInfo{
+    "sim", "the embedded robot world: its sensors in real time (or --speed times faster), following CMD_VEL",
+    {"CMD_VEL"},
+    {"LIDAR_SCAN", "ODOM_WHEEL", "WHEEL_TICKS", "IMU", "GPS", "SONAR", "GROUND_TRUTH"},
+    cairn::bus::kReplaysLog | cairn::bus::kGenerates};
+
 int main(int argc, char** argv) {
   double speed = 1.0;
   return cairn::bus::runProcess(
-      argc, argv, "sim",
+      argc, argv, kInfo,
       [&speed](cairn::bus::Runtime& rt) {
         const auto options = rt.loadOptions<cairn::sim::SimOptions>();
         std::shared_ptr<const cairn::sim::World> world;

@@ -15,7 +15,7 @@
 #include "pose_log.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"cairn-trajectory: export a pose channel of an LCM log to TUM"};
+  CLI::App app{"cairn-trajectory: export a pose channel of an LCM log to TUM", "cairn-trajectory"};
   std::string input, channel, at_channel, output, lookup_name = "nearest";
   double tolerance_s = 1.0;
   app.add_option("log", input, "LCM log")->required()->check(CLI::ExistingFile);

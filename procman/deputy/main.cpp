@@ -2,11 +2,19 @@
 
 #include "bus/deputy_node.h"
 
+// What --help says.
+const cairn::bus::ProcessInfo kInfo{
+    "deputy", "runs the commands the sheriff's orders give this host, and restarts them by their policy",
+    {"PM_ORDERS"},
+    {"PM_DEPUTY_INFO", "PM_OUTPUT"},
+    cairn::bus::kLiveOnly,
+    /*config=*/false};
+
 int main(int argc, char** argv) {
   std::string host = "localhost";
   std::string log_dir = "logs/procman";
   return cairn::bus::runProcess(
-      argc, argv, "deputy",
+      argc, argv, kInfo,
       [&](cairn::bus::Runtime& rt) {
         cairn::procman::attachDeputy(rt, std::make_shared<cairn::procman::Deputy>(host, log_dir + "/" + host));
       },

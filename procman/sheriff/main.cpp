@@ -3,10 +3,17 @@
 
 #include "bus/sheriff_node.h"
 
+// What --help says.
+const cairn::bus::ProcessInfo kInfo{
+    "sheriff", "publishes a deployment's orders, follows the deputies, takes commands from the terminal or a script",
+    {"PM_DEPUTY_INFO", "PM_OUTPUT", "PM_SHERIFF_COMMAND"},
+    {"PM_ORDERS"},
+    cairn::bus::kLiveOnly};
+
 int main(int argc, char** argv) {
   cairn::procman::SheriffConsoleOptions console;
   return cairn::bus::runProcess(
-      argc, argv, "sheriff",
+      argc, argv, kInfo,
       [&](cairn::bus::Runtime& rt) {
         auto sheriff = std::make_shared<cairn::procman::Sheriff>(rt.loadOptions<cairn::procman::Deployment>());
         cairn::procman::attachSheriff(rt, sheriff, console);

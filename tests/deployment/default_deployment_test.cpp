@@ -70,7 +70,7 @@ TEST_CASE("the default deployment takes the robot to a goal in unmapped space, w
   const auto pump = [&] { bus.handle(10); };
 
   // Every process of the deployment reports, the mapper has a pose, the planner a map.
-  const std::set<std::string> expected{"sim", "feature_extractor", "fusion", "mapper", "planner", "dashboard"};
+  const std::set<std::string> expected{"sim", "feature-extractor", "fusion", "mapper", "planner", "dashboard"};
   const auto all_alive = [&] {
     for (const std::string& name : expected) {
       if (!alive.count(name)) return false;

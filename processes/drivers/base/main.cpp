@@ -31,9 +31,16 @@ cairn::wheel_odometry_t odometryMsg(const cairn::drivers::BaseReading& r) {
 
 }  // namespace
 
+// What --help says.
+const cairn::bus::ProcessInfo kInfo{
+    "base-driver", "a motor base speaking the cairn base protocol on a serial port: wheel duties from CMD_VEL, odometry back",
+    {"CMD_VEL"},
+    {"WHEEL_TICKS", "ODOM_WHEEL"},
+    cairn::bus::kLiveOnly};
+
 int main(int argc, char** argv) {
   using namespace cairn;
-  return bus::runProcess(argc, argv, "base-driver", [](bus::Runtime& rt) {
+  return bus::runProcess(argc, argv, kInfo, [](bus::Runtime& rt) {
     const auto options = rt.loadOptions<drivers::BaseDriverOptions>();
     auto driver = std::make_shared<drivers::SerialDriver>(rt, options.driver, options.ticks_channel);
     auto session = std::make_shared<drivers::BaseSession>(*driver, options);

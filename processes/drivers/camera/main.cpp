@@ -58,9 +58,16 @@ bool toMsg(const cv::Mat& frame, const CameraDriverOptions& o, cairn::Utime utim
 
 }  // namespace
 
+// What --help says.
+const cairn::bus::ProcessInfo kInfo{
+    "camera-driver", "frames from a camera, a video or a folder of images",
+    {},
+    {"CAMERA_IMAGE"},
+    cairn::bus::kLiveOnly};
+
 int main(int argc, char** argv) {
   using namespace cairn;
-  return bus::runProcess(argc, argv, "camera-driver", [](bus::Runtime& rt) {
+  return bus::runProcess(argc, argv, kInfo, [](bus::Runtime& rt) {
     const auto options = rt.loadOptions<CameraDriverOptions>();
     auto source = std::make_shared<drivers::FrameSource>(options.camera, options.reconnect_initial_s,
                                                          options.reconnect_max_s);

@@ -51,12 +51,19 @@ class DeviceSink : public cairn::sim::SensorSink {
 
 }  // namespace
 
+// What --help says.
+const cairn::bus::ProcessInfo kInfo{
+    "device-emulator", "the robot's serial devices on pseudo-terminals, fed by the simulator in real time",
+    {},
+    {"EMU_LIDAR_SCAN", "EMU_WHEEL_TICKS", "EMU_IMU", "EMU_GPS", "GROUND_TRUTH"},
+    cairn::bus::kLiveOnly};
+
 int main(int argc, char** argv) {
   using namespace cairn;
   std::string link_dir;
   std::vector<std::string> only;
   return bus::runProcess(
-      argc, argv, "emulator",
+      argc, argv, kInfo,
       [&link_dir, &only](bus::Runtime& rt) {
         auto options = rt.loadOptions<drivers::EmulatorOptions>();
         if (!link_dir.empty()) options.link_dir = link_dir;

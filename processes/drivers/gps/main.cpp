@@ -53,10 +53,17 @@ cairn::gps_fix_t toMsg(const cairn::drivers::nmea::Gga& gga, const GpsState& sta
 
 }  // namespace
 
+// What --help says.
+const cairn::bus::ProcessInfo kInfo{
+    "gps-driver", "a GNSS receiver speaking NMEA 0183 on a serial port, one fix per GGA",
+    {},
+    {"GPS"},
+    cairn::bus::kLiveOnly};
+
 int main(int argc, char** argv) {
   using namespace cairn;
   namespace nmea = drivers::nmea;
-  return bus::runProcess(argc, argv, "gps-driver", [](bus::Runtime& rt) {
+  return bus::runProcess(argc, argv, kInfo, [](bus::Runtime& rt) {
     const auto options = rt.loadOptions<GpsDriverOptions>();
     auto driver = std::make_shared<drivers::SerialDriver>(rt, options.driver, options.channel);
     auto state = std::make_shared<GpsState>();

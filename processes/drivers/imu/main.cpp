@@ -55,9 +55,16 @@ struct ImuState {
 
 }  // namespace
 
+// What --help says.
+const cairn::bus::ProcessInfo kInfo{
+    "imu-driver", "a WitMotion IMU (WT901/JY901 protocol) on a serial port",
+    {},
+    {"IMU"},
+    cairn::bus::kLiveOnly};
+
 int main(int argc, char** argv) {
   using namespace cairn;
-  return bus::runProcess(argc, argv, "imu-driver", [](bus::Runtime& rt) {
+  return bus::runProcess(argc, argv, kInfo, [](bus::Runtime& rt) {
     const auto options = rt.loadOptions<ImuDriverOptions>();
     auto driver = std::make_shared<drivers::SerialDriver>(rt, options.driver, options.channel);
     auto state = std::make_shared<ImuState>();

@@ -9,9 +9,16 @@
 #include "lidar_options.h"
 #include "rplidar_session.h"
 
+// What --help says.
+const cairn::bus::ProcessInfo kInfo{
+    "lidar-driver", "an RPLIDAR A1/A2/A3 on a serial port, one scan per revolution",
+    {},
+    {"LIDAR_SCAN"},
+    cairn::bus::kLiveOnly};
+
 int main(int argc, char** argv) {
   using namespace cairn;
-  return bus::runProcess(argc, argv, "lidar-driver", [](bus::Runtime& rt) {
+  return bus::runProcess(argc, argv, kInfo, [](bus::Runtime& rt) {
     const auto options = rt.loadOptions<drivers::LidarDriverOptions>();
     auto driver = std::make_shared<drivers::SerialDriver>(rt, options.driver, options.channel);
     auto session = std::make_shared<drivers::RplidarSession>(*driver, options.session, options.revolution,
