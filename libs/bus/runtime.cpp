@@ -6,12 +6,15 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
+#include <optional>
 
 #include <spdlog/spdlog.h>
 
 #include "bus/lcm_bus.h"
 #include "bus/log_file.h"
 #include "bus/offline_bus.h"
+#include "bus/offline_progress.h"
 #include "bus/status.h"
 
 namespace cairn::bus {
@@ -25,6 +28,22 @@ std::string hostName() {
   char buffer[256] = {0};
   if (gethostname(buffer, sizeof buffer - 1) != 0) return "unknown";
   return buffer;
+}
+
+// Wall time since construction.
+class WallClock {
+ public:
+  double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+// Every few seconds, to a terminal only: piped or captured stderr gets the summary alone.
+void reportProgress(OfflineProgress& progress, Utime log_now, double wall_s) {
+  static const bool terminal = ::isatty(STDERR_FILENO) != 0;
+  if (!terminal) return;
+  if (auto line = progress.update(log_now, wall_s)) std::fprintf(stderr, "%s\n", line->c_str());
 }
 
 }  // namespace
@@ -108,14 +127,19 @@ int Runtime::run() {
 }
 
 int Runtime::runGenerate() {
-  const auto wall_start = std::chrono::steady_clock::now();
+  const WallClock wall;
   const Utime end = flags_.start_utime + secondsToUtime(flags_.duration_s);
+  OfflineProgress progress(name_, flags_.start_utime, end);
   offline_bus_->setNow(flags_.start_utime);
   startTimers(flags_.start_utime);
-  while (!stop_requested_ && !g_signal_stop && nextTimerDue() <= end) fireTimersUpTo(nextTimerDue());
+  while (!stop_requested_ && !g_signal_stop && nextTimerDue() <= end) {
+    fireTimersUpTo(nextTimerDue());
+    reportProgress(progress, now(), wall.seconds());
+  }
   offline_bus_->setNow(std::min(end, std::max(now(), flags_.start_utime)));
   shutdown();
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const double wall_s = wall.seconds();
+  std::fprintf(stderr, "%s\n", progress.summary(output_->eventsWritten(), now(), wall_s).c_str());
   spdlog::info("{}: generated {:.1f} s of log time in {:.2f} s ({:.0f}x real time), {} events", name_,
                flags_.duration_s, wall_s, flags_.duration_s / std::max(wall_s, 1e-9), output_->eventsWritten());
   return exit_code_;
@@ -135,16 +159,19 @@ int Runtime::runLive() {
 
 int Runtime::runOffline() {
   LogReader input(flags_.offline_input);
-  const auto wall_start = std::chrono::steady_clock::now();
+  const WallClock wall;
   int64_t events = 0;
-  bool started = false;
+  std::optional<OfflineProgress> progress;
+  Utime last_utime = 0;
   while (!stop_requested_ && !g_signal_stop) {
     auto event = input.next();
     if (!event) break;
-    if (!started) {
+    if (!progress) {
       startTimers(event->utime);
-      started = true;
+      progress.emplace(name_, event->utime, lastEventUtime(flags_.offline_input));
     }
+    reportProgress(*progress, event->utime, wall.seconds());
+    last_utime = event->utime;
     fireTimersUpTo(event->utime);
     offline_bus_->setNow(event->utime);
     if (flags_.copy_input) output_->write(event->utime, event->channel, event->data.data(), event->data.size());
@@ -154,7 +181,9 @@ int Runtime::runOffline() {
   }
   for (const auto& problem : input.problems()) spdlog::warn("{}", problem);
   shutdown();
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const double wall_s = wall.seconds();
+  if (!progress) progress.emplace(name_, 0, std::nullopt);
+  std::fprintf(stderr, "%s\n", progress->summary(events, last_utime, wall_s).c_str());
   spdlog::info("{}: offline: {} events, {:.1f} MB in {:.2f} s ({:.1f} MB/s), {} log problems, {} events out", name_,
                events, input.offset() / 1e6, wall_s, input.offset() / 1e6 / std::max(wall_s, 1e-9),
                input.problems().size(), output_->eventsWritten());

@@ -1,0 +1,43 @@
+#pragma once
+
+// How far an offline run has come: log time done of the total, how many times faster than
+// real time, and when it will be done. The runtime prints a line every few seconds to a
+// terminal (a long run over a big log is not silent) and a summary at the end. Wall time
+// is passed in, so the arithmetic and the wording are tested without clocks.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "core/time.h"
+
+namespace cairn::bus {
+
+class OfflineProgress {
+ public:
+  // log_end: the log time the run ends at, when known.
+  OfflineProgress(std::string name, Utime log_start, std::optional<Utime> log_end, double interval_s = 3.0);
+
+  // The progress line, when interval_s of wall time passed since the last one (or the start).
+  std::optional<std::string> update(Utime log_now, double wall_s);
+  // "mapper: 12.0 / 48.0 s of log (25 %), 6.0x real time, ETA 6 s"
+  std::string line(Utime log_now, double wall_s) const;
+  // "mapper: offline done: 1234 messages, 48.0 s of log in 8.0 s of wall time, 6.0x real time"
+  std::string summary(int64_t messages, Utime log_now, double wall_s) const;
+
+ private:
+  std::string name_;
+  Utime log_start_;
+  std::optional<Utime> log_end_;
+  double interval_s_;
+  double last_line_s_ = 0.0;
+};
+
+// "45 s", "3 min 05 s", "2 h 07 min".
+std::string formatDuration(double seconds);
+
+// The log time of the last event of an LCM log, read from its end (nullopt when none is found
+// there), so that a run over it knows its total before it gets there.
+std::optional<Utime> lastEventUtime(const std::string& path);
+
+}  // namespace cairn::bus
