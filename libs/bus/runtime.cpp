@@ -4,15 +4,17 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cctype>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
+#include <optional>
 
 #include <spdlog/spdlog.h>
 
 #include "bus/lcm_bus.h"
 #include "bus/log_file.h"
 #include "bus/offline_bus.h"
+#include "bus/offline_progress.h"
 #include "bus/status.h"
 
 namespace cairn::bus {
@@ -26,6 +28,22 @@ std::string hostName() {
   char buffer[256] = {0};
   if (gethostname(buffer, sizeof buffer - 1) != 0) return "unknown";
   return buffer;
+}
+
+// Wall time since construction.
+class WallClock {
+ public:
+  double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+// Every few seconds, to a terminal only: piped or captured stderr gets the summary alone.
+void reportProgress(OfflineProgress& progress, Utime log_now, double wall_s) {
+  static const bool terminal = ::isatty(STDERR_FILENO) != 0;
+  if (!terminal) return;
+  if (auto line = progress.update(log_now, wall_s)) std::fprintf(stderr, "%s\n", line->c_str());
 }
 
 }  // namespace
@@ -56,11 +74,7 @@ void Runtime::every(double period_s, std::function<void()> fn) {
 
 void Runtime::onShutdown(std::function<void()> fn) { shutdown_hooks_.push_back(std::move(fn)); }
 
-std::string Runtime::statusChannel() const {
-  std::string channel = "STATUS_" + name_;
-  for (char& c : channel) c = c == '-' ? '_' : static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return channel;
-}
+std::string Runtime::statusChannel() const { return statusChannelOf(name_); }
 
 void Runtime::publishStatus() {
   const double uptime_s = utimeToSeconds(now() - start_utime_);
@@ -113,14 +127,19 @@ int Runtime::run() {
 }
 
 int Runtime::runGenerate() {
-  const auto wall_start = std::chrono::steady_clock::now();
+  const WallClock wall;
   const Utime end = flags_.start_utime + secondsToUtime(flags_.duration_s);
+  OfflineProgress progress(name_, flags_.start_utime, end);
   offline_bus_->setNow(flags_.start_utime);
   startTimers(flags_.start_utime);
-  while (!stop_requested_ && !g_signal_stop && nextTimerDue() <= end) fireTimersUpTo(nextTimerDue());
+  while (!stop_requested_ && !g_signal_stop && nextTimerDue() <= end) {
+    fireTimersUpTo(nextTimerDue());
+    reportProgress(progress, now(), wall.seconds());
+  }
   offline_bus_->setNow(std::min(end, std::max(now(), flags_.start_utime)));
   shutdown();
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const double wall_s = wall.seconds();
+  std::fprintf(stderr, "%s\n", progress.summary(output_->eventsWritten(), now(), wall_s).c_str());
   spdlog::info("{}: generated {:.1f} s of log time in {:.2f} s ({:.0f}x real time), {} events", name_,
                flags_.duration_s, wall_s, flags_.duration_s / std::max(wall_s, 1e-9), output_->eventsWritten());
   return exit_code_;
@@ -140,16 +159,19 @@ int Runtime::runLive() {
 
 int Runtime::runOffline() {
   LogReader input(flags_.offline_input);
-  const auto wall_start = std::chrono::steady_clock::now();
+  const WallClock wall;
   int64_t events = 0;
-  bool started = false;
+  std::optional<OfflineProgress> progress;
+  Utime last_utime = 0;
   while (!stop_requested_ && !g_signal_stop) {
     auto event = input.next();
     if (!event) break;
-    if (!started) {
+    if (!progress) {
       startTimers(event->utime);
-      started = true;
+      progress.emplace(name_, event->utime, lastEventUtime(flags_.offline_input));
     }
+    reportProgress(*progress, event->utime, wall.seconds());
+    last_utime = event->utime;
     fireTimersUpTo(event->utime);
     offline_bus_->setNow(event->utime);
     if (flags_.copy_input) output_->write(event->utime, event->channel, event->data.data(), event->data.size());
@@ -159,29 +181,20 @@ int Runtime::runOffline() {
   }
   for (const auto& problem : input.problems()) spdlog::warn("{}", problem);
   shutdown();
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const double wall_s = wall.seconds();
+  if (!progress) progress.emplace(name_, 0, std::nullopt);
+  std::fprintf(stderr, "%s\n", progress->summary(events, last_utime, wall_s).c_str());
   spdlog::info("{}: offline: {} events, {:.1f} MB in {:.2f} s ({:.1f} MB/s), {} log problems, {} events out", name_,
                events, input.offset() / 1e6, wall_s, input.offset() / 1e6 / std::max(wall_s, 1e-9),
                input.problems().size(), output_->eventsWritten());
   return exit_code_;
 }
 
-int runProcess(int argc, char** argv, const std::string& name, const std::function<void(Runtime&)>& setup,
+int runProcess(int argc, char** argv, const ProcessInfo& info, const std::function<void(Runtime&)>& setup,
                const std::function<void(CLI::App&)>& add_flags) {
-  CLI::App app{"cairn-" + name};
+  CLI::App app{helpText(info), "cairn-" + info.program};
   ProcessFlags flags;
-  app.add_option("--config", flags.config_path, "YAML options file")->check(CLI::ExistingFile);
-  app.add_option("--offline", flags.offline_input, "run over this LCM log instead of the live bus")
-      ->check(CLI::ExistingFile);
-  app.add_option("-o,--output", flags.offline_output, "offline: log to write published messages to");
-  app.add_option("--duration", flags.duration_s, "offline without input: seconds of log time to generate")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--start-utime", flags.start_utime, "log time at which a --duration run starts");
-  app.add_flag("--copy-input", flags.copy_input, "offline: copy the input events to the output log too");
-  app.add_option("--lcm-url", flags.lcm_url, "LCM URL (default $LCM_DEFAULT_URL or udpm with ttl=0)");
-  app.add_option("--name", flags.name, "process name (status channel STATUS_<NAME>)");
-  app.add_option("--log-level", flags.log_level, "trace, debug, info, warn, error")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
+  addStandardFlags(app, info, flags);
   if (add_flags) add_flags(app);
   try {
     app.parse(argc, argv);
@@ -191,16 +204,21 @@ int runProcess(int argc, char** argv, const std::string& name, const std::functi
   spdlog::set_level(spdlog::level::from_str(flags.log_level));
   spdlog::set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
   try {
-    Runtime runtime(name, flags);
+    Runtime runtime(info.program, flags);
     setup(runtime);
     return runtime.run();
   } catch (const options::Error& e) {
     spdlog::error("{}", e.what());
     return 2;
   } catch (const std::exception& e) {
-    spdlog::error("cairn-{}: {}", name, e.what());
+    spdlog::error("cairn-{}: {}", info.program, e.what());
     return 1;
   }
+}
+
+int runProcess(int argc, char** argv, const std::string& name, const std::function<void(Runtime&)>& setup,
+               const std::function<void(CLI::App&)>& add_flags) {
+  return runProcess(argc, argv, ProcessInfo{name, "", {}, {}, kReplaysLog | kGenerates}, setup, add_flags);
 }
 
 }  // namespace cairn::bus
