@@ -20,7 +20,7 @@ goal_tolerance_m: 0.2  # sent with every goal clicked on the map
 logger_command: logger # the procman command behind the record button (its row gives the button's state)
 max_plot_series: 8     # per page
 teleop:                # manual driving from the page (arrow keys or the pad; released = stop)
-  channel: CMD_VEL      # what the simulator follows; not yet arbitrated with the planner's CMD_VEL
+  channel: CMD_VEL      # straight to the base; with cairn-cmd-mux: configs/dashboard/teleop.yaml (CMD_VEL_TELEOP)
   max_speed_mps: 0.3
   max_yaw_rate_radps: 1.0
   timeout_s: 0.3       # a page that drove and went silent this long gets one stop from the server

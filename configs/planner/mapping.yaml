@@ -4,3 +4,5 @@
 extends: ../planner.yaml
 navigator:
   costmap: {unknown_policy: free}
+# The default deployment arbitrates the planner with teleop (configs/cmd_mux.yaml).
+channels: {cmd_vel: CMD_VEL_NAV}

@@ -1,7 +1,9 @@
 # The full navigating stack on the embedded simulator, on one machine (scripts/run.sh):
 #   build/bin/cairn-procman up configs/procman/sim.yaml
 # The simulated robot drives on CMD_VEL: click a goal on the dashboard's map (drag for its
-# heading) and the planner takes it there while the mapper builds the map.
+# heading) and the planner takes it there while the mapper builds the map. Teleop from the
+# page (CMD_VEL_TELEOP) overrides the planner (CMD_VEL_NAV) through cairn-cmd-mux and hands
+# back half a second after the key is released.
 # Paths are relative to the repo root; LCM_DEFAULT_URL is inherited from the caller.
 name: sim
 hosts: [local]
@@ -56,6 +58,16 @@ commands:
     restart: on_failure
     depends_on: [mapper]
     stop_timeout_s: 3.0
+  - name: cmd_mux
+    host: local
+    group: navigation
+    exec: build/bin/cairn-cmd-mux --config configs/cmd_mux.yaml
+    env: []
+    working_directory: ""
+    auto_start: true
+    restart: on_failure
+    depends_on: []
+    stop_timeout_s: 3.0
   - name: logger
     host: local
     group: logging
@@ -70,7 +82,7 @@ commands:
   - name: dashboard
     host: local
     group: ui
-    exec: build/bin/cairn-dashboard --config configs/dashboard.yaml
+    exec: build/bin/cairn-dashboard --config configs/dashboard/teleop.yaml
     env: []
     working_directory: ""
     auto_start: true

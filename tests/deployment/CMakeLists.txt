@@ -1,4 +1,7 @@
 # The README's main job as a test: the default deployment (configs/procman/sim.yaml)
 # under cairn-procman, driven by a goal the way a click on the dashboard sends it.
 cairn_integration_test(default_deployment_test SOURCES default_deployment_test.cpp DEPS cairn::bus
-  NEEDS cairn-procman cairn-sim cairn-feature-extractor cairn-fusion cairn-mapper cairn-planner cairn-dashboard)
+  NEEDS cairn-procman cairn-sim cairn-feature-extractor cairn-fusion cairn-mapper cairn-planner cairn-cmd-mux
+        cairn-dashboard)
+# cairn-cmd-mux alone, offline over a written log (seconds).
+cairn_integration_test(cmd_mux_offline_test SOURCES cmd_mux_offline_test.cpp DEPS cairn::bus NEEDS cairn-cmd-mux)

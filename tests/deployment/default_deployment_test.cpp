@@ -2,17 +2,16 @@
 // cairn-procman, with only its paths moved into a temporary folder (binaries of this
 // build, the log, the dashboard on any free port). A goal a few metres ahead in space the
 // mapper has not seen yet is sent as the dashboard sends a click with a drag (position
-// and heading, in the map frame); the planner must take the robot there.
+// and heading, in the map frame); the planner must take the robot there. On the way,
+// teleop (CMD_VEL_TELEOP, as the dashboard's pad sends it) takes over through cairn-cmd-mux
+// and, released, hands the robot back to the planner.
 
 #include <signal.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <regex>
 #include <set>
-#include <sstream>
 
 #include <Eigen/Core>
 
@@ -21,8 +20,10 @@
 #include "cairn/planner_status_t.hpp"
 #include "cairn/pose2_stamped_t.hpp"
 #include "cairn/process_status_t.hpp"
+#include "cairn/twist_command_t.hpp"
 #include "core/angles.h"
 #include "core/time.h"
+#include "sim_deployment.h"
 #include "support/process.h"
 #include "testing/catch.h"
 
@@ -31,46 +32,34 @@ namespace {
 
 using namespace std::chrono_literals;
 
-// The default deployment with this build's binaries, the log in `dir` and the dashboard
-// on a free port; everything else as in the file.
-std::string deployment(const std::string& dir) {
-  std::ifstream in("configs/procman/sim.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string s = text.str();
-  s = std::regex_replace(s, std::regex("exec: build/bin/"), "exec: " + testing::binDir() + "/");
-  s = std::regex_replace(s, std::regex(" logs/"), " " + dir + "/");
-  s = std::regex_replace(s, std::regex("(cairn-dashboard --config configs/dashboard.yaml)"), "$1 --port 0");
-  const std::string path = dir + "/sim.yaml";
-  std::ofstream(path) << s;
-  return path;
-}
-
 }  // namespace
 
 TEST_CASE("the default deployment takes the robot to a goal in unmapped space, with its heading") {
-  const std::string dir = testing::tempPath("deployment", "run");
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  const std::string file = deployment(dir);
-  const std::string url = "udpm://239.255.76.67:" + std::to_string(20000 + (getpid() + 29) % 20000) + "?ttl=0";
-  ::setenv("LCM_DEFAULT_URL", url.c_str(), 1);
-  ::setenv("CAIRN_DASHBOARD_TOKEN", "deployment-test-token", 1);
-  testing::ChildProcess procman({testing::binDir() + "/cairn-procman", "up", file, "--lcm-url", url, "--no-stdin",
-                                 "--log-dir", dir + "/logs"},
-                                dir + "/procman.log");
+  const std::string dir = testing::freshDir("deployment");
+  const std::string file = testing::deploymentForTest("configs/procman/sim.yaml", dir, 0);
+  const testing::DeploymentRun run = testing::upDeployment(file, dir, 29, "deployment-test-token");
+  const std::string& url = run.url;
+  testing::ChildProcess& procman = *run.procman;
   bus::LcmBus bus(url);
   planner_status_t status{};
   pose2_stamped_t pose_map{}, truth{};
   std::set<std::string> alive;  // processes whose STATUS_* arrived
+  std::string mux_holder;       // the state of STATUS_CMD_MUX
+  twist_command_t cmd_vel{};    // what the base follows
+  int nav_commands = 0;         // the planner's, while teleop holds CMD_VEL
   bus.subscribe<planner_status_t>("PLANNER_STATUS", [&](const planner_status_t& m) { status = m; });
   bus.subscribe<pose2_stamped_t>("POSE_MAP", [&](const pose2_stamped_t& m) { pose_map = m; });
   bus.subscribe<pose2_stamped_t>("GROUND_TRUTH", [&](const pose2_stamped_t& m) { truth = m; });
-  bus.subscribe<process_status_t>("STATUS_.*", [&](const process_status_t& m) { alive.insert(m.name); });
+  bus.subscribe<process_status_t>("STATUS_.*", [&](const process_status_t& m) {
+    alive.insert(m.name);
+    if (m.name == "cmd_mux") mux_holder = m.state;
+  });
+  bus.subscribe<twist_command_t>("CMD_VEL", [&](const twist_command_t& m) { cmd_vel = m; });
+  bus.subscribe<twist_command_t>("CMD_VEL_NAV", [&](const twist_command_t&) { ++nav_commands; });
   const auto pump = [&] { bus.handle(10); };
 
   // Every process of the deployment reports, the mapper has a pose, the planner a map.
-  const std::set<std::string> expected{"sim", "feature_extractor", "fusion", "mapper", "planner", "dashboard"};
+  const std::set<std::string> expected{"sim", "feature_extractor", "fusion", "mapper", "planner", "cmd_mux", "dashboard"};
   const auto all_alive = [&] {
     for (const std::string& name : expected) {
       if (!alive.count(name)) return false;
@@ -107,6 +96,31 @@ TEST_CASE("the default deployment takes the robot to a goal in unmapped space, w
       30s));
   INFO("planner: " << status.state << " (" << status.reason << "), plan " << status.plan_status);
   REQUIRE(status.goals_accepted > accepted);
+
+  // The planner drives through the mux; then teleop turns the robot in place: the base
+  // follows teleop while the planner still commands, and the key's release stops it.
+  REQUIRE(testing::waitUntil([&] { return mux_holder == "nav" && status.state == "following"; }, pump, 30s));
+  twist_command_t turn{};
+  turn.yaw_rate_radps = 0.7;
+  Utime teleop_sent = 0;
+  const auto teleop = [&](const twist_command_t& cmd) {
+    if (wallUtime() - teleop_sent > 50'000) {  // the page's 20 Hz while a key is held
+      twist_command_t stamped = cmd;
+      stamped.utime = teleop_sent = wallUtime();
+      bus.publish("CMD_VEL_TELEOP", stamped);
+    }
+    pump();
+  };
+  REQUIRE(testing::waitUntil([&] { return mux_holder == "teleop" && cmd_vel.yaw_rate_radps == 0.7 && cmd_vel.vx_mps == 0.0; },
+                             [&] { teleop(turn); }, 10s));
+  nav_commands = 0;
+  REQUIRE(testing::waitUntil([&] { return nav_commands >= 5; }, [&] { teleop(turn); }, 10s));
+  CHECK(cmd_vel.yaw_rate_radps == 0.7);  // the planner's commands did not reach the base
+  CHECK(status.active);
+  teleop_sent = 0;
+  teleop(twist_command_t{});  // released: one stop, then silence
+  REQUIRE(testing::waitUntil([&] { return cmd_vel.yaw_rate_radps == 0.0 && cmd_vel.vx_mps == 0.0; }, pump, 5s));
+  REQUIRE(testing::waitUntil([&] { return mux_holder == "nav"; }, pump, 10s));
   REQUIRE(testing::waitUntil([&] { return status.state == "reached" || status.state == "failed"; }, pump, 120s));
   CHECK(status.state == "reached");
   // Judged on the simulator's truth, in its own frame: the displacement and the turn.
@@ -117,11 +131,7 @@ TEST_CASE("the default deployment takes the robot to a goal in unmapped space, w
   procman.signal(SIGINT);
   REQUIRE(procman.waitFor(60s).value_or(-1) == 0);
   // The logger recorded the run.
-  bool logged = false;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    // cairn-sim-<time>.lcmlog, with a split number when lcm-logger splits.
-    if (entry.path().filename().string().find(".lcmlog") != std::string::npos && entry.file_size() > 0) logged = true;
-  }
+  const bool logged = !testing::deploymentLogs(dir).empty();
   CHECK(logged);
   if (logged) std::filesystem::remove_all(dir);
 }
