@@ -5,3 +5,7 @@ cairn_integration_test(default_deployment_test SOURCES default_deployment_test.c
         cairn-dashboard)
 # cairn-cmd-mux alone, offline over a written log (seconds).
 cairn_integration_test(cmd_mux_offline_test SOURCES cmd_mux_offline_test.cpp DEPS cairn::bus NEEDS cairn-cmd-mux)
+# The same deployment driven from Chromium (tests/dashboard/browser_goal.mjs).
+cairn_integration_test(deployment_browser_test SOURCES deployment_browser_test.cpp DEPS cairn::bus
+  NEEDS cairn-procman cairn-sim cairn-feature-extractor cairn-fusion cairn-mapper cairn-planner cairn-cmd-mux
+        cairn-dashboard LABELS "integration;browser")
