@@ -9,3 +9,6 @@ cairn_integration_test(cmd_mux_offline_test SOURCES cmd_mux_offline_test.cpp DEP
 cairn_integration_test(deployment_browser_test SOURCES deployment_browser_test.cpp DEPS cairn::bus
   NEEDS cairn-procman cairn-sim cairn-feature-extractor cairn-fusion cairn-mapper cairn-planner cairn-cmd-mux
         cairn-dashboard LABELS "integration;browser")
+# configs/procman/sim_localize.yaml: localization on a saved map, driven to a goal.
+cairn_integration_test(localize_deployment_test SOURCES localize_deployment_test.cpp DEPS cairn::bus
+  NEEDS cairn-procman cairn-sim cairn-map-export cairn-localizer cairn-planner cairn-cmd-mux cairn-dashboard)
