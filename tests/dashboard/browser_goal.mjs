@@ -31,14 +31,22 @@ try {
   // Connected, a map drawn, the robot placed on it, and a planner that reports.
   await until(page, "no map, robot or planner", () => window.cairnStats.connection === "connected" &&
               window.cairnStats.drawn.map > 0 && window.cairnPlaced("POSE_MAP") && window.cairnStats.planner, null, 90000);
-  // The screen points of the goal and of its heading, from the robot's pose where the page draws it.
-  const [from, to] = await page.evaluate(() => {
+  // Pan and zoom as a user would to put the robot in the middle (the view fits the first,
+  // small map), then the screen points of the goal and of its heading from the robot's
+  // pose where the page draws it; both must be on the map, not under a panel.
+  const [from, to, hit] = await page.evaluate(() => {
     const p = window.cairnPlaced("POSE_MAP");
+    view.cx = p.x;
+    view.cy = p.y;
+    view.scale = Math.min(view.scale, 100);
     const gx = p.x + 1.5 * Math.cos(p.yaw), gy = p.y + 1.5 * Math.sin(p.yaw);
     const heading = p.yaw + Math.PI / 2;
-    const at = (x, y) => { const [sx, sy] = toScreen(x, y); const r = canvas.getBoundingClientRect(); return [r.left + sx, r.top + sy]; };
-    return [at(gx, gy), at(gx + 0.6 * Math.cos(heading), gy + 0.6 * Math.sin(heading))];
+    const r = canvas.getBoundingClientRect();
+    const at = (x, y) => { const [sx, sy] = toScreen(x, y); return [r.left + sx, r.top + sy]; };
+    const a = at(gx, gy), b = at(gx + 0.6 * Math.cos(heading), gy + 0.6 * Math.sin(heading));
+    return [a, b, [a, b].every(([x, y]) => document.elementFromPoint(x, y) === canvas)];
   });
+  if (!hit) fail(`the goal's points ${JSON.stringify([from, to])} are not on the map canvas`);
   await page.check('input[name="tool"][value="goal"]');
   await page.mouse.move(from[0], from[1]);
   await page.mouse.down();
