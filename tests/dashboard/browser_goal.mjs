@@ -48,14 +48,27 @@ try {
   });
   if (!hit) fail(`the goal's points ${JSON.stringify([from, to])} are not on the map canvas`);
   await page.check('input[name="tool"][value="goal"]');
-  await page.mouse.move(from[0], from[1]);
-  await page.mouse.down();
-  await page.mouse.move((from[0] + to[0]) / 2, (from[1] + to[1]) / 2, { steps: 4 });
-  await page.mouse.move(to[0], to[1], { steps: 4 });
-  await page.mouse.up();
-  const request = await page.evaluate(() => window.cairnStats.lastRequest);
-  if (!request || request.type !== "goal" || request.yaw_rad === undefined) fail(`goal request ${JSON.stringify(request)}`);
-  console.log(`goal request ${JSON.stringify(request)}`);
+  // A click before the mapper's first MAP reached the planner is refused as no_map, and the
+  // page says so on the map: click again, as a user would.
+  for (let attempt = 0; ; attempt++) {
+    const before = await page.evaluate(() => ({ ...window.cairnStats.planner }));
+    await page.mouse.move(from[0], from[1]);
+    await page.mouse.down();
+    await page.mouse.move((from[0] + to[0]) / 2, (from[1] + to[1]) / 2, { steps: 4 });
+    await page.mouse.move(to[0], to[1], { steps: 4 });
+    await page.mouse.up();
+    const request = await page.evaluate(() => window.cairnStats.lastRequest);
+    if (!request || request.type !== "goal" || request.yaw_rad === undefined) fail(`goal request ${JSON.stringify(request)}`);
+    console.log(`goal request ${JSON.stringify(request)}`);
+    await until(page, "the planner did not answer the goal", (b) => {
+      const p = window.cairnStats.planner;
+      return p.goals_accepted > b.goals_accepted || p.goals_rejected > b.goals_rejected;
+    }, before, 20000);
+    const planner = await page.evaluate(() => window.cairnStats.planner);
+    if (planner.goals_accepted > before.goals_accepted) break;
+    if (planner.plan_status !== "no_map" || attempt >= 20) fail(`goal refused: ${JSON.stringify(planner)}`);
+    await page.waitForTimeout(1000);
+  }
   await until(page, "the goal was not drawn", () => window.cairnStats.drawn.goal === 1, null, 20000);
   await until(page, "no path drawn", () => window.cairnStats.drawn.path > 0, null, 30000);
   await until(page, "the planner did not reach the goal",
