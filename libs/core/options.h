@@ -180,7 +180,7 @@ class Reader {
       }
     } else if constexpr (std::is_same_v<T, XyYaw>) {
       if (!node.IsSequence() || node.size() != 3) {
-        failAt(node.Mark(), path, "expected [x, y, yaw], a list of three numbers (m, m, rad)");
+        failAt(node, path, "expected [x, y, yaw], a list of three numbers (m, m, rad)");
       }
       read(node[0], path + "[0]", value.x);
       read(node[1], path + "[1]", value.y);
