@@ -11,7 +11,8 @@
 # DATASET: killian (MIT Killian Court, 17,480 scans), intel, hospital (the Freiburg hospital,
 # fr-clinic); default killian intel. CONFIG=... maps with another config. BENCH_REUSE=1 keeps a
 # dataset's existing run and only rebuilds the table. Run each dataset under /work/bin/heavy
-# on the shared machine (one run per hold). Exits 77 (skip) when ../shared/data is absent.
+# on the shared machine (one run per hold). Exits 77 (skip) when the data folder
+# (CAIRN_DATA_DIR, bench/lib.sh) is absent. The bags are imported once per build directory.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${1:-${BUILD_DIR:-build}}
@@ -19,33 +20,29 @@ shift || true
 datasets=("$@")
 [[ ${#datasets[@]} -gt 0 ]] || datasets=(killian intel)
 config=${CONFIG:-configs/mapper/imported.yaml}
-data=../shared/data
-if [[ ! -d "$data/slameval-rosbags" ]]; then
-  echo "skip: $data/slameval-rosbags not found"
-  exit 77
-fi
+source bench/lib.sh
+bench_need_data slameval-rosbags
 bin=$build/bin
 out=$build/bench/mapping_scale
 mkdir -p "$out"
 
 bag() {
   case "$1" in
-    killian) echo "$data/slameval-rosbags/mit-killian.clf2bag.bag" ;;
-    intel) echo "$data/slameval-rosbags/intel.sort.bag" ;;
-    hospital) echo "$data/slameval-rosbags/fr-clinic_robotlaser.sort.bag" ;;
+    killian) echo "slameval-rosbags/mit-killian.clf2bag.bag" ;;
+    intel) echo "slameval-rosbags/intel.sort.bag" ;;
+    hospital) echo "slameval-rosbags/fr-clinic_robotlaser.sort.bag" ;;
     *) echo "unknown dataset $1 (killian, intel, hospital)" >&2; exit 2 ;;
   esac
 }
 relations() {
   case "$1" in
-    intel) echo "$data/slameval-relations/intel.relations" ;;
-    hospital) echo "$data/slameval-relations/fr-clinic.relations" ;;
+    intel) echo "$CAIRN_DATA_DIR/slameval-relations/intel.relations" ;;
+    hospital) echo "$CAIRN_DATA_DIR/slameval-relations/fr-clinic.relations" ;;
   esac
 }
 
 for name in "${datasets[@]}"; do
-  in=$out/$name.lcmlog
-  [[ -s $in ]] || "$bin/cairn-import" "$(bag "$name")" -o "$in" > "$out/$name.import.txt"
+  in=$(bench_import "$build" "$(bag "$name")")
   if [[ "${BENCH_REUSE:-0}" == 1 && -s "$out/$name.time.txt" && -s "$out/$name.mapper.txt" ]]; then
     echo "$name: reusing the mapper run in $out"
   else
