@@ -10,7 +10,7 @@
 #                           cairn-import is newer than it or BENCH_REIMPORT=1
 # shellcheck shell=bash
 
-# ../shared/data from the repo root (bench/..).
+# The data folder: CAIRN_DATA_DIR, else the shared one beside the repo (bench/../..).
 CAIRN_DATA_DIR=${CAIRN_DATA_DIR:-$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)/shared/data}
 export CAIRN_DATA_DIR
 
