@@ -187,6 +187,10 @@ void finish(State& state, const std::string& trajectory_out, const std::string& 
                static_cast<double>(usage.ru_maxrss) / 1024.0);
 }
 
+// What --help says.
+const bus::ProcessInfo kInfo{"bench-rbpf", "the particle filter over a log, with per-step statistics for the bench",
+                             {"LIDAR_SCAN", "ODOM_WHEEL"}, {}};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -195,7 +199,7 @@ int main(int argc, char** argv) {
   int seed = -1;
   double minimum_score = -1.0;
   return bus::runProcess(
-      argc, argv, "bench-rbpf",
+      argc, argv, kInfo,
       [&](bus::Runtime& rt) {
         auto config = rt.loadOptions<bench::RbpfMapperConfig>();
         if (config.slam.algorithm != "rbpf") {

@@ -216,9 +216,4 @@ int runProcess(int argc, char** argv, const ProcessInfo& info, const std::functi
   }
 }
 
-int runProcess(int argc, char** argv, const std::string& name, const std::function<void(Runtime&)>& setup,
-               const std::function<void(CLI::App&)>& add_flags) {
-  return runProcess(argc, argv, ProcessInfo{name, "", {}, {}, kReplaysLog | kGenerates}, setup, add_flags);
-}
-
 }  // namespace cairn::bus

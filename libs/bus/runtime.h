@@ -92,8 +92,5 @@ class Runtime {
 // flags or configuration.
 int runProcess(int argc, char** argv, const ProcessInfo& info, const std::function<void(Runtime&)>& setup,
                const std::function<void(CLI::App&)>& add_flags = nullptr);
-// The same for a program that has not declared its ProcessInfo: every standard flag.
-int runProcess(int argc, char** argv, const std::string& name, const std::function<void(Runtime&)>& setup,
-               const std::function<void(CLI::App&)>& add_flags = nullptr);
 
 }  // namespace cairn::bus
