@@ -3,9 +3,15 @@
 namespace cairn::dashboard {
 
 void ChannelMeter::add(const std::string& channel, Utime utime, int bytes, const std::string& type) {
-  Channel& c = channels_[channel];
+  auto it = channels_.find(channel);
+  if (it == channels_.end()) {
+    // Rows of their own for max_channels - 1 channels, and one for all the others.
+    const size_t own = channels_.size() - channels_.count(kOtherChannels);
+    it = channels_.try_emplace(own + 1 < max_channels_ ? channel : std::string(kOtherChannels)).first;
+  }
+  Channel& c = it->second;
   ++c.count;
-  c.type = type;
+  c.type = it->first == kOtherChannels ? "" : type;
   c.last = utime;
   c.recent.push_back({utime, bytes});
   while (!c.recent.empty() && c.recent.front().utime < utime - window_us_) c.recent.pop_front();

@@ -1,7 +1,10 @@
 #pragma once
 
 // Per-channel traffic as lcm-spy shows it: message rate and bandwidth over the last
-// window, age of the last message, and totals.
+// window, age of the last message, and totals. At most max_channels channels get a row of
+// their own (the bus keeps as many); traffic on any further one, such as a publisher
+// inventing channel names, is summed in one "(other channels)" row, so that the meter's
+// memory stays bounded whatever is on the bus.
 
 #include <deque>
 #include <map>
@@ -23,7 +26,10 @@ struct ChannelRow {
 
 class ChannelMeter {
  public:
-  explicit ChannelMeter(double window_s = 2.0) : window_us_(secondsToUtime(window_s)) {}
+  static constexpr size_t kMaxChannels = 512;
+  static constexpr const char* kOtherChannels = "(other channels)";
+  explicit ChannelMeter(double window_s = 2.0, size_t max_channels = kMaxChannels)
+      : window_us_(secondsToUtime(window_s)), max_channels_(max_channels) {}
   void add(const std::string& channel, Utime utime, int bytes, const std::string& type = "");
   std::vector<ChannelRow> rows(Utime now) const;
   std::string typeOf(const std::string& channel) const {
@@ -43,6 +49,7 @@ class ChannelMeter {
     std::deque<Sample> recent;
   };
   Utime window_us_;
+  size_t max_channels_;
   std::map<std::string, Channel> channels_;
 };
 

@@ -55,6 +55,12 @@ struct DashboardOptions {
   double goal_tolerance_m = 0.2;
   std::string logger_command = "logger";  // the procman command behind the record button
   int max_plot_series = 8;                // per page
+  // A grid (MAP, COSTMAP) is kept as cells and as tile frames for pages that join later:
+  // about 3 bytes a cell (heaptrack, the soak's 1 M-cell map: 1.9 MB of tile frames, 1 MB
+  // of cells), 2 more while a message is decoded. A larger grid is dropped (counted on
+  // STATUS_DASHBOARD), so no message makes the dashboard hold more than ~80 MB for one
+  // grid. 16 M cells: 400 m x 400 m at 0.1 m, 200 m x 200 m at 0.05 m.
+  long max_map_cells = 16'000'000;
   TeleopOptions teleop;
   PlaybackOptions playback;
   template <class V> void visit(V& v) {
@@ -75,6 +81,7 @@ struct DashboardOptions {
     v("goal_tolerance_m", goal_tolerance_m, options::Range(0.01, 10.0));
     v("logger_command", logger_command);
     v("max_plot_series", max_plot_series, options::Range(1, 64));
+    v("max_map_cells", max_map_cells, options::Range(1L, 1L << 31));
     v("teleop", teleop);
     v("playback", playback);
   }

@@ -38,6 +38,18 @@ TEST_CASE("channel rates and bandwidth come from the last window") {
   CHECK(rows[0].age_s == Approx(0.1));
 }
 
+TEST_CASE("a publisher inventing channel names gets one row for all of them beyond the meter's limit") {
+  ChannelMeter meter(1.0, 4);
+  for (int i = 0; i < 1000; ++i) meter.add("NAME_" + std::to_string(i), i * 1000, 10, "cairn.twist_command_t");
+  const auto rows = meter.rows(1'000'000);
+  REQUIRE(rows.size() == 4);  // three of their own and "(other channels)"
+  long total = 0;
+  for (const ChannelRow& row : rows) total += row.count;
+  CHECK(total == 1000);
+  CHECK(meter.typeOf("NAME_999").empty());
+  CHECK(meter.typeOf("NAME_0") == "cairn.twist_command_t");
+}
+
 }  // namespace cairn::dashboard
 
 #include "browser_commands.h"

@@ -33,6 +33,15 @@ std::string typeName(const void* data, int size) {
   return type ? type->name : "";
 }
 
+// Tables keyed by what a message names (a process, a host, a frame) keep at most as many
+// entries as the bus keeps channels: a publisher inventing names cannot grow them.
+template <class Map, class Value> bool putBounded(Map& map, const std::string& key, const Value& value) {
+  const auto it = map.find(key);
+  if (it == map.end() && map.size() >= ChannelMeter::kMaxChannels) return false;
+  map[key] = value;
+  return true;
+}
+
 }  // namespace
 
 DashboardView::DashboardView(bus::Bus& bus, FrameSink& sink, PlotSampler& plots, FrameAlignment& alignment,
@@ -69,6 +78,11 @@ void DashboardView::flush(bool force) {
 }
 
 void DashboardView::onGrid(const std::string& channel, const cairn::occupancy_grid_t& msg) {
+  if (static_cast<long>(msg.width) * msg.height > options_.max_map_cells) {
+    bus_.countDropped(channel, "grid of " + std::to_string(static_cast<long>(msg.width) * msg.height) +
+                                   " cells, beyond max_map_cells " + std::to_string(options_.max_map_cells));
+    return;
+  }
   std::vector<int8_t> cells;
   std::string error;
   if (!bus::gridCells(msg, &cells, &error)) {
@@ -117,7 +131,7 @@ void DashboardView::subscribe() {
     offer("markers", 10.0, markersFrame(msg));
   });
   bus.subscribe<cairn::static_transform_t>("TF_STATIC", [this](const cairn::static_transform_t& msg) {
-    transforms_[msg.child_frame_id] = msg;
+    if (!putBounded(transforms_, msg.child_frame_id, msg)) return bus_.countDropped("TF_STATIC", "too many frames");
     std::vector<cairn::static_transform_t> all;
     for (const auto& [child, t] : transforms_) all.push_back(t);
     sink_.sticky("tf", transformsFrame(all));
@@ -127,11 +141,17 @@ void DashboardView::subscribe() {
       offer("cmd:" + channel, 20.0, commandFrame(channel, msg));
     });
   }
-  bus.subscribe<cairn::pm_deputy_info_t>("PM_DEPUTY_INFO", [this](const cairn::pm_deputy_info_t& msg) { deputies_[msg.host] = msg; });
-  bus.subscribe<cairn::pm_orders_t>("PM_ORDERS", [this](const cairn::pm_orders_t& msg) {
-    for (const auto& c : msg.commands) command_hosts_[c.name] = c.host;
+  bus.subscribe<cairn::pm_deputy_info_t>("PM_DEPUTY_INFO", [this](const cairn::pm_deputy_info_t& msg) {
+    if (!putBounded(deputies_, msg.host, msg)) bus_.countDropped("PM_DEPUTY_INFO", "too many hosts");
   });
-  bus.subscribe<cairn::process_status_t>("STATUS_.*", [this](const cairn::process_status_t& msg) { statuses_[msg.name] = msg; });
+  bus.subscribe<cairn::pm_orders_t>("PM_ORDERS", [this](const cairn::pm_orders_t& msg) {
+    for (const auto& c : msg.commands) {
+      if (!putBounded(command_hosts_, c.name, c.host)) return bus_.countDropped("PM_ORDERS", "too many commands");
+    }
+  });
+  bus.subscribe<cairn::process_status_t>("STATUS_.*", [this](const cairn::process_status_t& msg) {
+    if (!putBounded(statuses_, msg.name, msg)) bus_.countDropped("STATUS_.*", "too many processes");
+  });
   bus.subscribe<cairn::fusion_status_t>("FUSION_STATUS", [this](const cairn::fusion_status_t& msg) {
     sink_.sticky("fusion", fusionFrame(msg));
   });
