@@ -19,7 +19,7 @@ max_clients: 32
 goal_tolerance_m: 0.2  # sent with every goal clicked on the map
 logger_command: logger # the procman command behind the record button (its row gives the button's state)
 max_plot_series: 8     # per page
-max_map_cells: 16000000 # a larger MAP/COSTMAP is dropped and counted (the dashboard keeps ~3 bytes a cell)
+max_map_cells: 64000000 # a larger MAP/COSTMAP is dropped and counted (the dashboard keeps ~3 bytes a cell)
 teleop:                # manual driving from the page (arrow keys or the pad; released = stop)
   channel: CMD_VEL      # straight to the base; with cairn-cmd-mux: configs/dashboard/teleop.yaml (CMD_VEL_TELEOP)
   max_speed_mps: 0.3

@@ -58,9 +58,9 @@ struct DashboardOptions {
   // A grid (MAP, COSTMAP) is kept as cells and as tile frames for pages that join later:
   // about 3 bytes a cell (heaptrack, the soak's 1 M-cell map: 1.9 MB of tile frames, 1 MB
   // of cells), 2 more while a message is decoded. A larger grid is dropped (counted on
-  // STATUS_DASHBOARD), so no message makes the dashboard hold more than ~80 MB for one
-  // grid. 16 M cells: 400 m x 400 m at 0.1 m, 200 m x 200 m at 0.05 m.
-  long max_map_cells = 16'000'000;
+  // STATUS_DASHBOARD), so no message makes the dashboard hold more than ~300 MB for one
+  // grid. 64 M cells: 400 m x 400 m at 0.05 m (MIT Killian, 261 m x 229 m, is 24 M).
+  long max_map_cells = 64'000'000;
   TeleopOptions teleop;
   PlaybackOptions playback;
   template <class V> void visit(V& v) {

@@ -108,3 +108,83 @@ TEST_CASE("plots, fields and playback controls are views, opening a log is an ac
 }
 
 }  // namespace cairn::dashboard
+
+#include <set>
+
+#include "bus/grid_conversion.h"
+#include "bus/memory_bus.h"
+#include "cairn/process_status_t.hpp"
+#include "dashboard_view.h"
+
+namespace cairn::dashboard {
+namespace {
+
+struct KeySink : FrameSink {
+  std::set<std::string> keys;
+  void sticky(const std::string& key, const std::string&) override { keys.insert(key); }
+  void sendTo(uint64_t, const std::string&) override {}
+  void reset() override { keys.clear(); }
+};
+
+// Each message a millisecond after the previous one, as a publisher's stamps would be.
+template <class Msg> void inject(bus::MemoryBus& bus, const std::string& channel, Msg msg) {
+  bus.setNow(bus.now() + 1000);
+  msg.utime = bus.now();
+  std::vector<uint8_t> bytes(static_cast<size_t>(msg.getEncodedSize()));
+  msg.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  bus.inject(channel, bus.now(), bytes.data(), static_cast<int>(bytes.size()));
+  bus.handleAll();
+}
+
+}  // namespace
+
+TEST_CASE("a grid beyond max_map_cells is dropped and counted before it is decoded; one within it is shown") {
+  bus::MemoryBus bus;
+  bus.setNow(1'700'000'000'000'000);
+  KeySink sink;
+  PlotSampler plots(8);
+  FrameAlignment alignment;
+  DashboardOptions options;
+  options.max_map_cells = 100;
+  DashboardView view(bus, sink, plots, alignment, options);
+  bus::GridHeader header;
+  header.utime = bus.now();
+  header.width = 20;
+  header.height = 20;
+  inject(bus, "MAP", bus::toGridMsg(header, std::vector<int8_t>(400, 0)));
+  CHECK(sink.keys.count("grid:MAP") == 0);
+  REQUIRE(bus.stats("MAP") != nullptr);
+  CHECK(bus.stats("MAP")->dropped == 1);
+  CHECK(bus.stats("MAP")->last_problem.find("max_map_cells") != std::string::npos);
+  header.width = 10;
+  header.height = 10;
+  inject(bus, "MAP", bus::toGridMsg(header, std::vector<int8_t>(100, 0)));
+  CHECK(sink.keys.count("grid:MAP") == 1);
+  CHECK(bus.stats("MAP")->dropped == 1);
+}
+
+TEST_CASE("statuses under invented process names stop at the table's limit and are counted") {
+  bus::MemoryBus bus;
+  bus.setNow(1'700'000'000'000'000);
+  KeySink sink;
+  PlotSampler plots(8);
+  FrameAlignment alignment;
+  DashboardView view(bus, sink, plots, alignment, DashboardOptions{});
+  const int names = static_cast<int>(ChannelMeter::kMaxChannels) + 100;
+  for (int i = 0; i < names; ++i) {
+    cairn::process_status_t status{};
+    status.utime = bus.now();
+    status.name = "p" + std::to_string(i);
+    inject(bus, "STATUS_P", status);
+  }
+  REQUIRE(bus.stats("STATUS_.*") != nullptr);
+  CHECK(bus.stats("STATUS_.*")->dropped == 100);
+  // A process already in the table is still updated.
+  cairn::process_status_t known{};
+  known.utime = bus.now();
+  known.name = "p0";
+  inject(bus, "STATUS_P", known);
+  CHECK(bus.stats("STATUS_.*")->dropped == 100);
+}
+
+}  // namespace cairn::dashboard
