@@ -7,6 +7,7 @@
 #include "sim/effects.h"
 #include "sim/inertial_model.h"
 #include "sim/lidar_model.h"
+#include "sim/people.h"
 #include "sim/robot_model.h"
 #include "sim/route.h"
 #include "sim/sonar_model.h"
@@ -42,6 +43,7 @@ struct SimOptions {
   SonarOptions sonar;
   RouteOptions route;
   EffectsOptions effects;
+  std::vector<Person> people;  // walking through the world (none by default)
   template <class V> void visit(V& v) {
     v("seed", seed, options::AtLeast(0));
     v("physics_rate_hz", physics_rate_hz, options::Range(10.0, 100000.0));
@@ -57,6 +59,7 @@ struct SimOptions {
     v("sonar", sonar);
     v("route", route);
     v("effects", effects);
+    v("people", people);
   }
   bool isValid(std::string* error) const {
     if (effects.unstamped_sweep_s * lidar.spec().rate_hz <= 1.0) return true;

@@ -30,6 +30,8 @@ sensors::DiffDriveParameters declaredOdometry(const RobotOptions& robot) {
 Simulator::Simulator(const SimOptions& options, std::shared_ptr<const World> world, Utime start_utime)
     : options_(options::checked(options, "simulator options")),
       world_(std::move(world)),
+      crowd_(options_.people),
+      scene_(world_, crowd_),
       robot_(options.robot, options.effects),
       lidar_(options.lidar, options.effects, static_cast<uint32_t>(options.seed) * 3 + 1),
       imu_(options.imu, options.effects, static_cast<uint32_t>(options.seed) * 3 + 2),
@@ -79,6 +81,7 @@ void Simulator::emit(Utime utime, Output output) { queue_.emplace(std::make_pair
 
 void Simulator::step() {
   const double dt = utimeToSeconds(dt_us_);
+  if (!crowd_.empty()) crowd_.setTime(utimeToSeconds(now_ + dt_us_ - start_utime_));
   VelocityCommand cmd;
   if (now_ - last_command_utime_ <= secondsToUtime(options_.cmd_timeout_s)) {
     cmd = last_command_;
@@ -88,7 +91,7 @@ void Simulator::step() {
   BaseMotion motion = robot_.step(cmd.vx_mps, cmd.yaw_rate_radps, dt, T_world_base_.x(), T_world_base_.y());
   const Pose2 T_before = T_world_base_;
   Pose2 T_after = T_before * Pose2::exp(Eigen::Vector3d(motion.vx_mps * dt, 0.0, motion.yaw_rate_radps * dt));
-  if (!world_->isFree(T_after.translation(), options_.robot.footprint_radius_m)) {
+  if (!scene().isFree(T_after.translation(), options_.robot.footprint_radius_m)) {
     // A bumper stop: the base halts and the wheels do not turn.
     ++collisions_;
     robot_.stop();
@@ -117,7 +120,7 @@ void Simulator::lidarStep(const Pose2& T_before, const Pose2& T_after) {
     const Utime beam_utime = sweep_start_ + secondsToUtime(lidar_.captureOffsetOf(next_beam_));
     if (beam_utime > now_) return;
     const double s = std::clamp(utimeToSeconds(beam_utime - step_start) / utimeToSeconds(dt_us_), 0.0, 1.0);
-    lidar_.castBeam(next_beam_++, *world_, Pose2::interpolate(T_before, T_after, s));
+    lidar_.castBeam(next_beam_++, scene(), Pose2::interpolate(T_before, T_after, s));
   }
   LaserScan scan = lidar_.finishSweep();
   // Published once the sweep is complete, but stamped with its first beam (plus latency).
@@ -157,7 +160,7 @@ void Simulator::sensorsStep(const BaseMotion& motion, double dt) {
   }
   if (options_.sonar.enabled && now_ >= next_sonar_) {
     next_sonar_ += periodUs(options_.sonar.rate_hz);
-    emit(now_, sonar_.measure(now_, *world_, T_world_base_));
+    emit(now_, sonar_.measure(now_, scene(), T_world_base_));
   }
   if (now_ >= next_truth_) {
     next_truth_ += periodUs(options_.ground_truth_rate_hz);

@@ -10,6 +10,7 @@
 #include "sensors/wheel_odometry.h"
 #include "sim/inertial_model.h"
 #include "sim/lidar_model.h"
+#include "sim/people.h"
 #include "sim/robot_model.h"
 #include "sim/route.h"
 #include "sim/sim_options.h"
@@ -27,6 +28,8 @@ sensors::DiffDriveParameters declaredOdometry(const RobotOptions& robot);
 class Simulator {
  public:
   Simulator(const SimOptions& options, std::shared_ptr<const World> world, Utime start_utime);
+  Simulator(const Simulator&) = delete;  // scene_ refers to crowd_
+  Simulator& operator=(const Simulator&) = delete;
 
   // A velocity command (from CMD_VEL); returns false and ignores it when not finite or
   // beyond twice the robot's limits.
@@ -37,6 +40,8 @@ class Simulator {
 
   Utime now() const { return now_; }
   const Pose2& truePose() const { return T_world_base_; }
+  // Where the people of `people:` are now.
+  const std::vector<Eigen::Vector2d>& people() const { return crowd_.positions(); }
   int collisions() const { return collisions_; }
   bool routeDone() const { return route_.done(); }
 
@@ -47,9 +52,13 @@ class Simulator {
   void emit(Utime utime, Output output);
   void lidarStep(const Pose2& T_before, const Pose2& T_after);
   void sensorsStep(const BaseMotion& motion, double dt);
+  // What sensors and bumper meet: the world, with the people where they are now.
+  const World& scene() const { return crowd_.empty() ? *world_ : scene_; }
 
   SimOptions options_;
   std::shared_ptr<const World> world_;
+  Crowd crowd_;
+  WorldWithPeople scene_;
   RobotModel robot_;
   LidarModel lidar_;
   ImuModel imu_;
