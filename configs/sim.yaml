@@ -83,3 +83,4 @@ effects:
   gyro_bias_radps: 0.0
   gyro_bias_walk_radps_per_sqrt_s: 0.0
   accel_bias_mps2: 0.0
+people: []   # walking by: {path_xy_m: [[x, y], ...], speed_mps, radius_m, start_s}, as in configs/sim/people.yaml

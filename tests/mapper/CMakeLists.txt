@@ -24,3 +24,9 @@ add_test(NAME "integration: cairn-mapper killed with SIGKILL resumes from its la
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties("integration: cairn-mapper killed with SIGKILL resumes from its last checkpoint" PROPERTIES
   LABELS integration TIMEOUT 300)
+
+add_test(NAME "integration: cairn-mapper keeps people walking by out of its map, and one standing in it"
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mapper_people_test.sh ${CMAKE_BINARY_DIR}/bin
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties("integration: cairn-mapper keeps people walking by out of its map, and one standing in it"
+  PROPERTIES LABELS integration TIMEOUT 300)
