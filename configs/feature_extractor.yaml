@@ -8,6 +8,7 @@ process:
   odometry_wait_s: 0.5
 preprocessing:
   range: {min_range_m: 0.15, max_range_m: 12.0}
+  isolated: {enabled: true, window: 2, min_neighbours: 2, gap_m: 0.05, gap_ratio: 6.0}  # sunlight, dust: returns with no surface around them
   occlusion: {enabled: true, depth_jump_m: 0.3, depth_jump_ratio: 0.1, neighbours: 3}
   parallel: {enabled: true, min_incidence_deg: 10.0}
   deskew: {enabled: true, max_extrapolation_s: 0.05}

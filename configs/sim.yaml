@@ -33,6 +33,7 @@ lidar:
   range_noise_m: 0.01
   dropout_probability: 0.01
   sunlight_probability: 0.0
+  sunlight_bursts: {bursts_per_minute: 0.0, duration_s: 2.0, width_deg: 20.0, beam_probability: 0.5}  # configs/sim/sunlight.yaml
   mount_xyyaw: [0.1, 0.0, 0.0]
 imu:
   enabled: true

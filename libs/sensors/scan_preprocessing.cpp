@@ -69,6 +69,25 @@ int removeOccludedBeams(LaserScan* scan, const OcclusionFilterOptions& options) 
   return applyMask(scan, remove);
 }
 
+int removeIsolatedBeams(LaserScan* scan, const IsolatedBeamFilterOptions& options) {
+  if (!options.enabled) return 0;
+  const int n = static_cast<int>(scan->size());
+  std::vector<char> remove(scan->size(), 0);
+  for (int i = 0; i < n; ++i) {
+    if (!usable(*scan, i)) continue;
+    const Eigen::Vector2d p = pointOf(*scan, i);
+    int support = 0;
+    for (int j = std::max(0, i - options.window); j <= std::min(n - 1, i + options.window); ++j) {
+      if (j == i || !usable(*scan, j)) continue;
+      const double dtheta = std::abs(static_cast<double>(scan->angles_rad[j]) - scan->angles_rad[i]);
+      const double gap = std::max(options.gap_m, options.gap_ratio * scan->ranges_m[i] * dtheta);
+      if ((pointOf(*scan, j) - p).norm() <= gap) ++support;
+    }
+    if (support < options.min_neighbours) remove[i] = 1;
+  }
+  return applyMask(scan, remove);
+}
+
 int removeParallelBeams(LaserScan* scan, const ParallelBeamFilterOptions& options) {
   if (!options.enabled) return 0;
   const int n = static_cast<int>(scan->size());
@@ -259,6 +278,7 @@ ScanFeatures preprocessScan(LaserScan* scan, const PoseSource& poses, const Pose
   options::check(options, "scan preprocessing options");  // options built in code are checked as a config is
   PreprocessingCounts local;
   local.invalid = removeInvalidBeams(scan, options.range);
+  local.isolated = removeIsolatedBeams(scan, options.isolated);
   local.occluded = removeOccludedBeams(scan, options.occlusion);
   local.parallel = removeParallelBeams(scan, options.parallel);
   local.deskew = deskewScan(scan, poses, T_base_laser, options.deskew);

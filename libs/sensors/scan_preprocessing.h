@@ -5,7 +5,7 @@
 // neighbours) stay those of the sensor. The filters return how many beams they removed;
 // removeInvalidBeams returns how many beams are without a return after it (NaN input included).
 //
-//   removeInvalidBeams -> removeOccludedBeams -> removeParallelBeams -> deskewScan
+//   removeInvalidBeams -> removeIsolatedBeams -> removeOccludedBeams -> removeParallelBeams -> deskewScan
 //   -> computeCurvature -> extractFeatures (per-sector corners, flat points) -> voxelFilter
 
 #include <cstdint>
@@ -32,6 +32,30 @@ struct RangeFilterOptions {
   }
 };
 int removeInvalidBeams(LaserScan* scan, const RangeFilterOptions& options);
+
+// Returns with no surface around them: sunlight, dust, a spray of spurious short ranges.
+// A beam is kept when min_neighbours valid beams within `window` beams of it have their point within
+// max(gap_m, gap_ratio * r * dtheta) of its own (r its range, dtheta the angle between the
+// two beams): a surface seen at an incidence above asin(1 / gap_ratio) gives such
+// neighbours (10 degrees at 6, the parallel filter's default). With min_neighbours 2 an
+// object needs three beams to stay (a post of 0.15 m at 5 m under an RPLIDAR's 0.9 degrees);
+// two independent spurious returns rarely support each other twice. Runs before the occlusion filter, so a spurious near
+// return does not hide the wall beside it.
+struct IsolatedBeamFilterOptions {
+  bool enabled = false;
+  int window = 2;
+  int min_neighbours = 2;
+  double gap_m = 0.05;
+  double gap_ratio = 6.0;
+  template <class V> void visit(V& v) {
+    v("enabled", enabled);
+    v("window", window, options::Range(1, 50));
+    v("min_neighbours", min_neighbours, options::Range(1, 100));
+    v("gap_m", gap_m, options::Range(0.0, 10.0));
+    v("gap_ratio", gap_ratio, options::Range(1.0, 100.0));
+  }
+};
+int removeIsolatedBeams(LaserScan* scan, const IsolatedBeamFilterOptions& options);
 
 // Where two neighbouring valid beams differ by more than depth_jump_m and more than
 // depth_jump_ratio of the nearer range, the far side is (partly) hidden behind the near
@@ -155,6 +179,7 @@ std::vector<FeaturePoint> voxelFilter(const std::vector<FeaturePoint>& points, c
 // All steps, in order; the voxel filter applies to the flat points.
 struct ScanPreprocessingOptions {
   RangeFilterOptions range;
+  IsolatedBeamFilterOptions isolated;
   OcclusionFilterOptions occlusion;
   ParallelBeamFilterOptions parallel;
   DeskewOptions deskew;
@@ -163,6 +188,7 @@ struct ScanPreprocessingOptions {
   VoxelFilterOptions voxel;
   template <class V> void visit(V& v) {
     v("range", range);
+    v("isolated", isolated);
     v("occlusion", occlusion);
     v("parallel", parallel);
     v("deskew", deskew);
@@ -174,6 +200,7 @@ struct ScanPreprocessingOptions {
 
 struct PreprocessingCounts {
   int invalid = 0;
+  int isolated = 0;
   int occluded = 0;
   int parallel = 0;
   DeskewResult deskew = DeskewResult::kDisabled;

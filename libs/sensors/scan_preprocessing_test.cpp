@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "core/angles.h"
 #include "testing/catch.h"
@@ -279,6 +280,44 @@ TEST_CASE("the voxel filter averages the points of each cell, independently of t
   const std::vector<FeaturePoint> b = voxelFilter(points, options);
   REQUIRE(b.size() == 2);
   CHECK(b[1].p_base.x() == a[1].p_base.x());
+}
+
+}  // namespace cairn::sensors
+
+namespace cairn::sensors {
+
+TEST_CASE("a spray of spurious short returns in a sector is removed, the room's walls and a three-beam post kept") {
+  // The room, 720 beams over the full turn (0.5 deg), and a post of 0.08 m at 3 m: three beams.
+  std::vector<Segment> world = room();
+  world.push_back({{3.0, -0.04}, {3.0, 0.04}});
+  const LaserScan clean = staticScan(world, Pose2(0, 0, 0), -M_PI, M_PI - 2 * M_PI / 720, 720);
+  LaserScan scan = clean;
+  // Sunlight over 40 beams (20 deg) pointing at +90 deg: every other beam a random short range.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  std::vector<int> noisy;
+  for (int i = 520; i < 560; i += 2) {
+    scan.ranges_m[static_cast<size_t>(i)] = static_cast<float>(0.15 + uniform(rng) * (clean.ranges_m[static_cast<size_t>(i)] - 0.15));
+    noisy.push_back(i);
+  }
+  IsolatedBeamFilterOptions options;
+  options.enabled = true;
+  const int removed = removeIsolatedBeams(&scan, options);
+  int noise_left = 0;
+  for (int i : noisy) noise_left += std::isfinite(scan.ranges_m[static_cast<size_t>(i)]) ? 1 : 0;
+  int wall_lost = 0;
+  for (size_t i = 0; i < scan.size(); ++i) {
+    if (std::find(noisy.begin(), noisy.end(), static_cast<int>(i)) == noisy.end() && !std::isfinite(scan.ranges_m[i])) ++wall_lost;
+  }
+  INFO("removed " << removed << ", noise left " << noise_left << " of " << noisy.size() << ", wall beams lost " << wall_lost);
+  CHECK(noise_left <= 2);
+  CHECK(wall_lost == 0);
+  // The post's three beams (around angle 0, at 3 m) are still there.
+  int post = 0;
+  for (size_t i = 0; i < scan.size(); ++i) post += std::abs(scan.ranges_m[i] - 3.0f) < 0.01f ? 1 : 0;
+  CHECK(post >= 3);
+  LaserScan off = clean;
+  CHECK(removeIsolatedBeams(&off, IsolatedBeamFilterOptions{}) == 0);  // off by default
 }
 
 }  // namespace cairn::sensors

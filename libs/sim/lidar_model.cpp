@@ -60,6 +60,13 @@ double LidarModel::captureOffsetOf(int beam) const {
 }
 
 void LidarModel::startSweep(Utime capture_utime) {
+  const SunlightBurstOptions& sun = options_.sunlight_bursts;
+  // Bursts start as a Poisson process, checked once a sweep (no draws while off).
+  if (sun.bursts_per_minute > 0.0 && capture_utime >= burst_end_utime_ &&
+      uniform_(rng_) < sun.bursts_per_minute / 60.0 / spec_.rate_hz) {
+    burst_end_utime_ = capture_utime + secondsToUtime(sun.duration_s);
+    burst_azimuth_rad_ = (2.0 * uniform_(rng_) - 1.0) * M_PI;
+  }
   scan_.utime = capture_utime + latency_us_;
   scan_.ranges_m.assign(static_cast<size_t>(spec_.num_beams), std::numeric_limits<float>::infinity());
 }
@@ -70,16 +77,24 @@ void LidarModel::castBeam(int beam, const World& world, const Pose2& T_world_bas
   const Eigen::Vector2d direction(std::cos(angle), std::sin(angle));
   // Look a little past the limit so that scale and bias effects can push ranges across it.
   const auto hit = world.raycast(T_world_laser.translation(), direction, 1.5 * spec_.range_max_m + 1.0);
-  scan_.ranges_m[static_cast<size_t>(beam)] = hit ? measure(*hit) : std::numeric_limits<float>::infinity();
+  float& range = scan_.ranges_m[static_cast<size_t>(beam)];
+  range = hit ? measure(*hit) : std::numeric_limits<float>::infinity();
+  const SunlightBurstOptions& sun = options_.sunlight_bursts;
+  if (inSunlightBurst() && std::abs(wrapAngle(angle - burst_azimuth_rad_)) <= 0.5 * degToRad(sun.width_deg) &&
+      uniform_(rng_) < sun.beam_probability) {
+    range = shortRange(std::min(hit ? *hit : spec_.range_max_m, spec_.range_max_m));
+  }
+}
+
+float LidarModel::shortRange(double below_m) {
+  return static_cast<float>(spec_.range_min_m + uniform_(rng_) * (below_m - spec_.range_min_m));
 }
 
 float LidarModel::measure(double true_range) {
   if (options_.dropout_probability > 0 && uniform_(rng_) < options_.dropout_probability) {
     return std::numeric_limits<float>::quiet_NaN();
   }
-  if (options_.sunlight_probability > 0 && uniform_(rng_) < options_.sunlight_probability) {
-    return static_cast<float>(spec_.range_min_m + uniform_(rng_) * (true_range - spec_.range_min_m));
-  }
+  if (options_.sunlight_probability > 0 && uniform_(rng_) < options_.sunlight_probability) return shortRange(true_range);
   const double r = true_range * range_scale_ + range_bias_m_ + options_.range_noise_m * noise_(rng_);
   if (r > spec_.range_max_m) return std::numeric_limits<float>::infinity();
   return static_cast<float>(std::max(r, 0.0));

@@ -39,12 +39,29 @@ struct LidarSpec {
   double timeOffsetOf(int beam) const;
 };
 
+// The sun in the lidar's field of view outdoors: now and then, for a few seconds, beams
+// pointing within half a width of the sun's azimuth (fixed in the world frame, drawn per
+// burst) return at random short ranges. Off while bursts_per_minute is 0.
+struct SunlightBurstOptions {
+  double bursts_per_minute = 0.0;
+  double duration_s = 2.0;
+  double width_deg = 20.0;
+  double beam_probability = 0.5;  // of each beam inside the sector during a burst
+  template <class V> void visit(V& v) {
+    v("bursts_per_minute", bursts_per_minute, options::Range(0.0, 600.0));
+    v("duration_s", duration_s, options::Range(0.01, 600.0));
+    v("width_deg", width_deg, options::Range(0.1, 360.0));
+    v("beam_probability", beam_probability, options::Range(0.0, 1.0));
+  }
+};
+
 struct LidarOptions {
   std::string model = "rplidar_a2";  // a preset, or "custom" to use `custom`
   LidarSpec custom;
   double range_noise_m = 0.01;
   double dropout_probability = 0.0;
   double sunlight_probability = 0.0;  // a beam returns a random short range
+  SunlightBurstOptions sunlight_bursts;
   options::XyYaw mount_xyyaw{0.0, 0.0, 0.0};  // declared T_base_laser
   template <class V> void visit(V& v) {
     v("model", model, options::OneOf{"rplidar_a2", "sick_lms", "sick_lms_1deg", "hokuyo_urg", "custom"});
@@ -52,6 +69,7 @@ struct LidarOptions {
     v("range_noise_m", range_noise_m, options::Range(0.0, 1.0));
     v("dropout_probability", dropout_probability, options::Range(0.0, 1.0));
     v("sunlight_probability", sunlight_probability, options::Range(0.0, 1.0));
+    v("sunlight_bursts", sunlight_bursts);
     v("mount_xyyaw", mount_xyyaw);
   }
   LidarSpec spec() const;
@@ -75,9 +93,13 @@ class LidarModel {
   void castBeam(int beam, const World& world, const Pose2& T_world_base);
   // The finished sweep, stamped with the first beam's capture time plus latency.
   LaserScan finishSweep() const;
+  // Whether the sweep being built is inside a sunlight burst (for tests and logs).
+  bool inSunlightBurst() const { return burst_end_utime_ > scan_.utime - latency_us_; }
 
  private:
   float measure(double true_range);
+  // A spurious return between the sensor's minimum range and `below_m`.
+  float shortRange(double below_m);
 
   LidarOptions options_;
   LidarSpec spec_;
@@ -90,6 +112,8 @@ class LidarModel {
   std::mt19937 rng_;
   std::normal_distribution<double> noise_{0.0, 1.0};
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
+  Utime burst_end_utime_ = 0;  // the current burst's end (capture time)
+  double burst_azimuth_rad_ = 0.0;
 };
 
 }  // namespace cairn::sim

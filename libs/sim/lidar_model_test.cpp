@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/angles.h"
+#include "sensors/scan_preprocessing.h"
 #include "testing/catch.h"
 
 namespace cairn::sim {
@@ -113,6 +114,64 @@ TEST_CASE("an unstamped sweep captures beams one after another but publishes no 
   CHECK(LidarModel(noiseless("hokuyo_urg"), at_once, 1).captureOffsetOf(681) == 0.0);
   effects.unstamped_sweep_s = 0.2;  // longer than the 0.1 s scan period
   CHECK_THROWS_AS(LidarModel(noiseless("hokuyo_urg"), effects, 1), std::invalid_argument);
+}
+
+}  // namespace cairn::sim
+
+namespace cairn::sim {
+
+TEST_CASE("sunlight bursts spray short returns within one sector for their duration, and none while off") {
+  const SegmentWorld room = roundRoom();
+  LidarOptions o = noiseless("rplidar_a2");
+  o.sunlight_bursts.bursts_per_minute = 60.0;  // one a second on average
+  o.sunlight_bursts.duration_s = 0.5;
+  o.sunlight_bursts.width_deg = 20.0;
+  o.sunlight_bursts.beam_probability = 0.5;
+  LidarModel lidar(o, EffectsOptions{}, 11);
+  int burst_sweeps = 0, clean_sweeps = 0, burst_beams = 0;
+  int spurious_in = 0, spurious_out = 0, wall_lost = 0, wall_beams = 0;
+  for (int k = 0; k < 300; ++k) {  // 30 s at 10 Hz
+    lidar.startSweep(static_cast<Utime>(k) * 100'000);
+    for (int i = 0; i < lidar.spec().num_beams; ++i) lidar.castBeam(i, room, Pose2(0, 0, 0.01 * k));
+    const LaserScan scan = lidar.finishSweep();
+    // The feature extractor's filter (configs/feature_extractor.yaml) on the same sweep.
+    LaserScan filtered = scan;
+    sensors::IsolatedBeamFilterOptions filter;
+    filter.enabled = true;
+    sensors::removeIsolatedBeams(&filtered, filter);
+    for (size_t i = 0; i < scan.size(); ++i) {
+      const bool spurious = scan.ranges_m[i] < 4.9f;
+      spurious_in += spurious ? 1 : 0;
+      spurious_out += spurious && std::isfinite(filtered.ranges_m[i]) ? 1 : 0;
+      wall_lost += !spurious && std::isfinite(scan.ranges_m[i]) && !std::isfinite(filtered.ranges_m[i]) ? 1 : 0;
+      wall_beams += !spurious && std::isfinite(scan.ranges_m[i]) ? 1 : 0;
+    }
+    std::vector<double> short_angles;
+    for (size_t i = 0; i < scan.size(); ++i) {
+      if (scan.ranges_m[i] < 4.9f) short_angles.push_back(wrapAngle(scan.angles_rad[i] + 0.01 * k));  // world frame
+    }
+    if (!lidar.inSunlightBurst()) {
+      CHECK(short_angles.empty());
+      ++clean_sweeps;
+      continue;
+    }
+    ++burst_sweeps;
+    // All within one 20-degree sector: spread about their circular mean.
+    double sx = 0, sy = 0;
+    for (double a : short_angles) sx += std::cos(a), sy += std::sin(a);
+    const double mean = std::atan2(sy, sx);
+    for (double a : short_angles) CHECK(std::abs(wrapAngle(a - mean)) <= degToRad(20.0));
+    CHECK(short_angles.size() <= 23);  // ~22 beams in the sector, half of them hit
+    burst_beams += static_cast<int>(short_angles.size());
+  }
+  CHECK(burst_beams > 8 * burst_sweeps);
+  CHECK(burst_beams < 14 * burst_sweeps);
+  CHECK(burst_sweeps >= 40);  // ~0.5 s of every ~1.5 s
+  CHECK(clean_sweeps >= 100);
+  INFO("spurious returns " << spurious_in << ", left by the filter " << spurious_out << "; wall beams " << wall_beams
+                           << ", lost " << wall_lost);
+  CHECK(spurious_out < 0.2 * spurious_in);
+  CHECK(wall_lost < 0.005 * wall_beams);  // 0.19 %: wall beams between spurious ones in a burst
 }
 
 }  // namespace cairn::sim

@@ -50,7 +50,7 @@ struct State {
   Pose2 T_base_laser;
   sensors::SweepQueue<cairn::laser_scan_t> pending{0.0};  // sweeps waiting for odometry, and the poses
   int64_t scans = 0, bad_scans = 0, no_pose = 0, deskewed = 0;
-  int64_t invalid = 0, occluded = 0, parallel = 0, corners = 0, flats = 0;
+  int64_t invalid = 0, isolated = 0, occluded = 0, parallel = 0, corners = 0, flats = 0;
 };
 
 void processScan(bus::Runtime& rt, State& state, const cairn::laser_scan_t& msg) {
@@ -64,6 +64,7 @@ void processScan(bus::Runtime& rt, State& state, const cairn::laser_scan_t& msg)
       sensors::preprocessScan(&scan, state.pending.poses(), state.T_base_laser, state.options.preprocessing, &counts);
   ++state.scans;
   state.invalid += counts.invalid;
+  state.isolated += counts.isolated;
   state.occluded += counts.occluded;
   state.parallel += counts.parallel;
   if (counts.deskew == sensors::DeskewResult::kDone) ++state.deskewed;
@@ -113,8 +114,8 @@ void attach(bus::Runtime& rt, const Options& options) {
   rt.onShutdown([&rt, state] {
     drain(rt, *state, true);
     spdlog::info("feature_extractor: {} scans ({} de-skewed, {} without odometry, {} undecodable); beams removed: "
-                 "{} invalid, {} occluded, {} grazing; {} corners, {} flat points; {} odometry out of order",
-                 state->scans, state->deskewed, state->no_pose, state->bad_scans, state->invalid, state->occluded,
+                 "{} invalid, {} isolated, {} occluded, {} grazing; {} corners, {} flat points; {} odometry out of order",
+                 state->scans, state->deskewed, state->no_pose, state->bad_scans, state->invalid, state->isolated, state->occluded,
                  state->parallel, state->corners, state->flats, state->pending.poses().rejected());
   });
 }

@@ -116,11 +116,13 @@ try {
     const p = window.cairnStats.poses.POSE_MAP;
     return p && Math.abs(p.x - 10) < 0.05 && Math.abs(window.cairnStats.playback.position_s - 10) < 0.05;
   });
+  // The alignment of truth to the map comes in a frame of its own after the poses: wait for it
+  // (on a loaded machine it can be a moment behind the robot's pose).
+  await until(page, "the legend does not say how truth is placed",
+              () => window.cairnStats.legend.join("\n").includes("aligned to map by the first pose"));
   const truth = await page.evaluate(() => ({ raw: window.cairnStats.poses.GROUND_TRUTH, placed: window.cairnPlaced("GROUND_TRUTH") }));
   if (!truth.raw || Math.abs(truth.raw.x - 17) > 0.05) fail(`ground truth in the log's world frame: ${JSON.stringify(truth.raw)}`);
   if (Math.abs(truth.placed.x - 10) > 0.05 || Math.abs(truth.placed.y - 1) > 0.05) fail(`ground truth not aligned: ${JSON.stringify(truth.placed)}`);
-  const legendPlayback = await page.evaluate(() => window.cairnStats.legend.join("\n"));
-  if (!legendPlayback.includes("aligned to map by the first pose")) fail(`legend does not say how truth is placed: ${legendPlayback}`);
   // The plot follows the log too.
   await until(page, "POSE_MAP not offered for plotting in playback",
               () => [...document.querySelectorAll("#plot-channel option")].some((o) => o.value === "POSE_MAP"));
