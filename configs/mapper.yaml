@@ -95,3 +95,12 @@ pose_graph:
     huber_scale: 10.0               # Huber loss on loop closures
     function_tolerance: 1.0e-6
     num_threads: 1
+  # Lifelong mapping (Cartographer's OverlappingSubmapsTrimmer2D): a finished submap whose cells
+  # newer finished submaps cover leaves the graph with its nodes and constraints, so memory
+  # grows with the area mapped, not with the time spent in it. Off here (benchmark logs pass
+  # once); on in the deployment (configs/mapper/sim.yaml). See bench/mapper_memory.
+  overlapping_submaps_trimmer:
+    enabled: false
+    fresh_submaps_count: 1       # per cell, the newest this many finished submaps that know it count
+    min_covered_area_m2: 2.0     # a finished submap counted in less than this is trimmed
+    min_added_submaps_count: 5   # run after this many more submaps finished

@@ -16,3 +16,7 @@ process:
   # Sweeps with per-beam time offsets (cairn-sim's LIDAR_SCAN) are de-skewed to their stamp with
   # the odometry (libs/sensors deskewScan); sweeps without (imported logs, SCAN_FILTERED) pass as they are.
   deskew: {enabled: true, max_extrapolation_s: 0.05}
+# The robot drives the same rooms for hours: finished submaps covered by newer ones leave the
+# graph (configs/mapper.yaml's overlapping_submaps_trimmer), so the mapper's memory follows
+# the area mapped. bench/mapper_memory: RSS and ATE with it on and off on 30 min of the route.
+pose_graph: {overlapping_submaps_trimmer: {enabled: true}}

@@ -10,7 +10,7 @@ cairn_library(mapping
     relative_pose_cost.cpp sparse_pose_adjustment.cpp
     constraint_builder.cpp pose_graph.cpp local_slam.cpp occupancy_grid.cpp mapper_interface.cpp graph_slam.cpp
     pose_graph_2d.cpp sesync_objective.cpp chordal_initialization.cpp scan_collator.cpp scan_to_scan_matcher.cpp
-    map_state.cpp map_state_decode.cpp
+    map_state.cpp map_state_decode.cpp overlapping_submaps_trimmer.cpp
   DEPS cairn::core Ceres::ceres Eigen3::Eigen)
 target_link_libraries(cairn_mapping PRIVATE msgpackc-cxx)  # map_state.cpp only; the header has no msgpack
 target_include_directories(cairn_mapping PRIVATE ${NANOFLANN_INCLUDE_DIR})
@@ -27,4 +27,5 @@ cairn_tests(mapping
     relative_pose_cost_test.cpp sparse_pose_adjustment_test.cpp
     local_slam_test.cpp occupancy_grid_test.cpp graph_slam_test.cpp graph_slam_options_test.cpp
     pose_graph_2d_test.cpp scan_collator_test.cpp constraint_builder_test.cpp map_state_test.cpp pose_graph_test.cpp scan_to_scan_matcher_test.cpp
+    overlapping_submaps_trimmer_test.cpp
   DEPS cairn::mapping cairn_mapping_testing)

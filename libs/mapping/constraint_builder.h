@@ -89,6 +89,8 @@ class ConstraintBuilder {
   // submaps within max_constraint_distance_m, so in a large building the recently used ones
   // are the ones needed again (bench/mapping_scale has how often grids were rebuilt).
   void trimMatchers();
+  // A submap the pose graph trimmed: its sampler and grids go, and it is never searched again.
+  void forget(int submap) { per_submap_.erase(submap); }
   static constexpr size_t kMaxMatcherBytes = size_t{256} << 20;
   int numMatchersBuilt() const { return num_matchers_built_; }
   size_t matcherBytes() const;  // of the matchers held

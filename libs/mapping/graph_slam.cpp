@@ -95,6 +95,7 @@ Pose2 GraphSlam::predict(Utime utime) const {
 ScanResult GraphSlam::addScan(Utime utime, const RangeData& scan_base) {
   ScanResult result;
   const auto snapshot = pose_graph_.snapshot();
+  releaseTrimmedSubmaps(*snapshot);
   if (!scans_.empty() && utime <= scans_.back().utime) {
     ++num_dropped_scans_;
     result.status = ScanStatus::kOutOfOrder;
@@ -123,6 +124,13 @@ ScanResult GraphSlam::addScan(Utime utime, const RangeData& scan_base) {
   }
   scans_.push_back({utime, local.T_local_base, static_cast<int>(nodes_.size()) - 1});
   return result;
+}
+
+void GraphSlam::releaseTrimmedSubmaps(const PoseGraphSnapshot& snapshot) {
+  for (; num_trimmed_released_ < snapshot.trimmed_submaps.size(); ++num_trimmed_released_) {
+    const auto id = static_cast<size_t>(snapshot.trimmed_submaps[num_trimmed_released_]);
+    submaps_[id] = snapshot.submaps[id];
+  }
 }
 
 Pose2 GraphSlam::T_global_node(const PoseGraphSnapshot& snapshot, int node) const {
@@ -184,6 +192,8 @@ MapperStatus GraphSlam::status() const {
   status.num_optimizations = snapshot->num_optimizations;
   status.num_loop_closure_grids_built = snapshot->num_loop_closure_grids_built;
   status.loop_closure_grids_mb = snapshot->loop_closure_grids_mb;
+  status.num_submaps_trimmed = static_cast<int>(snapshot->trimmed_submaps.size());
+  status.num_nodes_trimmed = snapshot->num_nodes_trimmed;
   status.last_optimization_s = snapshot->last_optimization_s;
   return status;
 }
@@ -214,6 +224,7 @@ GraphSlam::GraphSlam(const MapState& state, const GraphSlamOptions& options)
   for (const ScanData& scan : state.scans) scans_.push_back({scan.utime, scan.T_local_base, scan.nearest_node});
   for (const SubmapData& s : state.pose_graph.submaps) submaps_.push_back(s.submap);
   for (const auto& submap : local_slam_.activeSubmaps().submaps()) submaps_[static_cast<size_t>(submap->id())] = submap;
+  num_trimmed_released_ = state.pose_graph.trimmed_submaps.size();  // the state holds their stubs
 }
 
 MapState GraphSlam::captureState() {

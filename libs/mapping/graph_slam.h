@@ -60,6 +60,9 @@ class GraphSlam : public Mapper {
   bool plausibleVelocityChange(Utime utime, const Pose2& T_local_base) const;
   std::optional<Pose2> odometryAt(Utime utime) const;
   Pose2 T_global_node(const PoseGraphSnapshot& snapshot, int node) const;
+  // Swaps in the stubs of the submaps the snapshot says were trimmed, so that their grids
+  // are freed (the renderer drops its copies at the next render).
+  void releaseTrimmedSubmaps(const PoseGraphSnapshot& snapshot);
 
   GraphSlamOptions options_;
   LocalSlam local_slam_;
@@ -68,6 +71,7 @@ class GraphSlam : public Mapper {
   std::vector<ScanRecord> scans_;
   std::vector<NodeRecord> nodes_;
   std::vector<std::shared_ptr<const Submap>> submaps_;
+  size_t num_trimmed_released_ = 0;  // of the snapshot's trimmed_submaps
   int num_dropped_scans_ = 0;
   int num_scans_without_odometry_ = 0;
   int num_extra_predictions_taken_ = 0;

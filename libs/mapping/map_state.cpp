@@ -27,7 +27,7 @@ namespace {
 //   samplers              [submap, num_pulses, num_samples]
 //   T_global_local, nodes_since_optimization, num_optimizations, num_loop_closure_searches,
 //   num_loop_closures_dropped,
-//   last_optimization_s, active_submaps [ids], motion_filter [has_last, last_utime, last_pose,
+//   last_optimization_s, trimmed_submaps [ids], trimmer_finished_submaps, active_submaps [ids], motion_filter [has_last, last_utime, last_pose,
 //   num_passed, num_total], last_node_scan (nil or [T_local_node, returns (bin, float32 x y)]), odometry [[utime, pose]], scans [[utime, T_local_base, nearest_node]],
 //   num_dropped_scans, num_scans_without_odometry, last_odometry_at_scan (nil or pose)
 // A pose is [x_m, y_m, yaw_rad] with yaw in [-pi, pi].
@@ -86,7 +86,7 @@ std::string encodeMapState(const MapState& state) {
   p.pack_array(3);
   p.pack(kMapStateMagic);
   p.pack(kMapStateVersion);
-  p.pack_map(19);  // the keys below
+  p.pack_map(21);  // the keys below
   p.pack("options_yaml");
   p.pack(options::toYaml(state.options));
   const PoseGraphState& graph = state.pose_graph;
@@ -120,6 +120,10 @@ std::string encodeMapState(const MapState& state) {
   p.pack(graph.num_loop_closures_dropped);
   p.pack("last_optimization_s");
   p.pack_double(graph.last_optimization_s);
+  p.pack("trimmed_submaps");
+  p.pack(graph.trimmed_submaps);
+  p.pack("trimmer_finished_submaps");
+  p.pack(graph.trimmer_finished_submaps);
   p.pack("active_submaps");
   p.pack(state.local_slam.active_submaps);
   const MotionFilterState& filter = state.local_slam.motion_filter;

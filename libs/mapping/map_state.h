@@ -29,9 +29,10 @@ namespace cairn::mapping {
 
 constexpr char kMapStateMagic[] = "CAIRN_MAP_STATE";
 // 2: num_scans_without_odometry. 3: num_loop_closures_dropped (and the option
-// pose_graph.max_loop_closure_residual_m in options_yaml). Other versions are refused (the options are strict YAML, so
+// pose_graph.max_loop_closure_residual_m in options_yaml). 5: trimmed_submaps and
+// trimmer_finished_submaps (pose_graph.overlapping_submaps_trimmer). Other versions are refused (the options are strict YAML, so
 // a state from another build's options would not load cleanly anyway): map the log again.
-constexpr int kMapStateVersion = 4;
+constexpr int kMapStateVersion = 5;
 
 class MapStateError : public std::runtime_error {
  public:
@@ -48,7 +49,7 @@ struct NodeData {
 };
 
 struct SubmapData {
-  std::shared_ptr<const Submap> submap;  // its id is its index
+  std::shared_ptr<const Submap> submap;  // its id is its index; a trimmed one's stub (trimmedStub)
   Pose2 T_global_submap;
 };
 
@@ -70,6 +71,10 @@ struct PoseGraphState {
   int num_loop_closure_searches = 0;
   int num_loop_closures_dropped = 0;
   double last_optimization_s = 0.0;
+  // Submaps the overlapping-submaps trimmer took out, in the order trimmed (finished, not
+  // active, no constraint on them); a node all of whose submaps are trimmed is trimmed too.
+  std::vector<int> trimmed_submaps;
+  int trimmer_finished_submaps = 0;  // finished submaps when the trimmer last ran
 };
 
 struct LocalSlamState {

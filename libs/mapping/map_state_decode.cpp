@@ -1,5 +1,6 @@
 // Decoding a map state: every field checked for type, size, range and order before use.
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -214,6 +215,26 @@ void readGraph(const Reader& r, const msgpack::object& body, MapState* state) {
   graph.num_loop_closure_searches = r.count(r.key(body, "num_loop_closure_searches"), "num_loop_closure_searches");
   graph.num_loop_closures_dropped = r.count(r.key(body, "num_loop_closures_dropped"), "num_loop_closures_dropped");
   graph.last_optimization_s = r.number(r.key(body, "last_optimization_s"), "last_optimization_s");
+  const auto& trimmed = r.array(r.key(body, "trimmed_submaps"), "trimmed_submaps");
+  std::vector<bool> is_trimmed(num_submaps, false);
+  for (uint32_t k = 0; k < trimmed.size; ++k) {
+    const int id = r.index(trimmed.ptr[k], "trimmed_submaps", num_submaps);
+    if (is_trimmed[static_cast<size_t>(id)]) r.fail("trimmed_submaps", "submap " + std::to_string(id) + " twice");
+    if (!graph.submaps[static_cast<size_t>(id)].submap->finished()) r.fail("trimmed_submaps", "an unfinished submap");
+    is_trimmed[static_cast<size_t>(id)] = true;
+    graph.trimmed_submaps.push_back(id);
+  }
+  const auto node_trimmed = [&](const NodeData& node) {
+    return !graph.trimmed_submaps.empty() &&
+           std::all_of(node.submaps.begin(), node.submaps.end(), [&](int s) { return is_trimmed[static_cast<size_t>(s)]; });
+  };
+  for (const ConstraintData& c : graph.constraints) {
+    if (is_trimmed[static_cast<size_t>(c.submap)] || node_trimmed(graph.nodes[static_cast<size_t>(c.node)])) {
+      r.fail("constraints", "a constraint on a trimmed submap or node");
+    }
+  }
+  graph.trimmer_finished_submaps = static_cast<int>(
+      r.integer(r.key(body, "trimmer_finished_submaps"), "trimmer_finished_submaps", 0, static_cast<int64_t>(num_submaps)));
 }
 
 // Local SLAM matches against and inserts into the newest submaps: they must be the active

@@ -52,6 +52,9 @@ struct MapperStatus {
   // Loop closure's precomputed grids (a bounded cache): stacks built, and MB held now.
   int num_loop_closure_grids_built = 0;
   double loop_closure_grids_mb = 0.0;
+  // Taken out by the overlapping-submaps trimmer (counted in num_submaps and num_nodes).
+  int num_submaps_trimmed = 0;
+  int num_nodes_trimmed = 0;
   // A particle filter's own figures (SLAM_STATUS num_particles, effective_sample_size,
   // num_resamples); empty for graph SLAM.
   struct ParticleFilter {

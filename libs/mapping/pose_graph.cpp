@@ -103,13 +103,13 @@ void PoseGraph::process(Work work) {
 void PoseGraph::addNodeToGraph(NodeInsertion insertion) {
   const int node_index = static_cast<int>(nodes_.size());
   NodeState node{insertion.utime, insertion.T_local_node, T_global_local_ * insertion.T_local_node,
-                 std::move(insertion.points_node), {}, insertion.T_previous_node};
+                 std::move(insertion.points_node), {}, insertion.T_previous_node, false};
   std::vector<int> newly_finished;
   for (size_t k = 0; k < insertion.submaps.size(); ++k) {
     const auto& submap = insertion.submaps[k];
     const int id = submap->id();
     if (id == static_cast<int>(submaps_.size())) {
-      submaps_.push_back({submap, T_global_local_ * submap->T_local_submap(), false});
+      submaps_.push_back({submap, T_global_local_ * submap->T_local_submap(), false, false});
     }
     node.submaps.push_back(id);
     constraints_.push_back({id, node_index, submap->T_local_submap().between(node.T_local_node), false});
@@ -126,7 +126,7 @@ void PoseGraph::addNodeToGraph(NodeInsertion insertion) {
   std::vector<std::pair<int, int>> sampled;
   for (int s = 0; s < static_cast<int>(submaps_.size()); ++s) {
     const auto& own = nodes_.back().submaps;
-    if (submaps_[s].finished && std::find(own.begin(), own.end(), s) == own.end() &&
+    if (submaps_[s].finished && !submaps_[s].trimmed && std::find(own.begin(), own.end(), s) == own.end() &&
         constraint_builder_.sample(*submaps_[s].submap, submaps_[s].T_global_submap, nodes_.back().T_global_node)) {
       sampled.emplace_back(s, node_index);
     }
@@ -137,7 +137,7 @@ void PoseGraph::addNodeToGraph(NodeInsertion insertion) {
     sampled.clear();
     for (int n = 0; n < node_index; ++n) {
       const auto& own = nodes_[n].submaps;
-      if (std::find(own.begin(), own.end(), s) == own.end() &&
+      if (!nodes_[n].trimmed && std::find(own.begin(), own.end(), s) == own.end() &&
           constraint_builder_.sample(*submaps_[s].submap, submaps_[s].T_global_submap, nodes_[n].T_global_node)) {
         sampled.emplace_back(s, n);
       }
@@ -200,44 +200,63 @@ void PoseGraph::optimize(int max_num_iterations) {
   // The robust loss only weakens a wrong closure: the poses still lean towards it. Solved
   // once more without the dropped ones (the second solve's residuals are not checked again).
   if (last_summary_.usable && dropLoopClosures() > 0) last_summary_ = solve(max_num_iterations);
+  if (last_summary_.usable) trimOverlappingSubmaps();  // on the poses just optimised
   ++num_optimizations_;
   last_optimization_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 SpaSummary PoseGraph::solve(int max_num_iterations) {
+  // Trimmed submaps and nodes are left out: `index` maps submaps, then nodes, to the
+  // parameters (-1: trimmed); without trimming it is the identity.
   const int num_submaps = static_cast<int>(submaps_.size());
+  std::vector<int> index(submaps_.size() + nodes_.size(), -1);
   std::vector<Pose2> poses;
   poses.reserve(submaps_.size() + nodes_.size());
-  for (const auto& submap : submaps_) poses.push_back(submap.T_global_submap);
-  for (const auto& node : nodes_) poses.push_back(node.T_global_node);
+  for (int s = 0; s < num_submaps; ++s) {
+    if (submaps_[s].trimmed) continue;
+    index[s] = static_cast<int>(poses.size());
+    poses.push_back(submaps_[s].T_global_submap);
+  }
+  for (size_t n = 0; n < nodes_.size(); ++n) {
+    if (nodes_[n].trimmed) continue;
+    index[num_submaps + n] = static_cast<int>(poses.size());
+    poses.push_back(nodes_[n].T_global_node);
+  }
+  const auto node_index = [&](size_t n) { return index[num_submaps + n]; };
   const Eigen::Matrix3d intra = weightsToSqrtInformation(options_.matcher_translation_weight, options_.matcher_rotation_weight);
   const Eigen::Matrix3d inter = weightsToSqrtInformation(options_.constraint_builder.loop_closure_translation_weight,
                                                          options_.constraint_builder.loop_closure_rotation_weight);
   std::vector<SpaConstraint> constraints;
   constraints.reserve(constraints_.size() + nodes_.size());
   for (const auto& c : constraints_) {
-    constraints.push_back({c.submap, num_submaps + c.node, c.T_submap_node, c.loop_closure ? inter : intra, c.loop_closure});
+    constraints.push_back({index[c.submap], node_index(c.node), c.T_submap_node, c.loop_closure ? inter : intra, c.loop_closure});
   }
   // Consecutive nodes keep their local-SLAM relative pose and, where their scans matched,
-  // also the scans' relative pose (by default its rotation only).
+  // also the scans' relative pose (by default its rotation only). A node whose node before
+  // was trimmed has none (as in Cartographer: local SLAM's drift over the gap is no constraint).
   const Eigen::Matrix3d local = weightsToSqrtInformation(options_.local_slam_pose_translation_weight,
                                                          options_.local_slam_pose_rotation_weight);
   const Eigen::Matrix3d scan_to_scan = weightsToSqrtInformation(options_.scan_to_scan_translation_weight,
                                                                 options_.scan_to_scan_rotation_weight);
   for (size_t n = 1; n < nodes_.size(); ++n) {
-    constraints.push_back({num_submaps + static_cast<int>(n) - 1, num_submaps + static_cast<int>(n),
-                           nodes_[n - 1].T_local_node.between(nodes_[n].T_local_node), local, false});
+    if (nodes_[n - 1].trimmed || nodes_[n].trimmed) continue;
+    constraints.push_back({node_index(n - 1), node_index(n), nodes_[n - 1].T_local_node.between(nodes_[n].T_local_node),
+                           local, false});
     if (nodes_[n].T_previous_node) {
-      constraints.push_back({num_submaps + static_cast<int>(n) - 1, num_submaps + static_cast<int>(n),
-                             *nodes_[n].T_previous_node, scan_to_scan, false});
+      constraints.push_back({node_index(n - 1), node_index(n), *nodes_[n].T_previous_node, scan_to_scan, false});
     }
   }
   SpaOptions spa = options_.optimization;
   spa.max_num_iterations = max_num_iterations;
+  // The first submap left stays where it is (0 until it is trimmed).
   const SpaSummary summary = solveSpa(spa, constraints, {0}, &poses);
   if (summary.usable) {
-    for (int s = 0; s < num_submaps; ++s) submaps_[s].T_global_submap = poses[s];
-    for (size_t n = 0; n < nodes_.size(); ++n) nodes_[n].T_global_node = poses[num_submaps + n];
+    for (int s = 0; s < num_submaps; ++s) {
+      if (index[s] >= 0) submaps_[s].T_global_submap = poses[static_cast<size_t>(index[s])];
+    }
+    for (size_t n = 0; n < nodes_.size(); ++n) {
+      if (node_index(n) >= 0) nodes_[n].T_global_node = poses[static_cast<size_t>(node_index(n))];
+    }
     const SubmapState& newest = submaps_.back();
     T_global_local_ = newest.T_global_submap * newest.submap->T_local_submap().inverse();
   }
@@ -260,6 +279,45 @@ int PoseGraph::dropLoopClosures() {
   return dropped;
 }
 
+void PoseGraph::trimOverlappingSubmaps() {
+  const OverlappingSubmapsTrimmerOptions& options = options_.overlapping_submaps_trimmer;
+  if (!options.enabled) return;
+  const int num_finished = static_cast<int>(
+      std::count_if(submaps_.begin(), submaps_.end(), [](const SubmapState& s) { return s.finished; }));
+  if (num_finished - trimmer_finished_submaps_ < options.min_added_submaps_count) return;
+  trimmer_finished_submaps_ = num_finished;
+  std::vector<PlacedSubmap> placed;
+  for (const SubmapState& s : submaps_) {
+    if (s.finished && !s.trimmed) placed.push_back({s.submap.get(), s.T_global_submap});
+  }
+  if (placed.empty()) return;
+  trimSubmaps(findSubmapsToTrim(placed, options, placed.front().submap->grid().resolution()));
+}
+
+void PoseGraph::trimSubmaps(const std::vector<int>& ids) {
+  if (ids.empty()) return;
+  for (int id : ids) {
+    SubmapState& s = submaps_[static_cast<size_t>(id)];
+    s.trimmed = true;
+    s.submap = trimmedStub(*s.submap);  // the grid is freed once no snapshot holds it
+    constraint_builder_.forget(id);
+    trimmed_submaps_.push_back(id);
+  }
+  for (NodeState& node : nodes_) {
+    if (node.trimmed) continue;
+    node.trimmed = std::all_of(node.submaps.begin(), node.submaps.end(),
+                               [&](int s) { return submaps_[static_cast<size_t>(s)].trimmed; });
+    if (node.trimmed) {
+      PointCloud().swap(node.points);
+      ++num_nodes_trimmed_;
+    }
+  }
+  const auto gone = [&](const Constraint& c) {
+    return submaps_[static_cast<size_t>(c.submap)].trimmed || nodes_[static_cast<size_t>(c.node)].trimmed;
+  };
+  constraints_.erase(std::remove_if(constraints_.begin(), constraints_.end(), gone), constraints_.end());
+}
+
 void PoseGraph::publish() {
   auto snapshot = std::make_shared<PoseGraphSnapshot>();
   snapshot->T_global_node.reserve(nodes_.size());
@@ -279,6 +337,8 @@ void PoseGraph::publish() {
   snapshot->num_optimizations = num_optimizations_;
   snapshot->last_optimization_s = last_optimization_s_;
   snapshot->last_summary = last_summary_;
+  snapshot->trimmed_submaps = trimmed_submaps_;
+  snapshot->num_nodes_trimmed = num_nodes_trimmed_;
   std::lock_guard<std::mutex> lock(snapshot_mutex_);
   snapshot_ = std::move(snapshot);
   if (lagged()) history_.emplace_back(num_worker_nodes_, snapshot_);
@@ -298,14 +358,25 @@ PoseGraph::PoseGraph(const PoseGraphOptions& options, const PoseGraphState& stat
     : PoseGraph(options) {
   std::lock_guard<std::mutex> lock(queue_mutex_);  // the worker reads its state only after taking this lock
   for (const NodeData& n : state.nodes) {
-    nodes_.push_back({n.utime, n.T_local_node, n.T_global_node, n.points_node, n.submaps, n.T_previous_node});
+    nodes_.push_back({n.utime, n.T_local_node, n.T_global_node, n.points_node, n.submaps, n.T_previous_node, false});
   }
-  for (const SubmapData& s : state.submaps) submaps_.push_back({s.submap, s.T_global_submap, s.submap->finished()});
+  for (const SubmapData& s : state.submaps) submaps_.push_back({s.submap, s.T_global_submap, s.submap->finished(), false});
   for (const auto& submap : active_submaps) submaps_[static_cast<size_t>(submap->id())].submap = submap;
   for (const ConstraintData& c : state.constraints) {
     constraints_.push_back({c.submap, c.node, c.T_submap_node, c.loop_closure});
   }
   constraint_builder_.restoreCounters(state.samplers, state.num_loop_closure_searches);
+  for (int id : state.trimmed_submaps) {
+    submaps_[static_cast<size_t>(id)].trimmed = true;
+    trimmed_submaps_.push_back(id);
+  }
+  for (NodeState& node : nodes_) {
+    node.trimmed = !trimmed_submaps_.empty() && std::all_of(node.submaps.begin(), node.submaps.end(), [&](int s) {
+      return submaps_[static_cast<size_t>(s)].trimmed;
+    });
+    num_nodes_trimmed_ += node.trimmed ? 1 : 0;
+  }
+  trimmer_finished_submaps_ = state.trimmer_finished_submaps;
   T_global_local_ = state.T_global_local;
   nodes_since_optimization_ = state.nodes_since_optimization;
   num_optimizations_ = state.num_optimizations;
@@ -325,6 +396,8 @@ PoseGraphState PoseGraph::captureState() {
   for (const SubmapState& s : submaps_) state.submaps.push_back({stableCopy(s.submap), s.T_global_submap});
   for (const Constraint& c : constraints_) state.constraints.push_back({c.submap, c.node, c.T_submap_node, c.loop_closure});
   state.samplers = constraint_builder_.samplerCounts();
+  state.trimmed_submaps = trimmed_submaps_;
+  state.trimmer_finished_submaps = trimmer_finished_submaps_;
   state.T_global_local = T_global_local_;
   state.nodes_since_optimization = nodes_since_optimization_;
   state.num_optimizations = num_optimizations_;

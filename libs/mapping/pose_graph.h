@@ -9,6 +9,7 @@
 
 #include "core/time.h"
 #include "mapping/constraint_builder.h"
+#include "mapping/overlapping_submaps_trimmer.h"
 #include "mapping/sparse_pose_adjustment.h"
 #include "mapping/submap.h"
 
@@ -45,6 +46,9 @@ struct PoseGraphOptions {
   double max_loop_closure_residual_m = 0.5;
   ConstraintBuilderOptions constraint_builder;
   SpaOptions optimization;
+  // After an optimisation: finished submaps covered by newer ones leave the graph with their
+  // constraints and the nodes in no other submap (overlapping_submaps_trimmer.h).
+  OverlappingSubmapsTrimmerOptions overlapping_submaps_trimmer;
   template <class V> void visit(V& v) {
     v("optimize_every_n_nodes", optimize_every_n_nodes, options::AtLeast(0));
     v("run_in_background", run_in_background);
@@ -60,6 +64,7 @@ struct PoseGraphOptions {
     v("max_loop_closure_residual_m", max_loop_closure_residual_m, options::AtLeast(0.0));
     v("constraint_builder", constraint_builder);
     v("optimization", optimization);
+    v("overlapping_submaps_trimmer", overlapping_submaps_trimmer);
   }
 };
 
@@ -94,6 +99,10 @@ struct PoseGraphSnapshot {
   int num_optimizations = 0;
   double last_optimization_s = 0.0;
   SpaSummary last_summary;
+  // Submaps the trimmer took out (ids, in the order trimmed): `submaps` holds their stubs
+  // (trimmedStub), `T_global_node` the trimmed nodes' last optimised poses.
+  std::vector<int> trimmed_submaps;
+  int num_nodes_trimmed = 0;
 };
 
 // The global SLAM back end: nodes and submaps joined by constraints (from local SLAM and
@@ -131,11 +140,13 @@ class PoseGraph {
     PointCloud points;
     std::vector<int> submaps;
     std::optional<Pose2> T_previous_node;
+    bool trimmed = false;  // all its submaps were trimmed: out of the graph, its points freed
   };
   struct SubmapState {
-    std::shared_ptr<const Submap> submap;
+    std::shared_ptr<const Submap> submap;  // a trimmed one's stub
     Pose2 T_global_submap;
     bool finished = false;
+    bool trimmed = false;
   };
   struct Constraint {
     int submap;
@@ -155,6 +166,10 @@ class PoseGraph {
   void optimize(int max_num_iterations);
   SpaSummary solve(int max_num_iterations);
   int dropLoopClosures();
+  // The overlapping-submaps trimmer, once min_added_submaps_count submaps finished since it
+  // last ran.
+  void trimOverlappingSubmaps();
+  void trimSubmaps(const std::vector<int>& ids);
   void publish();
   bool lagged() const { return !options_.run_in_background && options_.deterministic_lag_nodes > 0; }
 
@@ -173,6 +188,9 @@ class PoseGraph {
   SpaSummary last_summary_;
   double last_optimization_s_ = 0.0;
   long num_worker_nodes_ = 0;  // nodes processed since construction (the worker's count)
+  std::vector<int> trimmed_submaps_;  // in the order trimmed
+  int num_nodes_trimmed_ = 0;
+  int trimmer_finished_submaps_ = 0;  // finished submaps when the trimmer last ran
   // Hand-off between threads.
   mutable std::mutex queue_mutex_;
   mutable std::condition_variable queue_changed_;

@@ -325,6 +325,10 @@ void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
                s.num_extra_predictions_taken, s.num_extra_predictions_indistinct, state.num_map_renders,
                s.num_loop_closures_dropped, s.num_scan_to_scan_rejected, s.num_loop_closure_grids_built,
                s.loop_closure_grids_mb);
+  if (s.num_submaps_trimmed > 0) {
+    spdlog::info("mapper: overlapping-submaps trimmer: {} submaps and {} nodes trimmed (of {} and {})", s.num_submaps_trimmed,
+                 s.num_nodes_trimmed, s.num_submaps, s.num_nodes);
+  }
   if (state.process.deskew.enabled) {
     const DeskewCounts& d = state.deskew_counts;
     spdlog::info("mapper: de-skew: {} sweeps de-skewed, {} without odometry covering them (as recorded), {} without "
