@@ -6,6 +6,8 @@
 //     [--checkpoint-every S]
 // A mapper that resumes after a crash: --save-state X --load-state X --checkpoint-every 30.
 
+#include <malloc.h>
+
 #include "bus/runtime.h"
 #include "mapper_node.h"
 
@@ -16,6 +18,13 @@ const cairn::bus::ProcessInfo kInfo{
     {"MAP", "POSE_MAP", "TRAJECTORY", "SLAM_STATUS"}};
 
 int main(int argc, char** argv) {
+#ifdef __GLIBC__
+  // Grids (submaps, loop-closure grid stacks) come and go for as long as the mapper runs:
+  // blocks from 256 KB up are mapped on their own and given back to the system when freed.
+  // glibc would otherwise raise this threshold to the largest block freed so far and keep
+  // the grids of trimmed submaps in its heap (bench/mapper_memory).
+  mallopt(M_MMAP_THRESHOLD, 256 * 1024);
+#endif
   cairn::mapper::Outputs outputs;
   std::string load_state;
   return cairn::bus::runProcess(

@@ -1,5 +1,6 @@
 #include "mapper_node.h"
 
+#include <malloc.h>
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -69,6 +70,7 @@ struct State {
   std::optional<mapping::OccupancyGrid> map;
   std::pair<int, int> map_nodes_optimizations{-1, -1};
   long num_map_renders = 0;
+  int num_submaps_trimmed = 0;  // at the last status
 };
 
 double percentile(std::vector<double> values, double p) {
@@ -154,6 +156,11 @@ void publishStatus(bus::Runtime& rt, State& state) {
                 ", loop closures " + std::to_string(s.num_loop_closures));
   }
   rt.bus().publish("SLAM_STATUS", msg);
+#ifdef __GLIBC__
+  // Submaps the trimmer took out leave free pages inside the heap: hand them back.
+  if (s.num_submaps_trimmed != state.num_submaps_trimmed) malloc_trim(0);
+#endif
+  state.num_submaps_trimmed = s.num_submaps_trimmed;
 }
 
 void process(bus::Runtime& rt, State& state, const std::vector<mapping::TimedScan>& scans) {
