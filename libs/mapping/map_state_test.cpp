@@ -249,11 +249,11 @@ TEST_CASE("a map state of another format version or no magic is refused") {
   const size_t version_at = 1 + 1 + 15;  // fixarray, fixstr header, "CAIRN_MAP_STATE"
   REQUIRE(bytes[version_at] == static_cast<char>(kMapStateVersion));
   bytes[version_at] = 7;
-  CHECK_THROWS_WITH(decodeMapState(bytes, "v7.state"), Catch::Contains("v7.state: format version 7, this build reads version 4"));
-  // Version 3 (before the nodes' scan-to-scan relative poses) is refused too, saying what to do.
-  bytes[version_at] = 3;
-  CHECK_THROWS_WITH(decodeMapState(bytes, "v3.state"),
-                    Catch::Contains("v3.state: format version 3, this build reads version 4 (map the log again"));
+  CHECK_THROWS_WITH(decodeMapState(bytes, "v7.state"), Catch::Contains("v7.state: format version 7, this build reads version 5"));
+  // Version 4 (before the trimmer's trimmed_submaps) is refused too, saying what to do.
+  bytes[version_at] = 4;
+  CHECK_THROWS_WITH(decodeMapState(bytes, "v4.state"),
+                    Catch::Contains("v4.state: format version 4, this build reads version 5 (map the log again"));
   CHECK_THROWS_WITH(decodeMapState(std::string("\x93\xa3" "abc\x01\x80", 7), "x.state"), Catch::Contains("no CAIRN_MAP_STATE magic"));
   const std::string yaml = tempPath("map.yaml");
   std::ofstream(yaml) << "image: map.pgm\n";
