@@ -2,11 +2,14 @@
 # Runs the integration suite RUNS times (default 5), each beside HOGS busy loops (default:
 # one per core) at the tests' own priority, the way a loaded CI machine runs them, and
 # prints one line per run and the tests that failed in any run. Exit status 1 when any
-# run failed. Usage: scripts/integration_under_load.sh [RUNS] [HOGS]   (BUILD_DIR=build)
+# run failed. Usage: scripts/integration_under_load.sh [RUNS] [HOGS] [NAME_REGEX]   (BUILD_DIR=build)
+# (NAME_REGEX: only the integration tests whose names match, e.g. browser)
 set -uo pipefail
 cd "$(dirname "$0")/.."
 runs=${1:-5}
 hogs=${2:-$(nproc)}
+only=()
+[ -n "${3:-}" ] && only=(-R "$3")
 build_dir=${BUILD_DIR:-build}
 out="$build_dir/integration_under_load"
 mkdir -p "$out"
@@ -17,7 +20,7 @@ for run in $(seq 1 "$runs"); do
   setsid bash -c "for i in \$(seq $hogs); do while :; do :; done & done; wait" &
   hog=$!
   start=$(date +%s)
-  (cd "$build_dir" && ctest -L integration --output-on-failure >"../$out/run_$run.log" 2>&1)
+  (cd "$build_dir" && ctest -L integration "${only[@]}" --output-on-failure >"../$out/run_$run.log" 2>&1)
   rc=$?
   kill -- -"$hog" 2>/dev/null
   wait "$hog" 2>/dev/null
