@@ -276,33 +276,70 @@ def oracle_halves(work, row):
             f["odometry_translation_rmse_m"] <= 0.5 * b["odometry_translation_rmse_m"])
 
 
+def previous_rows(args):
+    """--previous CAMPAIGN_JSON: the scored rows, detectability and transfers of an earlier
+    score of this campaign (its work directory gone), for the seeds this work directory has
+    no result for. The earlier file's detectability (from its tuning half's clean logs) is
+    then the one used: it was measured before the reporting half was run, and the tuning
+    half's raw reports are not here to measure it again."""
+    if not args.previous:
+        return None
+    prev = json.load(open(args.previous))
+    for half, h in prev["halves"].items():
+        if "not checked" in str(h["summary"].get("none_but_halvable", "")):
+            raise SystemExit("%s: its %s half has logs without an oracle verdict" % (args.previous, half))
+    return prev
+
+
 def command_score(args):
     import campaign_report
     import scoring
     halves = args.halves.split(",")
     results = {h: load_results(args.work, HALVES[h]) for h in halves}
+    prev = previous_rows(args)
     # Detectability comes from the tuning half's clean logs (measured, like every default,
     # without looking at the reporting half); the reporting half's own is shown beside it.
-    floors = scoring.noise_floors(results.get("tuning", []))
+    if prev:
+        floors = {tuple(k.split("|")): v for k, v in prev["noise_floors_used"].items()}
+    else:
+        floors = scoring.noise_floors(results.get("tuning", []))
     summaries, rows_by_half, out = {}, {}, {"halves": {}, "seeds": HALVES, "z_accept": scoring.Z_ACCEPT}
+    if prev:
+        out["previous"] = {"file": os.path.relpath(os.path.abspath(args.previous), REPO), "rows_from_it": {}}
     for half in halves:
         probes = {seed: {k: v for k, v in p.items()} for seed, p in
                   campaign_report.slip_probes(results[half], args.work).items()}
-        rows = [scoring.score_log(r, floors, probes) for r in results[half]]
+        scored = {r["case"]["seed"]: scoring.score_log(r, floors, probes) for r in results[half]}
+        verdicts = {seed: oracle_halves(args.work, row) for seed, row in scored.items()}
+        if prev and half in prev["halves"]:
+            old = prev["halves"][half]
+            halvable_before = set(old["summary"]["none_but_halvable_seeds"])
+            taken = [r for r in old["logs"] if r["seed"] not in scored]
+            for r in taken:
+                scored[r["seed"]] = r
+                verdicts[r["seed"]] = r["seed"] in halvable_before  # every 'none' there had its oracle run
+            out["previous"]["rows_from_it"][half] = sorted(r["seed"] for r in taken)
+        rows = [scored[seed] for seed in HALVES[half] if seed in scored]
         summary = scoring.summarize(rows)
         effect_rows = [r for r in rows if r["injected"] and r["named"] is not None]
         for key, figure in (("heading", "odometry_heading_rmse_deg"), ("translation", "odometry_translation_rmse_m")):
             summary[key + "_before_median"] = scoring.median([r["before"][figure] for r in effect_rows])
             summary[key + "_after_median"] = scoring.median([r["after"][figure] for r in effect_rows])
-        halvable = [r["seed"] for r in effect_rows if not r["named"] and oracle_halves(args.work, r)]
-        unknown = [r["seed"] for r in effect_rows if not r["named"] and oracle_halves(args.work, r) is None]
+        halvable = [r["seed"] for r in effect_rows if not r["named"] and verdicts[r["seed"]]]
+        unknown = [r["seed"] for r in effect_rows if not r["named"] and verdicts[r["seed"]] is None]
         summary["none_but_halvable"] = "%d%s" % (len(halvable), " (%d not checked)" % len(unknown) if unknown else "")
         summary["none_but_halvable_seeds"] = halvable
         summary["slip_probe_z_on_clean_logs"] = campaign_report.slip_noise(results[half], args.work)
+        if prev and half in prev["halves"]:
+            summary["slip_probe_z_on_clean_logs"] += prev["halves"][half]["summary"]["slip_probe_z_on_clean_logs"]
         summaries[half], rows_by_half[half] = summary, rows
         out["halves"][half] = {"summary": summary, "logs": rows,
-                               "noise_floors": {"|".join(k): v for k, v in scoring.noise_floors(results[half]).items()}}
-    out["detectability_from"] = "tuning"
+                               "noise_floors": {"|".join(k): v for k, v in scoring.noise_floors(results[half]).items()},
+                               "noise_floors_from_seeds": sorted(r["case"]["seed"] for r in results[half]
+                                                                 if not r["case"]["truth"] and "report" in r)}
+        if prev and half in prev["halves"]:
+            out["halves"][half]["noise_floors_previous"] = prev["halves"][half]["noise_floors"]
+    out["detectability_from"] = "tuning" if not prev else "tuning, as in %s" % out["previous"]["file"]
     out["noise_floors_used"] = {"|".join(k): v for k, v in floors.items()}
     os.makedirs(args.out, exist_ok=True)
     table = ["## Per effect", "", campaign_report.effect_table(summaries), "", "## Pooled", "",
@@ -311,10 +348,13 @@ def command_score(args):
         table += ["## Logs, %s half" % half, "", campaign_report.log_table(rows_by_half[half]), ""]
     transfers = {}
     for half in halves:
+        earlier = {tuple(t["pair"]): t for t in (prev or {}).get("transfer", {}).get(half, [])}
         for seed in transfer_seeds(half):
             path = os.path.join(args.work, "logs", str(seed + SIBLING_OFFSET), "transfer.json")
             if os.path.exists(path):
                 transfers.setdefault(half, []).append(json.load(open(path)))
+            elif (seed, seed + SIBLING_OFFSET) in earlier:
+                transfers.setdefault(half, []).append(earlier[(seed, seed + SIBLING_OFFSET)])
     if transfers:
         table += ["## Transfer between logs of one robot (--apply)", "", campaign_report.transfer_table(transfers), ""]
         out["transfer"] = transfers
@@ -323,6 +363,11 @@ def command_score(args):
     for (rig, effect, parameter), v in sorted(floors.items()):
         floor_lines.append("| %s | %s | %s | %.3g | %.3g |" % (rig, effect, parameter, v, scoring.Z_ACCEPT * v))
     table += floor_lines
+    if prev:
+        table += ["", "Rows of seeds %s taken from `%s` (scored there; their logs are not in this work directory); "
+                  "detectability as there." % ("; ".join("%s %s" % (h, compact(s)) for h, s in
+                                                         out["previous"]["rows_from_it"].items()),
+                                               out["previous"]["file"])]
     with open(os.path.join(args.out, "campaign.md"), "w") as f:
         f.write("\n".join(table) + "\n")
     with open(os.path.join(args.out, "campaign.json"), "w") as f:
@@ -332,6 +377,18 @@ def command_score(args):
     print()
     print(campaign_report.pooled_table(summaries))
     print("\nwritten: %s/campaign.{md,json,svg}" % args.out)
+
+
+def compact(seeds):
+    """[1, 2, 3, 5] -> '1-3, 5'"""
+    parts, start = [], None
+    for i, s in enumerate(seeds):
+        if start is None:
+            start = s
+        if i + 1 == len(seeds) or seeds[i + 1] != s + 1:
+            parts.append(str(start) if start == s else "%d-%d" % (start, s))
+            start = None
+    return ", ".join(parts) or "none"
 
 
 def command_smoke(args):
@@ -419,6 +476,8 @@ def main():
     score = sub.add_parser("score")
     score.add_argument("--halves", default="tuning")
     score.add_argument("--out", default=None)
+    score.add_argument("--previous", help="an earlier campaign.json: its rows for the seeds not in --work, "
+                       "and its detectability")
     args = parser.parse_args()
     if args.command == "score" and args.out is None:
         args.out = args.work
