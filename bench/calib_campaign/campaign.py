@@ -329,9 +329,13 @@ def command_score(args):
         unknown = [r["seed"] for r in effect_rows if not r["named"] and verdicts[r["seed"]] is None]
         summary["none_but_halvable"] = "%d%s" % (len(halvable), " (%d not checked)" % len(unknown) if unknown else "")
         summary["none_but_halvable_seeds"] = halvable
-        summary["slip_probe_z_on_clean_logs"] = campaign_report.slip_noise(results[half], args.work)
-        if prev and half in prev["halves"]:
-            summary["slip_probe_z_on_clean_logs"] += prev["halves"][half]["summary"]["slip_probe_z_on_clean_logs"]
+        # The probe's clean logs need no report: the rows taken from --previous count too.
+        stubs = [{"case": {"seed": r["seed"], "truth": r["injected"]}} for r in rows if r["seed"] not in
+                 {x["case"]["seed"] for x in results[half]}]
+        summary["slip_probe_z_on_clean_logs"] = campaign_report.slip_noise(results[half] + stubs, args.work)
+        slip_rows = [r["seed"] for r in rows if "region_slip" in r["injected"]]
+        summary["slip_detectability_from_probe"] = sorted(probes)
+        summary["slip_detectability_from_tuning_floor"] = [seed for seed in slip_rows if seed not in probes]
         summaries[half], rows_by_half[half] = summary, rows
         out["halves"][half] = {"summary": summary, "logs": rows,
                                "noise_floors": {"|".join(k): v for k, v in scoring.noise_floors(results[half]).items()},
@@ -363,6 +367,14 @@ def command_score(args):
     for (rig, effect, parameter), v in sorted(floors.items()):
         floor_lines.append("| %s | %s | %s | %.3g | %.3g |" % (rig, effect, parameter, v, scoring.Z_ACCEPT * v))
     table += floor_lines
+    for half in halves:
+        s_ = summaries[half]
+        z = s_["slip_probe_z_on_clean_logs"]
+        table += ["", "%s half: region_slip detectability from the slip probe (its own box) for seeds %s, from the "
+                  "tuning half's clean-log floor for seeds %s; the probe's slip on %d clean logs: RMS %s of its own "
+                  "sigma" % (half, compact(s_["slip_detectability_from_probe"]),
+                             compact(s_["slip_detectability_from_tuning_floor"]), len(z),
+                             "%.2f" % scoring.rms(z) if z else "-")]
     if prev:
         table += ["", "Rows of seeds %s taken from `%s` (scored there; their logs are not in this work directory); "
                   "detectability as there." % ("; ".join("%s %s" % (h, compact(s)) for h, s in
