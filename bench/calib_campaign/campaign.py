@@ -334,7 +334,7 @@ def command_score(args):
                  {x["case"]["seed"] for x in results[half]}]
         summary["slip_probe_z_on_clean_logs"] = campaign_report.slip_noise(results[half] + stubs, args.work)
         slip_rows = [r["seed"] for r in rows if "region_slip" in r["injected"]]
-        summary["slip_detectability_from_probe"] = sorted(probes)
+        summary["slip_detectability_from_probe"] = [seed for seed in slip_rows if seed in probes]
         summary["slip_detectability_from_tuning_floor"] = [seed for seed in slip_rows if seed not in probes]
         summaries[half], rows_by_half[half] = summary, rows
         out["halves"][half] = {"summary": summary, "logs": rows,
