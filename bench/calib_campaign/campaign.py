@@ -317,7 +317,9 @@ def command_score(args):
             taken = [r for r in old["logs"] if r["seed"] not in scored]
             for r in taken:
                 scored[r["seed"]] = r
-                verdicts[r["seed"]] = r["seed"] in halvable_before  # every 'none' there had its oracle run
+            for r in old["logs"]:  # every 'none' there had its oracle run; a log re-run here keeps it
+                if verdicts.get(r["seed"]) is None:
+                    verdicts[r["seed"]] = r["seed"] in halvable_before
             out["previous"]["rows_from_it"][half] = sorted(r["seed"] for r in taken)
         rows = [scored[seed] for seed in HALVES[half] if seed in scored]
         summary = scoring.summarize(rows)
