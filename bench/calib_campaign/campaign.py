@@ -9,6 +9,7 @@ From the repository root (every command that runs logs is CPU-heavy: put it unde
     bench/calib_campaign/campaign.py run --half tuning [--seeds 1-10]   # sim + cairn-calibrate
     bench/calib_campaign/campaign.py probe --half tuning                # slip detectability
     bench/calib_campaign/campaign.py transfer --half tuning             # --apply between logs of one robot
+    bench/calib_campaign/campaign.py truth --seeds 13                   # the true patch on a tuning log
     bench/calib_campaign/campaign.py score --halves tuning,reporting    # table, JSON, SVG
     bench/calib_campaign/campaign.py smoke                              # ctest: 2 short logs
 
@@ -253,6 +254,30 @@ def command_oracle(args):
         print("seed %3d: oracle exit %d" % (seed, r["exit_code"]), flush=True)
 
 
+def command_truth(args):
+    """The true model's patch scored with --apply on tuning logs (SLAM re-run on the patched
+    scans): what an effect the calibrator missed would have done. Tuning seeds only: a
+    reporting log is never looked into while a rule may still change."""
+    for seed in parse_seeds(args.seeds) if args.seeds else HALVES["tuning"]:
+        if half_of(seed) != "tuning":
+            raise SystemExit("truth: seed %d is a reporting seed" % seed)
+        case = make_case(seed)
+        if not case.truth:
+            continue
+        r = apply_patch(case, truth_patch(case), "truth_apply", args.work, args.build, args.duration)
+        if r["exit_code"] != 0:
+            print("seed %3d: --apply failed" % seed)
+            continue
+        a = r["apply"]
+        s, g = a["scan_to_map"], a["slam_vs_ground_truth"]
+        print("seed %3d: truth %s" % (seed, json.dumps(case.truth)))
+        print("  scan-to-map RMS %.1f -> %.1f mm; SLAM ATE %.1f -> %.1f mm, heading %.3f -> %.3f deg" % (
+            1e3 * s["declared"]["rms_m"], 1e3 * s["patched"]["rms_m"], 1e3 * g["declared"]["ate_rmse_m"],
+            1e3 * g["patched"]["ate_rmse_m"], g["declared"]["ate_heading_rmse_deg"], g["patched"]["ate_heading_rmse_deg"]))
+        for e in a["refitted_here"]:
+            print("  refitted under the true model: %s %s +- %s" % (e["name"], e["model_parameters"], e["model_stddev"]))
+
+
 def load_results(work, seeds):
     out = []
     for seed in seeds:
@@ -486,6 +511,8 @@ def main():
         p = sub.add_parser(name)
         p.add_argument("--half", choices=sorted(HALVES), default="tuning")
         p.add_argument("--seeds")
+    truth = sub.add_parser("truth")
+    truth.add_argument("--seeds")
     sub.add_parser("smoke")
     score = sub.add_parser("score")
     score.add_argument("--halves", default="tuning")
@@ -498,7 +525,7 @@ def main():
     args.build = os.path.abspath(args.build)
     args.work = os.path.abspath(args.work)
     {"run": command_run, "probe": command_probe, "oracle": command_oracle, "score": command_score, "transfer": command_transfer,
-     "smoke": command_smoke}[args.command](args)
+     "smoke": command_smoke, "truth": command_truth}[args.command](args)
 
 
 if __name__ == "__main__":
