@@ -7,6 +7,7 @@
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 
@@ -330,8 +331,13 @@ TEST_CASE("an oversized or garbage frame closes that client only") {
   server.broadcast("still here");
   good.read(buffer);
   CHECK(beast::buffers_to_string(buffer.data()) == "still here");
-  // The server finishes its side of each close asynchronously.
-  for (int i = 0; i < 1000 && server.stats().clients_dropped_on_error < 2; ++i) usleep(2000);
+  // The server finishes its side of each close asynchronously: the drop is counted before
+  // the client leaves the table, so wait for both (up to 20 s on a loaded machine).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (std::chrono::steady_clock::now() < deadline &&
+         (server.stats().clients_dropped_on_error < 2 || server.stats().clients != 1)) {
+    usleep(2000);
+  }
   CHECK(server.stats().clients_dropped_on_error == 2);
   CHECK(server.stats().clients == 1);
 }

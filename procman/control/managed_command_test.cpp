@@ -39,12 +39,14 @@ BackOffOptions fastBackOff() {
 }  // namespace
 
 TEST_CASE("a command starts when wanted and stops with SIGINT") {
-  ManagedCommand c(shell("sleep 30"), "");
+  // A stop timeout far beyond any stall of a loaded machine: with 3 s, a tick late by more
+  // than that escalated to SIGTERM (exit code 143) once in a full ctest beside other builds.
+  ManagedCommand c(shell("sleep 30", RestartPolicy::kNever, 60.0), "");
   c.setRun(true);
   REQUIRE(until(c, [&] { return c.status().state == CommandState::kRunning; }));
   CHECK(c.status().pid > 0);
   c.setRun(false);
-  REQUIRE(until(c, [&] { return c.status().state == CommandState::kStopped; }));
+  REQUIRE(until(c, [&] { return c.status().state == CommandState::kStopped; }, 30.0));
   CHECK(c.status().exit_code == 128 + SIGINT);
   CHECK_FALSE(c.isAlive());
 }
