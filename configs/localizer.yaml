@@ -52,6 +52,8 @@ scan_to_map:
   min_sigma_yaw_rad: 0.005
 process:
   map_file: ""
+  map_channel: MAP        # the loaded map for the dashboard: at start, then every map_period_s ("" = not sent)
+  map_period_s: 5.0
   scan_channel: LIDAR_SCAN
   odometry_channel: ODOM_WHEEL
   odometry_type: wheel_odometry_t

@@ -30,6 +30,17 @@ cairn::occupancy_grid_t toGridMsg(const GridHeader& header, const std::vector<in
   return msg;
 }
 
+cairn::occupancy_grid_t toGridMsg(Utime utime, const core::GridMap& grid, bool compress) {
+  GridHeader header;
+  header.utime = utime;
+  header.resolution_m = grid.resolution_m;
+  header.origin_x_m = grid.origin_x_m;
+  header.origin_y_m = grid.origin_y_m;
+  header.width = grid.width;
+  header.height = grid.height;
+  return toGridMsg(header, grid.cells, compress);
+}
+
 bool gridCells(const cairn::occupancy_grid_t& msg, std::vector<int8_t>* cells, std::string* error) {
   if (msg.width < 0 || msg.height < 0 || msg.num_bytes != static_cast<int32_t>(msg.data.size())) {
     *error = "bad size fields";

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cairn/occupancy_grid_t.hpp"
+#include "core/grid_map.h"
 #include "core/time.h"
 
 namespace cairn::bus {
@@ -25,6 +26,8 @@ struct GridHeader {
 
 // width * height cells (-1, 0..100), zlib-compressed (fastest level) when `compress`.
 cairn::occupancy_grid_t toGridMsg(const GridHeader& header, const std::vector<int8_t>& cells, bool compress = true);
+// The stack's grid (frame "map", not rotated) stamped `utime`.
+cairn::occupancy_grid_t toGridMsg(Utime utime, const core::GridMap& grid, bool compress = true);
 
 // The cells of `msg`; false with *error when the sizes, the compression or the zlib
 // data do not add up to width * height cells.

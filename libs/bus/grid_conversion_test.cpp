@@ -31,6 +31,29 @@ TEST_CASE("grid cells survive the message, compressed or not, and bad data is re
   CHECK_FALSE(gridCells(msg, &back, &error));
 }
 
+TEST_CASE("the stack's grid goes out with its geometry and cells") {
+  core::GridMap grid;
+  grid.width = 3;
+  grid.height = 2;
+  grid.resolution_m = 0.1;
+  grid.origin_x_m = -1.5;
+  grid.origin_y_m = 2.0;
+  grid.cells = {-1, 0, 100, 0, 0, -1};
+  const auto msg = toGridMsg(42, grid);
+  CHECK(msg.utime == 42);
+  CHECK(msg.frame_id == "map");
+  CHECK(msg.width == 3);
+  CHECK(msg.height == 2);
+  CHECK(msg.resolution_m == Approx(0.1));
+  CHECK(msg.origin_x_m == -1.5);
+  CHECK(msg.origin_y_m == 2.0);
+  CHECK(msg.origin_yaw_rad == 0.0);
+  std::vector<int8_t> back;
+  std::string error;
+  REQUIRE(gridCells(msg, &back, &error));
+  CHECK(back == grid.cells);
+}
+
 TEST_CASE("a grid message of a few bytes claiming 4e8 cells is refused before the cells are allocated") {
   GridHeader header;
   header.width = 2000;

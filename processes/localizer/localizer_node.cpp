@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 
 #include "bus/admit_odometry.h"
+#include "bus/grid_conversion.h"
 #include "bus/msg_conversion.h"
 #include "cairn/wheel_odometry_t.hpp"
 #include "localizer_messages.h"
@@ -21,6 +22,8 @@ struct State {
   OdometryBuffer odometry;
   OdometryGate odometry_gate;
   Utime last_scan_utime = 0;
+  cairn::occupancy_grid_t map_msg;  // the loaded map, compressed once (its stamp set at each send)
+  long num_map_sends = 0;
   std::string last_state;
   localization::BeamCounts beams_total;
 };
@@ -35,6 +38,14 @@ void publishStatus(bus::Runtime& rt, State& state) {
                                         state.localizer->estimate()));
   rt.setState(name + ", " + std::to_string(status.num_particles) + " particles, score " + std::to_string(status.score));
   state.last_state = name;
+}
+
+// The loaded map on map_channel: live at start and every map_period_s; offline once.
+void publishMap(bus::Runtime& rt, State& state) {
+  if (state.options.process.map_channel.empty() || (rt.offline() && state.num_map_sends > 0)) return;
+  state.map_msg.utime = rt.now();
+  rt.bus().publish(state.options.process.map_channel, state.map_msg);
+  ++state.num_map_sends;
 }
 
 void onScan(bus::Runtime& rt, State& state, const cairn::laser_scan_t& msg) {
@@ -103,10 +114,10 @@ void start(State& state) {
 void finish(const State& state) {
   const auto s = state.localizer->status();
   spdlog::info("localizer: {} {}, {} scans, {} updates, {} bad scans, {} rejected initial poses, {} recoveries, "
-               "{} particles, score {:.3f}; beams: {} valid, {} no return, {} invalid",
+               "{} particles, score {:.3f}; beams: {} valid, {} no return, {} invalid; map sent {} times",
                state.localizer->algorithm(), stateName(state), s.num_scans, s.num_updates, s.num_bad_scans,
                s.num_rejected_initial_poses, s.num_recoveries, s.num_particles, s.score, state.beams_total.valid,
-               state.beams_total.no_return, state.beams_total.invalid);
+               state.beams_total.no_return, state.beams_total.invalid, state.num_map_sends);
 }
 
 }  // namespace
@@ -115,8 +126,11 @@ void attachLocalizer(bus::Runtime& rt, const LocalizerProcessOptions& options) {
   localization::MapLoadResult loaded = localization::loadMap(options.process.map_file);
   if (!loaded.map) throw options::Error(rt.flags().config_path + ": process.map_file: " + loaded.error);
   auto state = std::make_shared<State>(options);
+  state->map_msg = bus::toGridMsg(0, *loaded.map);
   state->localizer = localization::makeLocalizer(options.localizer, std::move(*loaded.map));
   rt.every(1.0, [&rt, state] { publishStatus(rt, *state); });
+  if (!rt.offline()) publishMap(rt, *state);
+  rt.every(options.process.map_period_s, [&rt, state] { publishMap(rt, *state); });
   rt.onShutdown([&rt, state] {
     publishStatus(rt, *state);
     finish(*state);

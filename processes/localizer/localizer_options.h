@@ -35,8 +35,16 @@ struct ProcessOptions : LocalizerChannels {
   // Initial-pose uncertainty, also for an INITIAL_POSE whose covariance is all zero (the dashboard's).
   std::vector<double> initial_sigma_xyyaw{0.5, 0.5, 0.26};
   double max_odometry_gap_s = 0.5;  // a scan further than this from any odometry is dropped
+  // The loaded map, published on map_channel (as occupancy_grid_t, the mapper's MAP) so that the
+  // dashboard and the planner see what the robot localizes on, as Nav2's map_server serves it.
+  // LCM has no latched topics: live, it goes out at start and again every map_period_s for late
+  // subscribers; offline, once (at the first timer tick), so the output log holds it. "" = never.
+  std::string map_channel = "MAP";
+  double map_period_s = 5.0;
   template <class V> void visit(V& v) {
     v("map_file", map_file);
+    v("map_channel", map_channel);
+    v("map_period_s", map_period_s, options::Range(0.5, 3600.0));
     v("scan_channel", scan_channel);
     visitChannels(v);
     v("lidar_mount_xyyaw", lidar_mount_xyyaw);

@@ -39,7 +39,7 @@ struct LocalizerConfig {
 const cairn::bus::ProcessInfo kInfo{
     "localizer", "AMCL or scan-to-map localization on a saved map, or ArUco markers fused with odometry",
     {"LIDAR_SCAN", "ODOM_WHEEL", "INITIAL_POSE", "CAMERA_MARKERS (aruco)", "CAMERA_IMAGE (aruco with the CNN)"},
-    {"POSE_LOCALIZED", "TF_MAP_ODOM", "LOCALIZATION_STATUS", "MARKER_LOCALIZER_STATUS (aruco)"}};
+    {"POSE_LOCALIZED", "TF_MAP_ODOM", "LOCALIZATION_STATUS", "MAP (the loaded map)", "MARKER_LOCALIZER_STATUS (aruco)"}};
 
 int main(int argc, char** argv) {
   return cairn::bus::runProcess(argc, argv, kInfo, [](cairn::bus::Runtime& rt) {
