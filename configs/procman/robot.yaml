@@ -1,5 +1,8 @@
 # The robot on its own: the device drivers (processes/drivers), fusion and mapping,
-# recorded on the robot. Device paths are in configs/drivers/*.yaml.
+# recorded on the robot. Device paths are in configs/drivers/*.yaml. cairn-cmd-mux is the only
+# publisher of CMD_VEL (the base driver's input): a planner (CMD_VEL_NAV) or the dashboard's
+# teleop (CMD_VEL_TELEOP, configs/dashboard/teleop.yaml) on another machine go through it, and
+# the robot stops on its own side when they fall silent (configs/cmd_mux.yaml).
 #   build/bin/cairn-procman up configs/procman/robot.yaml
 name: robot
 hosts: [robot]
@@ -74,6 +77,16 @@ commands:
     restart: on_failure
     depends_on: [lidar, base]
     stop_timeout_s: 10.0
+  - name: cmd_mux
+    host: robot
+    group: navigation
+    exec: build/bin/cairn-cmd-mux --config configs/cmd_mux.yaml
+    env: []
+    working_directory: ""
+    auto_start: true
+    restart: on_failure
+    depends_on: []
+    stop_timeout_s: 3.0
   - name: logger
     host: robot
     group: logging

@@ -2,7 +2,8 @@
 #   build/bin/cairn-procman up configs/procman/sim_localize.yaml
 # `map` writes the simulated world's map to logs/sim_world.yaml (PGM + YAML); cairn-localizer
 # finds the robot on it by scan-to-map (POSE_LOCALIZED, TF_MAP_ODOM) and the planner plans on
-# it with that pose (configs/planner/saved_map.yaml). To localize on a map you built with
+# it with that pose (configs/planner/saved_map.yaml). The localizer also serves that map on
+# MAP (at start, then every process.map_period_s) for the dashboard. To localize on a map you built with
 # configs/procman/sim.yaml instead, save it from that run's log,
 #   build/bin/cairn-map-export --log logs/cairn-sim-TIME.lcmlog -o logs/my_map.yaml
 # and point map_file of configs/localizer/saved_map.yaml and configs/planner/saved_map.yaml at

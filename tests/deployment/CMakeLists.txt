@@ -12,3 +12,7 @@ cairn_integration_test(deployment_browser_test SOURCES deployment_browser_test.c
 # configs/procman/sim_localize.yaml: localization on a saved map, driven to a goal.
 cairn_integration_test(localize_deployment_test SOURCES localize_deployment_test.cpp DEPS cairn::bus cairn::localization
   NEEDS cairn-procman cairn-sim cairn-map-export cairn-localizer cairn-planner cairn-cmd-mux cairn-dashboard)
+# The multi-host deployments (configs/procman/robot.yaml, laptop.yaml) with cairn-cmd-mux on the robot.
+cairn_integration_test(laptop_deployment_test SOURCES laptop_deployment_test.cpp DEPS cairn::bus cairn::procman_control
+  NEEDS cairn-procman cairn-sim cairn-feature-extractor cairn-fusion cairn-mapper cairn-planner cairn-cmd-mux
+        cairn-dashboard)
