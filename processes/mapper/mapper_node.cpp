@@ -56,6 +56,9 @@ struct State {
   long num_skipped_before_state = 0;
   mapping::ScanCollator collator;
   OdometryGate odometry_gate;
+  // The motion prior as it arrives (odometry_channel): poses admitted, and the bus time of the last.
+  long num_priors = 0;
+  Utime last_prior_received = 0;
   // With deskew: the sweeps (with beam timing) waiting for odometry covering their last beam
   // before they go to the collator, and the odometry poses.
   sensors::SweepQueue<cairn::laser_scan_t> sweeps;
@@ -123,6 +126,26 @@ void publishTrajectory(bus::Runtime& rt, State& state) {
   rt.bus().publish("TRAJECTORY", msg);
 }
 
+// Where the motion prior comes from and whether it flows, for the status line: "prior
+// ODOM_ESTIMATE: 1200 poses, 310/312 scans" (graph SLAM: scans predicted with it / all), and ", silent 3.0 s"
+// once nothing arrived for longer than a scan waits for it (scans are then placed by constant
+// velocity and scan matching alone until it is back).
+std::string priorState(const bus::Runtime& rt, const State& state, const mapping::MapperStatus& s) {
+  const ProcessOptions& p = state.process;
+  std::string text = "prior " + p.odometry_channel + ": " + std::to_string(state.num_priors) + " poses";
+  // (the particle filter holds the last odometry for a scan without it and does not count those)
+  if (!s.particle_filter) {
+    text += ", " + std::to_string(s.num_scans - s.num_scans_without_odometry) + "/" + std::to_string(s.num_scans) + " scans";
+  }
+  const double silent_s = utimeToSeconds(rt.now() - state.last_prior_received);
+  if (state.num_priors > 0 && silent_s > p.odometry_wait_s) {
+    char silent[32];
+    std::snprintf(silent, sizeof silent, ", silent %.1f s", silent_s);
+    text += silent;
+  }
+  return text;
+}
+
 void publishStatus(bus::Runtime& rt, State& state) {
   const mapping::MapperStatus s = state.slam->status();
   cairn::slam_status_t msg;
@@ -148,10 +171,11 @@ void publishStatus(bus::Runtime& rt, State& state) {
     msg.effective_sample_size = r->effective_sample_size;
     msg.num_resamples = r->num_resamples;
     rt.setState("particles " + std::to_string(r->num_particles) + ", N_eff " + std::to_string(r->effective_sample_size) +
-                ", steps " + std::to_string(r->num_steps) + ", resamples " + std::to_string(r->num_resamples));
+                ", steps " + std::to_string(r->num_steps) + ", resamples " + std::to_string(r->num_resamples) + "; " +
+                priorState(rt, state, s));
   } else {
     rt.setState("nodes " + std::to_string(s.num_nodes) + ", submaps " + std::to_string(s.num_submaps) +
-                ", loop closures " + std::to_string(s.num_loop_closures));
+                ", loop closures " + std::to_string(s.num_loop_closures) + "; " + priorState(rt, state, s));
   }
   rt.bus().publish("SLAM_STATUS", msg);
 }
@@ -337,6 +361,8 @@ void attach(bus::Runtime& rt, const std::shared_ptr<State>& state, const Outputs
   // The motion prior, from the wheels or from fusion: the same handling once it is a pose.
   const auto on_odometry = [&rt, state](Utime utime, const Pose2& pose) {
     if (!bus::admitOdometry(rt.bus(), state->odometry_gate, state->process.odometry_channel, utime, pose)) return;
+    ++state->num_priors;
+    state->last_prior_received = rt.now();
     state->slam->addOdometry(utime, pose);
     if (state->process.deskew.enabled) {
       state->sweeps.poses().add(utime, pose);

@@ -16,3 +16,7 @@ cairn_integration_test(localize_deployment_test SOURCES localize_deployment_test
 cairn_integration_test(laptop_deployment_test SOURCES laptop_deployment_test.cpp DEPS cairn::bus cairn::procman_control
   NEEDS cairn-procman cairn-sim cairn-feature-extractor cairn-fusion cairn-mapper cairn-planner cairn-cmd-mux
         cairn-dashboard)
+# The default deployment's mapper on fusion's prior, and with fusion frozen.
+cairn_integration_test(fused_prior_deployment_test SOURCES fused_prior_deployment_test.cpp DEPS cairn::bus cairn::procman_control
+  NEEDS cairn-procman cairn-sim cairn-feature-extractor cairn-fusion cairn-mapper cairn-planner cairn-cmd-mux
+        cairn-dashboard)
