@@ -16,3 +16,7 @@ process:
   # Sweeps with per-beam time offsets (cairn-sim's LIDAR_SCAN) are de-skewed to their stamp with
   # the odometry (libs/sensors deskewScan); sweeps without (imported logs, SCAN_FILTERED) pass as they are.
   deskew: {enabled: true, max_extrapolation_s: 0.05}
+  # The IMU's yaw rate (imu_t on channel, z axis up) as the rotation of each odometry step, the
+  # translation staying the odometry's (processes/mapper/imu_yaw_prior.h). gyro_bias_radps and
+  # gyro_scale: the gyro's calibration, as fusion's imu section.
+  imu_yaw_prior: {enabled: false, channel: IMU, max_gap_s: 0.05, gyro_bias_radps: 0.0, gyro_scale: 1.0}

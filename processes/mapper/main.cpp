@@ -12,7 +12,7 @@
 // What --help says.
 const cairn::bus::ProcessInfo kInfo{
     "mapper", "graph SLAM or the particle filter: the map and the robot's pose in it",
-    {"LIDAR_SCAN", "ODOM_WHEEL"},
+    {"LIDAR_SCAN", "ODOM_WHEEL (or ODOM_ESTIMATE, POSE_ODOM)", "IMU (imu_yaw_prior)", "TF_STATIC"},
     {"MAP", "POSE_MAP", "TRAJECTORY", "SLAM_STATUS"}};
 
 int main(int argc, char** argv) {

@@ -22,6 +22,7 @@
 #include "cairn/slam_status_t.hpp"
 #include "cairn/static_transform_t.hpp"
 #include "cairn/trajectory_t.hpp"
+#include "cairn/imu_t.hpp"
 #include "cairn/odometry_estimate_t.hpp"
 #include "cairn/wheel_odometry_t.hpp"
 #include "io/map_server.h"
@@ -59,6 +60,7 @@ struct State {
   // The motion prior as it arrives (odometry_channel): poses admitted, and the bus time of the last.
   long num_priors = 0;
   Utime last_prior_received = 0;
+  std::optional<ImuYawPrior> imu_yaw_prior;  // process.imu_yaw_prior enabled: the rotation from the gyro
   // With deskew: the sweeps (with beam timing) waiting for odometry covering their last beam
   // before they go to the collator, and the odometry poses.
   sensors::SweepQueue<cairn::laser_scan_t> sweeps;
@@ -136,6 +138,10 @@ std::string priorState(const bus::Runtime& rt, const State& state, const mapping
   // (the particle filter holds the last odometry for a scan without it and does not count those)
   if (!s.particle_filter) {
     text += ", " + std::to_string(s.num_scans - s.num_scans_without_odometry) + "/" + std::to_string(s.num_scans) + " scans";
+  }
+  if (const auto& imu = state.imu_yaw_prior) {
+    text += ", rotation from " + p.imu_yaw_prior.channel + " in " + std::to_string(imu->stepsFromGyro()) + "/" +
+            std::to_string(imu->stepsFromGyro() + imu->stepsFromOdometry()) + " steps";
   }
   const double silent_s = utimeToSeconds(rt.now() - state.last_prior_received);
   if (state.num_priors > 0 && silent_s > p.odometry_wait_s) {
@@ -349,6 +355,10 @@ void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
                s.num_extra_predictions_taken, s.num_extra_predictions_indistinct, state.num_map_renders,
                s.num_loop_closures_dropped, s.num_scan_to_scan_rejected, s.num_loop_closure_grids_built,
                s.loop_closure_grids_mb);
+  if (const auto& imu = state.imu_yaw_prior) {
+    spdlog::info("mapper: IMU yaw-rate prior: {} odometry steps turned by the gyro, {} by the odometry (gyro not covering them)",
+                 imu->stepsFromGyro(), imu->stepsFromOdometry());
+  }
   if (state.process.deskew.enabled) {
     const DeskewCounts& d = state.deskew_counts;
     spdlog::info("mapper: de-skew: {} sweeps de-skewed, {} without odometry covering them (as recorded), {} without "
@@ -359,10 +369,11 @@ void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
 
 void attach(bus::Runtime& rt, const std::shared_ptr<State>& state, const Outputs& outputs) {
   // The motion prior, from the wheels or from fusion: the same handling once it is a pose.
-  const auto on_odometry = [&rt, state](Utime utime, const Pose2& pose) {
-    if (!bus::admitOdometry(rt.bus(), state->odometry_gate, state->process.odometry_channel, utime, pose)) return;
+  const auto on_odometry = [&rt, state](Utime utime, const Pose2& odometry) {
+    if (!bus::admitOdometry(rt.bus(), state->odometry_gate, state->process.odometry_channel, utime, odometry)) return;
     ++state->num_priors;
     state->last_prior_received = rt.now();
+    const Pose2 pose = state->imu_yaw_prior ? state->imu_yaw_prior->apply(utime, odometry) : odometry;
     state->slam->addOdometry(utime, pose);
     if (state->process.deskew.enabled) {
       state->sweeps.poses().add(utime, pose);
@@ -381,6 +392,14 @@ void attach(bus::Runtime& rt, const std::shared_ptr<State>& state, const Outputs
   } else {
     rt.bus().subscribe<cairn::wheel_odometry_t>(
         channel, [on_odometry](const cairn::wheel_odometry_t& msg) { on_odometry(msg.utime, {msg.x_m, msg.y_m, msg.yaw_rad}); });
+  }
+  if (state->process.imu_yaw_prior.enabled) {
+    state->imu_yaw_prior.emplace(state->process.imu_yaw_prior);
+    rt.bus().subscribe<cairn::imu_t>(state->process.imu_yaw_prior.channel, [&rt, state](const cairn::imu_t& msg) {
+      if (!state->imu_yaw_prior->addRate(msg.utime, msg.angular_velocity_radps[2])) {
+        rt.bus().countDropped(state->process.imu_yaw_prior.channel, "yaw rate not finite or stamp not after the previous one");
+      }
+    });
   }
   rt.bus().subscribe<cairn::static_transform_t>(state->process.tf_static_channel, [state](const cairn::static_transform_t& msg) {
     if (msg.frame_id != "base_link" || !std::isfinite(msg.x_m) || !std::isfinite(msg.y_m) || !std::isfinite(msg.yaw_rad)) return;

@@ -6,6 +6,7 @@
 
 #include "core/options.h"
 #include "core/pose2.h"
+#include "imu_yaw_prior.h"
 #include "sensors/scan_preprocessing.h"
 #include "slam/mapper_factory.h"
 
@@ -45,6 +46,8 @@ struct ProcessOptions {
   // time offsets are all zero (the imported Kuemmerle logs, SCAN_FILTERED, cairn-calibrate's
   // de-skewed logs) pass unchanged.
   sensors::DeskewOptions deskew;
+  // The IMU's yaw rate as the rotation of the motion prior (imu_yaw_prior.h), off by default.
+  ImuYawPriorOptions imu_yaw_prior;
   // The configured mount; nullopt when the config leaves it to TF_STATIC.
   std::optional<Pose2> declaredMount() const {
     const auto& m = lidar_mount_xyyaw;
@@ -64,6 +67,7 @@ struct ProcessOptions {
     v("background_when_offline", background_when_offline);
     v("odometry_wait_s", odometry_wait_s, options::Range(0.0, 5.0));
     v("deskew", deskew);
+    v("imu_yaw_prior", imu_yaw_prior);
   }
 };
 
