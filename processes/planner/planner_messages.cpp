@@ -26,14 +26,7 @@ bool fromMsg(const cairn::occupancy_grid_t& msg, planning::OccupancyGrid* grid, 
 }
 
 cairn::occupancy_grid_t toMsg(Utime utime, const planning::OccupancyGrid& grid, bool compress) {
-  bus::GridHeader header;
-  header.utime = utime;
-  header.resolution_m = grid.resolution_m;
-  header.origin_x_m = grid.origin_x_m;
-  header.origin_y_m = grid.origin_y_m;
-  header.width = grid.width;
-  header.height = grid.height;
-  return bus::toGridMsg(header, grid.cells, compress);
+  return bus::toGridMsg(utime, grid, compress);
 }
 
 Pose2 fromMsg(const cairn::wheel_odometry_t& msg) { return Pose2(msg.x_m, msg.y_m, msg.yaw_rad); }

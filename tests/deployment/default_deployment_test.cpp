@@ -23,6 +23,7 @@
 #include "cairn/twist_command_t.hpp"
 #include "core/angles.h"
 #include "core/time.h"
+#include "navigation_watch.h"
 #include "sim_deployment.h"
 #include "support/process.h"
 #include "testing/catch.h"
@@ -41,86 +42,46 @@ TEST_CASE("the default deployment takes the robot to a goal in unmapped space, w
   const std::string& url = run.url;
   testing::ChildProcess& procman = *run.procman;
   bus::LcmBus bus(url);
-  planner_status_t status{};
-  pose2_stamped_t pose_map{}, truth{};
-  std::set<std::string> alive;  // processes whose STATUS_* arrived
-  std::string mux_holder;       // the state of STATUS_CMD_MUX
-  twist_command_t cmd_vel{};    // what the base follows
-  int nav_commands = 0;         // the planner's, while teleop holds CMD_VEL
-  bus.subscribe<planner_status_t>("PLANNER_STATUS", [&](const planner_status_t& m) { status = m; });
-  bus.subscribe<pose2_stamped_t>("POSE_MAP", [&](const pose2_stamped_t& m) { pose_map = m; });
-  bus.subscribe<pose2_stamped_t>("GROUND_TRUTH", [&](const pose2_stamped_t& m) { truth = m; });
-  bus.subscribe<process_status_t>("STATUS_.*", [&](const process_status_t& m) {
-    alive.insert(m.name);
-    if (m.name == "cmd-mux") mux_holder = m.state;
-  });
-  bus.subscribe<twist_command_t>("CMD_VEL", [&](const twist_command_t& m) { cmd_vel = m; });
+  testing::NavigationWatch watch(bus);
+  const planner_status_t& status = watch.status;
+  const pose2_stamped_t &pose_map = watch.pose_map, &truth = watch.truth;
+  const twist_command_t& cmd_vel = watch.cmd_vel;
+  int nav_commands = 0;  // the planner's, while teleop holds CMD_VEL
   bus.subscribe<twist_command_t>("CMD_VEL_NAV", [&](const twist_command_t&) { ++nav_commands; });
-  const auto pump = [&] { bus.handle(10); };
+  const auto pump = [&] { watch.pump(); };
 
   // Every process of the deployment reports, the mapper has a pose, the planner a map.
-  const std::set<std::string> expected{"sim", "feature-extractor", "fusion", "mapper", "planner", "cmd-mux", "dashboard"};
-  const auto all_alive = [&] {
-    for (const std::string& name : expected) {
-      if (!alive.count(name)) return false;
-    }
-    return true;
-  };
-  REQUIRE(testing::waitUntil([&] { return all_alive() && pose_map.utime != 0 && status.utime != 0; }, pump, 90s));
+  REQUIRE(testing::waitUntil([&] { return watch.started(); }, pump, 90s));
 
   // 2.5 m ahead of the robot in the map frame, to be reached facing left of where it started.
   const Eigen::Vector2d start_truth(truth.x_m, truth.y_m);
   const double start_yaw = truth.yaw_rad;
   goal_t goal{};
-  goal.utime = wallUtime();
   goal.frame_id = "map";
   goal.x_m = pose_map.x_m + 2.5 * std::cos(pose_map.yaw_rad);
   goal.y_m = pose_map.y_m + 2.5 * std::sin(pose_map.yaw_rad);
   goal.has_yaw = true;
   goal.yaw_rad = wrapAngle(pose_map.yaw_rad + M_PI / 2);
   goal.tolerance_m = 0.2;
-  const int accepted = status.goals_accepted;
-  Utime sent = 0;
-  // A GOAL sent before the planner subscribed is lost (UDP), and one sent before the
-  // mapper's first MAP reached the planner is refused as no_map, as a click would be:
-  // send again until it is taken or refused for another reason.
-  REQUIRE(testing::waitUntil(
-      [&] { return status.goals_accepted > accepted || (status.state == "rejected" && status.plan_status != "no_map"); },
-      [&] {
-        if (wallUtime() - sent > 1'000'000) {
-          bus.publish("GOAL", goal);
-          sent = wallUtime();
-        }
-        pump();
-      },
-      30s));
+  const bool taken = watch.sendGoal(goal, 30s);
   INFO("planner: " << status.state << " (" << status.reason << "), plan " << status.plan_status);
-  REQUIRE(status.goals_accepted > accepted);
+  REQUIRE(taken);
 
   // The planner drives through the mux; then teleop turns the robot in place: the base
   // follows teleop while the planner still commands, and the key's release stops it.
-  REQUIRE(testing::waitUntil([&] { return mux_holder == "nav" && status.state == "following"; }, pump, 30s));
+  REQUIRE(testing::waitUntil([&] { return watch.mux_holder == "nav" && status.state == "following"; }, pump, 30s));
   twist_command_t turn{};
   turn.yaw_rate_radps = 0.7;
-  Utime teleop_sent = 0;
-  const auto teleop = [&](const twist_command_t& cmd) {
-    if (wallUtime() - teleop_sent > 50'000) {  // the page's 20 Hz while a key is held
-      twist_command_t stamped = cmd;
-      stamped.utime = teleop_sent = wallUtime();
-      bus.publish("CMD_VEL_TELEOP", stamped);
-    }
-    pump();
-  };
-  REQUIRE(testing::waitUntil([&] { return mux_holder == "teleop" && cmd_vel.yaw_rate_radps == 0.7 && cmd_vel.vx_mps == 0.0; },
-                             [&] { teleop(turn); }, 10s));
+  REQUIRE(testing::waitUntil(
+      [&] { return watch.mux_holder == "teleop" && cmd_vel.yaw_rate_radps == 0.7 && cmd_vel.vx_mps == 0.0; },
+      [&] { watch.teleop(turn); }, 10s));
   nav_commands = 0;
-  REQUIRE(testing::waitUntil([&] { return nav_commands >= 5; }, [&] { teleop(turn); }, 10s));
+  REQUIRE(testing::waitUntil([&] { return nav_commands >= 5; }, [&] { watch.teleop(turn); }, 10s));
   CHECK(cmd_vel.yaw_rate_radps == 0.7);  // the planner's commands did not reach the base
   CHECK(status.active);
-  teleop_sent = 0;
-  teleop(twist_command_t{});  // released: one stop, then silence
+  watch.releaseTeleop();  // one stop, then silence
   REQUIRE(testing::waitUntil([&] { return cmd_vel.yaw_rate_radps == 0.0 && cmd_vel.vx_mps == 0.0; }, pump, 5s));
-  REQUIRE(testing::waitUntil([&] { return mux_holder == "nav"; }, pump, 10s));
+  REQUIRE(testing::waitUntil([&] { return watch.mux_holder == "nav"; }, pump, 10s));
   REQUIRE(testing::waitUntil([&] { return status.state == "reached" || status.state == "failed"; }, pump, 120s));
   CHECK(status.state == "reached");
   // Judged on the simulator's truth, in its own frame: the displacement and the turn.
