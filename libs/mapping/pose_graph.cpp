@@ -303,19 +303,23 @@ void PoseGraph::trimSubmaps(const std::vector<int>& ids) {
     constraint_builder_.forget(id);
     trimmed_submaps_.push_back(id);
   }
-  for (NodeState& node : nodes_) {
-    if (node.trimmed) continue;
-    node.trimmed = std::all_of(node.submaps.begin(), node.submaps.end(),
-                               [&](int s) { return submaps_[static_cast<size_t>(s)].trimmed; });
-    if (node.trimmed) {
-      PointCloud().swap(node.points);
-      ++num_nodes_trimmed_;
-    }
-  }
+  markTrimmedNodes();
   const auto gone = [&](const Constraint& c) {
     return submaps_[static_cast<size_t>(c.submap)].trimmed || nodes_[static_cast<size_t>(c.node)].trimmed;
   };
   constraints_.erase(std::remove_if(constraints_.begin(), constraints_.end(), gone), constraints_.end());
+}
+
+void PoseGraph::markTrimmedNodes() {
+  for (NodeState& node : nodes_) {
+    if (node.trimmed || !std::all_of(node.submaps.begin(), node.submaps.end(),
+                                     [&](int s) { return submaps_[static_cast<size_t>(s)].trimmed; })) {
+      continue;
+    }
+    node.trimmed = true;
+    PointCloud().swap(node.points);
+    ++num_nodes_trimmed_;
+  }
 }
 
 void PoseGraph::publish() {
@@ -370,12 +374,7 @@ PoseGraph::PoseGraph(const PoseGraphOptions& options, const PoseGraphState& stat
     submaps_[static_cast<size_t>(id)].trimmed = true;
     trimmed_submaps_.push_back(id);
   }
-  for (NodeState& node : nodes_) {
-    node.trimmed = !trimmed_submaps_.empty() && std::all_of(node.submaps.begin(), node.submaps.end(), [&](int s) {
-      return submaps_[static_cast<size_t>(s)].trimmed;
-    });
-    num_nodes_trimmed_ += node.trimmed ? 1 : 0;
-  }
+  if (!trimmed_submaps_.empty()) markTrimmedNodes();
   trimmer_finished_submaps_ = state.trimmer_finished_submaps;
   T_global_local_ = state.T_global_local;
   nodes_since_optimization_ = state.nodes_since_optimization;

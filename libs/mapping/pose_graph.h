@@ -170,6 +170,8 @@ class PoseGraph {
   // last ran.
   void trimOverlappingSubmaps();
   void trimSubmaps(const std::vector<int>& ids);
+  // Nodes all of whose submaps are trimmed leave the graph too (points freed, counted).
+  void markTrimmedNodes();
   void publish();
   bool lagged() const { return !options_.run_in_background && options_.deterministic_lag_nodes > 0; }
 

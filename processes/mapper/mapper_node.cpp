@@ -85,18 +85,6 @@ double percentile(std::vector<double> values, double p) {
   return values[k];
 }
 
-cairn::occupancy_grid_t toMsg(Utime utime, const mapping::OccupancyGrid& grid) {
-  bus::GridHeader header;
-  header.utime = utime;
-  header.resolution_m = grid.resolution_m;
-  header.origin_x_m = grid.origin_x_m;
-  header.origin_y_m = grid.origin_y_m;
-  header.origin_yaw_rad = 0.0;  // grids are not rotated
-  header.width = grid.width;
-  header.height = grid.height;
-  return bus::toGridMsg(header, grid.cells);
-}
-
 // The map, rendered again only if it changed since the last render.
 const mapping::OccupancyGrid& currentMap(State& state) {
   const mapping::MapperStatus s = state.slam->status();
@@ -115,7 +103,7 @@ void publishMap(bus::Runtime& rt, State& state, bool always = false) {
   const long renders = state.num_map_renders;
   const mapping::OccupancyGrid& grid = currentMap(state);
   const bool changed = state.num_map_renders != renders;
-  if (grid.width > 0 && (changed || always || !rt.offline())) rt.bus().publish("MAP", toMsg(rt.now(), grid));
+  if (grid.width > 0 && (changed || always || !rt.offline())) rt.bus().publish("MAP", bus::toGridMsg(rt.now(), grid));
 }
 
 void publishTrajectory(bus::Runtime& rt, State& state) {
