@@ -90,6 +90,10 @@ class Bus {
   // For handlers that reject a decoded message (NaN, stale, out of order).
   void countDropped(const std::string& channel, const std::string& reason);
 
+  // How many received messages may wait for handle() before more are dropped (live only:
+  // LCM's receive thread drops beyond it, unseen). 0 keeps the default, 30 per pattern,
+  // enough for a process that may skip a stale message; a logger must not.
+  virtual void setReceiveQueue(int messages) { (void)messages; }
   std::vector<ChannelStats> stats() const;
   const ChannelStats* stats(const std::string& channel) const;
 

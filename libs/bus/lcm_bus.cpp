@@ -55,7 +55,16 @@ void LcmBus::listen() {
       },
       this);
   // LCM's default of 30 queued messages was per pattern; one subscription now serves all.
-  wire_->setQueueCapacity(static_cast<int>(30 * patterns_.size()));
+  wire_->setQueueCapacity(queueCapacity());
+}
+
+int LcmBus::queueCapacity() const {
+  return receive_queue_ > 0 ? receive_queue_ : static_cast<int>(30 * patterns_.size());
+}
+
+void LcmBus::setReceiveQueue(int messages) {
+  receive_queue_ = messages;
+  if (wire_) wire_->setQueueCapacity(queueCapacity());
 }
 
 }  // namespace cairn::bus

@@ -25,6 +25,7 @@ class LcmBus : public Bus {
   Utime now() const override { return wallUtime(); }
   int handle(int timeout_ms) override;
   const std::string& url() const { return url_; }
+  void setReceiveQueue(int messages) override;
 
  protected:
   void sendBytes(const std::string& channel, const void* data, int size) override;
@@ -32,6 +33,7 @@ class LcmBus : public Bus {
 
  private:
   void listen();
+  int queueCapacity() const;
 
   std::string url_;
   std::unique_ptr<lcm::LCM> lcm_;
@@ -41,6 +43,7 @@ class LcmBus : public Bus {
   lcm::Subscription* wire_ = nullptr;
   bool wire_dirty_ = false;
   bool dispatching_ = false;
+  int receive_queue_ = 0;
 };
 
 }  // namespace cairn::bus

@@ -1,5 +1,7 @@
 #include "bus/log_file.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <array>
 #include <cstring>
@@ -138,8 +140,15 @@ void LogWriter::write(Utime utime, const std::string& channel, const void* data,
       std::fwrite(data, 1, size, file_) != size) {
     throw std::runtime_error(path_ + ": write failed: " + std::strerror(errno));
   }
+  bytes_ += static_cast<int64_t>(sizeof header + channel.size() + size);
 }
 
 void LogWriter::flush() { std::fflush(file_); }
+
+void LogWriter::sync() {
+  if (std::fflush(file_) != 0 || ::fdatasync(::fileno(file_)) != 0) {
+    throw std::runtime_error(path_ + ": write failed: " + std::strerror(errno));
+  }
+}
 
 }  // namespace cairn::bus

@@ -84,12 +84,17 @@ class LogWriter {
   // Event numbers are assigned in write order, as lcm-logger does.
   void write(Utime utime, const std::string& channel, const void* data, size_t size);
   void flush();
+  // flush() and fdatasync(): what is written survives a crash of the machine too.
+  void sync();
   int64_t eventsWritten() const { return next_event_; }
+  int64_t bytesWritten() const { return bytes_; }
+  const std::string& path() const { return path_; }
 
  private:
   std::string path_;
   std::FILE* file_ = nullptr;
   int64_t next_event_ = 0;
+  int64_t bytes_ = 0;
 };
 
 }  // namespace cairn::bus
