@@ -1,0 +1,1 @@
+cairn_process(logger SOURCES main.cpp DEPS cairn::bus spdlog::spdlog)
