@@ -48,6 +48,7 @@ struct Options {
   std::vector<std::string> victims{"mapper", "fusion", "lidar", "base", "imu", "dashboard"};
   std::string out = "build/bench/soak";
   double fault_probability = 0.001;
+  std::string logger = "cairn-logger";  // or lcm-logger, to compare
 };
 
 std::string deployment(const Options& o, const std::string& dir, const std::string& url) {
@@ -73,7 +74,8 @@ std::string deployment(const Options& o, const std::string& dir, const std::stri
   text += command("mapper", bin + "/cairn-mapper --config configs/mapper/sim.yaml --save-state " + state +
                                 " --load-state " + state + " --checkpoint-every " + std::to_string(o.checkpoint_every_s));
   text += command("dashboard", bin + "/cairn-dashboard --config configs/dashboard.yaml --port 0");
-  text += command("logger", "lcm-logger -q -f " + dir + "/soak.lcmlog");
+  const std::string logger = o.logger == "lcm-logger" ? o.logger : bin + "/cairn-logger";
+  text += command("logger", logger + " -q -f " + dir + "/soak.lcmlog");
   std::ofstream(dir + "/soak.yaml") << text;
   return dir + "/soak.yaml";
 }
@@ -94,6 +96,8 @@ int main(int argc, char** argv) {
   app.add_option("--checkpoint-every-s", o.checkpoint_every_s, "the mapper's --checkpoint-every");
   app.add_option("--victims", o.victims, "processes killed in turn");
   app.add_option("--fault-probability", o.fault_probability, "per byte: garbage and bit flips on the device lines");
+  app.add_option("--logger", o.logger, "the deployment's logger (cairn-logger) or lcm-logger, to compare")
+      ->check(CLI::IsMember({"cairn-logger", "lcm-logger"}));
   app.add_option("--out", o.out, "folder for the deployment, logs, log file and soak.json");
   CLI11_PARSE(app, argc, argv);
 

@@ -85,7 +85,7 @@ commands:
   - name: logger
     host: laptop
     group: logging
-    exec: lcm-logger -q -s -i --split-mb=512 logs/cairn-laptop-%Y%m%d-%H%M%S.lcmlog
+    exec: build/bin/cairn-logger -q -s -i --split-mb=512 logs/cairn-laptop-%Y%m%d-%H%M%S.lcmlog
     env: []
     working_directory: ""
     auto_start: true

@@ -90,7 +90,7 @@ commands:
   - name: logger
     host: robot
     group: logging
-    exec: lcm-logger -q -s -i --split-mb=512 logs/cairn-robot-%Y%m%d-%H%M%S.lcmlog
+    exec: build/bin/cairn-logger -q -s -i --split-mb=512 logs/cairn-robot-%Y%m%d-%H%M%S.lcmlog
     env: []
     working_directory: ""
     auto_start: true

@@ -72,7 +72,7 @@ commands:
     host: local
     group: logging
     # One log per run, named by start time, split every 512 MB.
-    exec: lcm-logger -q -s -i --split-mb=512 logs/cairn-sim-%Y%m%d-%H%M%S.lcmlog
+    exec: build/bin/cairn-logger -q -s -i --split-mb=512 logs/cairn-sim-%Y%m%d-%H%M%S.lcmlog
     env: []
     working_directory: ""
     auto_start: true

@@ -140,7 +140,7 @@ TEST_CASE("browser: layers, a plot, the record button after a reload, a goal wit
   std::ofstream(deployment) << "name: dashboard_panels\nhosts: [local]\ncommands:\n"
                             << "  - {name: sim, host: local, group: sim, exec: '" << testing::binDir()
                             << "/cairn-sim --config configs/sim.yaml', " << common
-                            << "  - {name: logger, host: local, group: logging, exec: 'lcm-logger -q -f " << dir
+                            << "  - {name: logger, host: local, group: logging, exec: '" << testing::binDir() << "/cairn-logger -q -f " << dir
                             << "/recorded.lcmlog', " << common
                             << "  - {name: dashboard, host: local, group: ui, exec: '" << testing::binDir()
                             << "/cairn-dashboard --config configs/dashboard.yaml --port " << port << "', " << common;

@@ -62,7 +62,7 @@ inline DeploymentRun upDeployment(const std::string& file, const std::string& di
   return run;
 }
 
-// The LCM log(s) lcm-logger wrote into dir (cairn-<name>-<time>.lcmlog, split numbers too).
+// The LCM log(s) the logger wrote into dir (cairn-<name>-<time>.lcmlog, split numbers too).
 inline std::vector<std::string> deploymentLogs(const std::string& dir) {
   std::vector<std::string> logs;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {

@@ -54,7 +54,7 @@ hosts: [robot, laptop]
 commands:
   - {name: demo, host: robot, group: drivers, exec: "$bin/cairn-demo --config $tmp/demo.yaml --lcm-url $url",
      env: [], working_directory: "", auto_start: true, restart: on_failure, depends_on: [], stop_timeout_s: 2.0}
-  - {name: logger, host: laptop, group: logging, exec: "lcm-logger -q -f --lcm-url=$url $tmp/recorded.lcmlog",
+  - {name: logger, host: laptop, group: logging, exec: "$bin/cairn-logger -q -f --lcm-url=$url $tmp/recorded.lcmlog",
      env: [], working_directory: "", auto_start: true, restart: on_failure, depends_on: [demo], stop_timeout_s: 2.0}
 YAML
 mkfifo "$tmp/sheriff.in"

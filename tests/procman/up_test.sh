@@ -15,7 +15,7 @@ hosts: [robot, laptop]
 commands:
   - {name: demo, host: robot, group: sim, exec: "$bin/cairn-demo --config $tmp/demo.yaml --lcm-url $url",
      env: [], working_directory: "", auto_start: true, restart: on_failure, depends_on: [], stop_timeout_s: 2.0}
-  - {name: logger, host: laptop, group: logging, exec: "lcm-logger -q -f --lcm-url=$url $tmp/up.lcmlog",
+  - {name: logger, host: laptop, group: logging, exec: "$bin/cairn-logger -q -f --lcm-url=$url $tmp/up.lcmlog",
      env: [], working_directory: "", auto_start: true, restart: on_failure, depends_on: [], stop_timeout_s: 2.0}
   - {name: broken, host: laptop, group: tools, exec: "$tmp/no-such-program", env: [], working_directory: "",
      auto_start: true, restart: never, depends_on: [], stop_timeout_s: 1.0}
