@@ -10,6 +10,7 @@
 
 #include "bus/lcm_bus.h"
 #include "bus/log_file.h"
+#include "support/log_messages.h"
 #include "support/process.h"
 #include "testing/catch.h"
 
@@ -36,14 +37,6 @@ std::vector<Message> demoEventsIn(const std::string& path) {
   return events;
 }
 
-bool logHasChannel(const std::string& path, const std::string& channel) {
-  if (!std::filesystem::exists(path)) return false;
-  bus::LogReader reader(path);
-  while (auto event = reader.next()) {
-    if (event->channel == channel) return true;
-  }
-  return false;
-}
 
 // A private multicast port per test run, so parallel runs do not hear each other.
 std::string testUrl() { return "udpm://239.255.76.67:" + std::to_string(20000 + getpid() % 20000) + "?ttl=0"; }
@@ -71,7 +64,7 @@ TEST_CASE("lcm-logger records cairn-demo and lcm-logplayer replays it unchanged"
 
   // Record: the logger is ready once a probe we publish shows up in its file.
   ChildProcess logger({"lcm-logger", "-q", "-f", "--flush-interval=10", "--lcm-url=" + url, log_path}, out);
-  REQUIRE(testing::waitUntil([&] { return logger.poll() || logHasChannel(log_path, "PROBE_START"); },
+  REQUIRE(testing::waitUntil([&] { return logger.poll() || testing::logHasChannel(log_path, "PROBE_START"); },
                              [&] { bus.publishRaw("PROBE_START", &probe, 1); pump(); }, 10s));
   REQUIRE_FALSE(logger.poll().has_value());
 
@@ -80,7 +73,7 @@ TEST_CASE("lcm-logger records cairn-demo and lcm-logplayer replays it unchanged"
                      std::to_string(kScans)}, out);
   REQUIRE(testing::waitUntil([&] { return demo.poll().has_value(); }, pump, 20s));
   CHECK(*demo.poll() == 0);
-  REQUIRE(testing::waitUntil([&] { return logHasChannel(log_path, "PROBE_END"); },
+  REQUIRE(testing::waitUntil([&] { return testing::logHasChannel(log_path, "PROBE_END"); },
                              [&] { bus.publishRaw("PROBE_END", &probe, 1); pump(); }, 10s));
   logger.signal(SIGINT);
   REQUIRE(logger.waitFor(5s).has_value());

@@ -16,6 +16,7 @@
 
 #include "bus/lcm_bus.h"
 #include "bus/log_file.h"
+#include "support/log_messages.h"
 #include "support/process.h"
 #include "testing/catch.h"
 
@@ -27,14 +28,6 @@ using testing::ChildProcess;
 
 std::string testPort() { return std::to_string(20000 + getpid() % 20000); }
 
-bool logHas(const std::string& path, const std::string& channel) {
-  if (!std::filesystem::exists(path)) return false;
-  bus::LogReader reader(path);
-  while (auto event = reader.next()) {
-    if (event->channel == channel) return true;
-  }
-  return false;
-}
 
 // As many messages per burst as the kernel's receive buffer surely holds (procman asks for
 // 8 MB; the kernel caps it at rmem_max), so that a loss is LCM's queue, not the kernel's.
@@ -59,7 +52,7 @@ TEST_CASE("cairn-logger keeps every message of bursts sent back to back") {
   const auto pump = [&] { bus.handle(5); };
   const uint8_t probe = 1;
   ChildProcess logger({program, "-q", "-f", "--flush-interval=10", "--lcm-url=" + url, log_path}, out);
-  REQUIRE(testing::waitUntil([&] { return logger.poll() || logHas(log_path, "PROBE_START"); },
+  REQUIRE(testing::waitUntil([&] { return logger.poll() || testing::logHasChannel(log_path, "PROBE_START"); },
                              [&] { bus.publishRaw("PROBE_START", &probe, 1); pump(); }, 20s));
   REQUIRE_FALSE(logger.poll().has_value());
 
@@ -75,7 +68,7 @@ TEST_CASE("cairn-logger keeps every message of bursts sent back to back") {
     // Between bursts the load pauses a little (pacing the sender, not waiting for a state).
     for (int k = 0; k < 10; ++k) pump();
   }
-  REQUIRE(testing::waitUntil([&] { return logger.poll() || logHas(log_path, "PROBE_END"); },
+  REQUIRE(testing::waitUntil([&] { return logger.poll() || testing::logHasChannel(log_path, "PROBE_END"); },
                              [&] { bus.publishRaw("PROBE_END", &probe, 1); pump(); }, 60s));
   logger.signal(SIGINT);
   REQUIRE(logger.waitFor(30s).has_value());

@@ -2,6 +2,7 @@
 
 // Reading what a process wrote: the messages of one channel in an LCM log.
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,17 @@ template <class Msg> std::vector<Msg> logMessages(const std::string& log, const 
     }
   }
   return out;
+}
+
+// Whether the log exists and has a message on `channel` (a recorder is ready once a probe
+// published on the bus shows up in its file).
+inline bool logHasChannel(const std::string& log, const std::string& channel) {
+  if (!std::filesystem::exists(log)) return false;
+  bus::LogReader reader(log);
+  while (auto event = reader.next()) {
+    if (event->channel == channel) return true;
+  }
+  return false;
 }
 
 }  // namespace cairn::testing
