@@ -1,6 +1,12 @@
 # cairn-mapper on cairn-sim: the RPLIDAR A2 preset (12 m), mounted 0.1 m ahead of the base.
 extends: ../mapper.yaml
-local_slam: {max_range_m: 12.0}
+# A node every 0.1 m instead of configs/mapper.yaml's (Cartographer's) 0.2 m: each scan is matched
+# against a submap whose newest insertion is one node back, and where the scan constrains the
+# motion along the corridor only weakly (structure coming into view through a doorway), local
+# SLAM pulls the scan back toward that insertion by up to the distance since it; on
+# bench/seed002 (seeds 1-6) this was the largest offset of most runs, 5-10 cm for 1-3 scans
+# at 0.2 m, gone at 0.1 m (bench/seed002/README.md).
+local_slam: {max_range_m: 12.0, motion_filter: {max_distance_m: 0.1}}
 process:
   scan_channel: LIDAR_SCAN
   odometry_channel: ODOM_WHEEL
