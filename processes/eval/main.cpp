@@ -2,14 +2,15 @@
 //
 //   cairn-eval relations --trajectory traj.tum --relations intel.relations [--json]
 //   cairn-eval ate --trajectory est.tum --ground-truth gt.tum [--json]
+//   cairn-eval map --map map.yaml [--ground-truth gt.yaml | --sim-config sim.yaml] [--json]
 //
 // Poses are looked up by stamp: the nearest within --tolerance (default 1 ms), or
 // --lookup interpolate between neighbours that are both within it. Stamps without a
 // pose are reported as missing, never filled in. A file with a bad line (one that does
 // not parse, an absurd value, a quaternion that is not a rotation) is refused (exit 1)
-// with the line named: a metric over part of a file would look like a result.
+// with the line named: a metric over part of a file would look like a result. The map
+// metrics are defined in libs/eval/map_quality.h and in `cairn-eval map --help`.
 
-#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -19,6 +20,7 @@
 
 #include "io/relations_reader.h"
 #include "io/tum.h"
+#include "map_command.h"
 #include "report.h"
 
 namespace {
@@ -50,15 +52,6 @@ cairn::io::Trajectory loadTum(const std::string& path) {
   return tum.trajectory;
 }
 
-// The last line of defence: a metric that is not a number is an error, never a result.
-void checkFinite(const nlohmann::json& json) {
-  if (json.is_structured()) {
-    for (const auto& item : json) checkFinite(item);
-  } else if (json.is_number_float() && !std::isfinite(json.get<double>())) {
-    throw std::runtime_error("the metric is not finite");
-  }
-}
-
 void print(const Common& c, const cairn::eval::LookupOptions& lookup, nlohmann::json json, const std::string& text) {
   if (c.json) {
     json["trajectory"] = c.trajectory;
@@ -72,7 +65,7 @@ void print(const Common& c, const cairn::eval::LookupOptions& lookup, nlohmann::
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"cairn-eval: trajectory accuracy metrics", "cairn-eval"};
+  CLI::App app{"cairn-eval: trajectory accuracy and map quality metrics", "cairn-eval"};
   app.require_subcommand(1);
   Common common;
   std::string relations_path, ground_truth_path;
@@ -82,10 +75,13 @@ int main(int argc, char** argv) {
   auto* ate = app.add_subcommand("ate", "absolute trajectory error after SE(2) alignment");
   addCommon(ate, &common);
   ate->add_option("--ground-truth", ground_truth_path, "TUM ground truth")->required()->check(CLI::ExistingFile);
+  cairn::evaltool::MapCommand map_command;
+  auto* map = cairn::evaltool::addMapCommand(app, &map_command);
   CLI11_PARSE(app, argc, argv);
   spdlog::set_default_logger(spdlog::stderr_color_st("stderr"));  // stdout carries the results
 
   try {
+    if (map->parsed()) return cairn::evaltool::runMapCommand(map_command);
     const cairn::eval::LookupOptions lookup{*cairn::eval::lookupFromName(common.lookup),
                                             cairn::secondsToUtime(common.tolerance_s)};
     const auto trajectory = loadTum(common.trajectory);
@@ -94,14 +90,14 @@ int main(int argc, char** argv) {
       checkSkips(relations_path, file.skips);
       const auto result = cairn::eval::evaluateRelations(trajectory, file.relations, lookup);
       auto json = cairn::evaltool::toJson(result);
-      checkFinite(json);
+      cairn::evaltool::checkFinite(json);
       json["relations"] = relations_path;
       print(common, lookup, json, cairn::evaltool::toText(result));
       return result.used > 0 ? 0 : 1;
     }
     const auto result = cairn::eval::evaluateAte(trajectory, loadTum(ground_truth_path), lookup);
     auto json = cairn::evaltool::toJson(result);
-    checkFinite(json);
+    cairn::evaltool::checkFinite(json);
     json["ground_truth"] = ground_truth_path;
     print(common, lookup, json, cairn::evaltool::toText(result));
     return result.used > 1 ? 0 : 1;

@@ -1,6 +1,8 @@
 #include "report.h"
 
+#include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "core/time.h"
 
@@ -14,6 +16,14 @@ std::string line(const char* name, const eval::ErrorStats& s, const char* unit) 
 }
 
 }  // namespace
+
+void checkFinite(const nlohmann::json& json) {
+  if (json.is_structured()) {
+    for (const auto& item : json) checkFinite(item);
+  } else if (json.is_number_float() && !std::isfinite(json.get<double>())) {
+    throw std::runtime_error("the metric is not finite");
+  }
+}
 
 nlohmann::json toJson(const eval::ErrorStats& stats) {
   return {{"mean", stats.mean}, {"std", stats.std}, {"max", stats.max}, {"count", stats.count}};

@@ -19,4 +19,8 @@ nlohmann::json toJson(const eval::LookupOptions& lookup);
 std::string toText(const eval::RelationsResult& result);
 std::string toText(const eval::AteResult& result);
 
+// The last line of defence: throws when a number in the report is not finite (such a metric
+// is an error, never a result).
+void checkFinite(const nlohmann::json& json);
+
 }  // namespace cairn::evaltool
