@@ -13,11 +13,20 @@ SCAN_FILTERED of cairn-feature-extractor with de-skewing only
 loop closures, precision (share whose error against ground truth is under 0.2 m and 2 deg,
 closure_precision.py, through the submap's first node), ATE against GROUND_TRUTH
 (cairn-eval ate; also of the raw wheel odometry at the scan stamps), local SLAM latency median/p99 (the mapper's summary, wall clock, so load
-on the machine inflates it) and the mapper's CPU time.
+on the machine inflates it) and the mapper's CPU time. A second table scores each run's final
+map (cairn-mapper --map-out) with cairn-eval map against the simulator's world (--sim-config: the
+world rasterised at the map's resolution): occupied-cell precision / recall / observed recall at
+2 cells with the map's frame at the config's initial pose (where cairn-mapper's map frame starts),
+then again with the map placed by the trajectory's ATE alignment (cairn-eval ate's T_gt_est, fitted
+on the trajectory, not on the map: the map's own consistency, apart from a turn of its whole frame),
+with the mean distance of matched cells and the wall slope error; and without ground truth wall
+straightness, opposite-wall parallelism and the blurred (doubled-wall) share, with the rasterised
+world's own straightness beside it.
 """
 
 import argparse
 import json
+import math
 import os
 import re
 import subprocess
@@ -57,6 +66,39 @@ def ate(bin_dir, trajectory, truth):
     return float(m.group(1)), float(m.group(2))
 
 
+def ate_alignment(bin_dir, trajectory, truth):
+    """T_gt_est (x, y, yaw rad) of cairn-eval ate."""
+    return json.loads(run([f"{bin_dir}/cairn-eval", "ate", "--trajectory", trajectory, "--ground-truth", truth,
+                           "--json"]))["T_gt_est"]
+
+
+def map_quality(bin_dir, map_yaml, sim_config, T_gt_map=None):
+    cmd = [f"{bin_dir}/cairn-eval", "map", "--map", map_yaml, "--sim-config", sim_config, "--json"]
+    if T_gt_map is not None:
+        cmd += ["--T-gt-map", repr(T_gt_map[0]), repr(T_gt_map[1]), repr(math.degrees(T_gt_map[2]))]
+    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if r.returncode != 0:
+        sys.exit(f"{' '.join(cmd)}: exit {r.returncode}\n{r.stderr[-3000:]}")
+    sys.stderr.write(r.stderr)
+    return json.loads(r.stdout)
+
+
+def map_row(name, input_name, start, q):
+    o, w, t, s = q["occupancy"], q["walls"], q["truth_walls"], q["slope_error"]
+    p, o0 = w["parallelism"], start["occupancy"]
+    return (f"| {name} | {input_name} | {o0['precision']:.4f} / {o0['recall']:.4f} / {o0['observed_recall']:.4f} | "
+            f"{o['precision']:.4f} / {o['recall']:.4f} / {o['observed_recall']:.4f} | "
+            f"{1000 * o['mean_error_m']:.1f} | {s['walls']['rms_deg']:.3f} / {s['walls']['max_deg']:.2f} | "
+            f"{w['walls']} | {1000 * w['straightness_rms_m']:.1f} ({1000 * t['straightness_rms_m']:.1f}) | "
+            f"{p['mean_deg']:.2f} / {p['max_deg']:.2f} ({p['count']}) | {w['doubled_pairs']} | {100 * w['blurred_share']:.2f} |")
+
+
+MAP_HEADER = ("| sim preset | mapper input | start frame: precision / recall / observed recall (2 cells) | "
+              "ATE-aligned: precision / recall / observed recall | mean error (mm) | slope error rms / max (°) | walls | "
+              "straightness rms, mm (world) | parallelism mean / max ° (pairs) | doubled pairs | blurred (%) |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--build", default=os.environ.get("BUILD_DIR", "build"))
@@ -87,11 +129,15 @@ def main():
                 base = f"{tmp}/{name}.{input_name.replace(', ', '_').replace(' ', '_')}"
                 out, cpu_s, peak_mb = timed([f"{bin_dir}/cairn-mapper", "--config", mapper_config, "--offline", mapper_in,
                                              "-o", f"{base}.out.lcmlog", "--trajectory-out", f"{base}.tum",
-                                             "--constraints-out", f"{base}.constraints"], f"{base}.time.txt")
+                                             "--constraints-out", f"{base}.constraints", "--map-out", f"{base}.map.yaml"],
+                                            f"{base}.time.txt")
                 m = re.search(r"local SLAM per scan median ([\d.]+) ms, p99 ([\d.]+) ms", out)
                 median_ms, p99_ms = float(m.group(1)), float(m.group(2))
                 ate_m, heading_deg = ate(bin_dir, f"{base}.tum", truth)
                 p = closure_precision.evaluate(f"{base}.constraints", truth, 0.2, 2.0)
+                start_frame = map_quality(bin_dir, f"{base}.map.yaml", sim_config)
+                T_gt_map = ate_alignment(bin_dir, f"{base}.tum", truth)
+                quality = map_quality(bin_dir, f"{base}.map.yaml", sim_config, T_gt_map)
                 a = p["anchor"]
                 rows.append({"preset": name, "sim_config": sim_config, "duration_s": args.duration, "input": input_name,
                              "mapper_config": mapper_config, "feature_extractor_config": extractor_config,
@@ -106,11 +152,17 @@ def main():
                              "wheel_odometry_ate_rmse_m": odometry_ate_m, "ate_rmse_m": ate_m, "heading_rmse_deg": heading_deg,
                              "local_slam_median_ms": median_ms, "local_slam_p99_ms": p99_ms,
                              "mapper_cpu_s": cpu_s, "peak_rss_mb": peak_mb,
+                             "map_quality": {k: quality[k] for k in ("occupancy", "slope_error", "walls", "truth_walls",
+                                                                      "options", "T_gt_map")},
+                             "map_quality_start_frame": {k: start_frame[k] for k in ("occupancy", "slope_error", "T_gt_map")},
                              "wrong_closures": [c for c in p["closures"]
                                                 if not (c["anchor_error_m"] < 0.2 and c["anchor_error_deg"] < 2.0)]})
                 print(f"| {name} | {input_name} | {p['num_loop_closures']} ({p['num_dropped']}) | {100 * a['precision']:.1f}% "
                       f"({a['correct']}/{p['num_checked']}) | {a['error_m_median']:.3f} / {a['error_m_max']:.3f} | "
                       f"{odometry_ate_m:.4f} | {ate_m:.4f} | {heading_deg:.3f} | {median_ms:.2f} / {p99_ms:.2f} | {cpu_s:.1f} |", flush=True)
+    print("\nFinal map against the simulator's world (cairn-eval map --sim-config):\n" + MAP_HEADER)
+    for r in rows:
+        print(map_row(r["preset"], r["input"], r["map_quality_start_frame"], r["map_quality"]))
     os.makedirs(f"{args.build}/bench", exist_ok=True)
     json_path = f"{args.build}/bench/mapping_sim.json"
     with open(json_path, "w") as f:
