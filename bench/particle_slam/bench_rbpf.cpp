@@ -3,7 +3,7 @@
 // collator and scan conversion), writes the best particle's pose at every scan stamp
 // (TUM) and the filter's statistics (JSON):
 //
-//   cairn-bench-rbpf --config configs/mapper/rbpf_intel.yaml --offline intel.lcmlog -o /tmp/out.lcmlog
+//   cairn-bench-rbpf --config configs/mapper/rbpf.yaml --offline intel.lcmlog -o /tmp/out.lcmlog
 //     --trajectory-out traj.tum [--trajectory-frame lidar] --stats-out stats.json [--particles 30] [--minimum-score 0]
 //     [--seed 1] [--steps-out steps.csv]
 //
@@ -29,6 +29,7 @@
 #include "cairn/laser_scan_t.hpp"
 #include "cairn/wheel_odometry_t.hpp"
 #include "io/tum.h"
+#include "lidar_mount.h"
 #include "mapping/scan_collator.h"
 #include "rbpf_config.h"
 #include "scan_conversion.h"
@@ -40,11 +41,11 @@ using namespace cairn;
 struct State {
   explicit State(const bench::RbpfMapperConfig& c)
       : config(c),
-        T_base_laser(c.process.declaredMount().value()),  // the rbpf configs declare their mount
+        mount(c.process.declaredMount(), c.process.tf_static_channel),
         mapper(c.slam.rbpf),
         collator(c.process.odometry_wait_s) {}
   bench::RbpfMapperConfig config;
-  Pose2 T_base_laser;  // process.lidar_mount_xyyaw
+  mapper::LidarMount mount;  // process.lidar_mount_xyyaw, or TF_STATIC's as cairn-mapper takes it
   particle_slam::RbpfMapper mapper;
   mapping::ScanCollator collator;
   mapper::ConversionCounts beams;
@@ -134,7 +135,7 @@ void process(bus::Runtime& rt, State& state, const std::vector<mapping::TimedSca
   }
 }
 
-void finish(State& state, const std::string& trajectory_out, const std::string& trajectory_frame,
+void finish(bus::Runtime& rt, State& state, const std::string& trajectory_out, const std::string& trajectory_frame,
             const std::string& stats_out) {
   for (const auto& scan : state.collator.flush()) {
     state.mapper.addScan(scan.utime, scan.scan_base);
@@ -143,9 +144,10 @@ void finish(State& state, const std::string& trajectory_out, const std::string& 
   state.mapper.finish();  // as cairn-mapper does before it writes the trajectory
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - state.start).count();
   io::Trajectory trajectory;
+  const Pose2 mount = state.mount.mount().value_or(Pose2());  // none: no scan was mapped
   for (Utime utime : state.scan_utimes) {
     if (auto pose = state.mapper.poseAt(utime)) {
-      trajectory.push_back({utime, trajectory_frame == "lidar" ? *pose * state.T_base_laser : *pose});
+      trajectory.push_back({utime, trajectory_frame == "lidar" ? *pose * mount : *pose});
     }
   }
   if (!trajectory_out.empty()) io::writeTum(trajectory_out, trajectory);
@@ -185,11 +187,12 @@ void finish(State& state, const std::string& trajectory_out, const std::string& 
                s.num_particles, state.scan_utimes.size(), s.num_steps, s.num_resamples, s.effective_sample_size,
                state.steps > 0 ? 1e3 * state.step_seconds / state.steps : 0.0, s.num_tiles, s.map_memory_mb,
                static_cast<double>(usage.ru_maxrss) / 1024.0);
+  if (!state.mount.reportAtEnd(state.config.process.scan_channel)) rt.requestStop(1);  // mapped nothing
 }
 
 // What --help says.
 const bus::ProcessInfo kInfo{"bench-rbpf", "the particle filter over a log, with per-step statistics for the bench",
-                             {"LIDAR_SCAN", "ODOM_WHEEL"}, {}};
+                             {"LIDAR_SCAN", "ODOM_WHEEL", "TF_STATIC"}, {}};
 
 }  // namespace
 
@@ -225,11 +228,14 @@ int main(int argc, char** argv) {
             rt.bus().countDropped(state->config.process.scan_channel, "scan stamp not after the previous one");
             return;
           }
+          const Pose2* mount = state->mount.forScan(rt.bus(), state->config.process.scan_channel, msg.frame_id);
+          if (mount == nullptr) return;  // dropped and counted
           state->last_scan_utime = msg.utime;
-          process(rt, *state, state->collator.addScan(msg.utime, mapper::toRangeData(msg, state->T_base_laser, &state->beams)));
+          process(rt, *state, state->collator.addScan(msg.utime, mapper::toRangeData(msg, *mount, &state->beams)));
         });
-        rt.onShutdown([state, &trajectory_out, &trajectory_frame, &stats_out] {
-          finish(*state, trajectory_out, trajectory_frame, stats_out);
+        state->mount.subscribe(rt.bus());
+        rt.onShutdown([&rt, state, &trajectory_out, &trajectory_frame, &stats_out] {
+          finish(rt, *state, trajectory_out, trajectory_frame, stats_out);
         });
       },
       [&](CLI::App& app) {

@@ -119,6 +119,8 @@ def seed_table(all_cells):
     return "\n".join(lines) + "\n"
 
 
+# rbpf_{intel,fr079,mit-csail}.yaml (each log's mount, now taken from TF_STATIC) are gone; they stay listed
+# so that cells run at commits that had them compare by them too.
 FILTER_PATHS = ["libs/particle_slam", "bench/particle_slam/bench_rbpf.cpp", "configs/mapper/rbpf.yaml",
                 "configs/mapper/rbpf_intel.yaml", "configs/mapper/rbpf_fr079.yaml", "configs/mapper/rbpf_mit-csail.yaml"]
 

@@ -58,7 +58,7 @@ if [[ $report_only == 0 ]]; then
           git diff --quiet HEAD -- libs/particle_slam bench/particle_slam/bench_rbpf.cpp configs/mapper || commit="$commit+"
           echo "$commit" > "$cell/commit.txt"
           echo "$(date -u +%H:%M:%S) $name particles=$n minimum_score=$s seed=$seed"
-          /usr/bin/time -v "$bin/cairn-bench-rbpf" --config "configs/mapper/rbpf_$name.yaml" \
+          /usr/bin/time -v "$bin/cairn-bench-rbpf" --config configs/mapper/rbpf.yaml \
             --offline "${logs[$name]}" -o "$cell/out.lcmlog" --particles "$n" --minimum-score "$s" --seed "$seed" \
             --trajectory-out "$cell/trajectory.tum" --trajectory-frame lidar --stats-out "$cell/stats.json" > "$cell/run.txt" 2> "$cell/time.txt"
           "$bin/cairn-eval" relations --trajectory "$cell/trajectory.tum" \

@@ -7,7 +7,10 @@ process:
   scan_channel: LIDAR_SCAN
   odometry_channel: ODOM_WHEEL
   odometry_type: wheel_odometry_t
-  lidar_mount_xyyaw: []            # from TF_STATIC (base_link -> the scans' frame); set [x, y, yaw] to override
+  # [] : from TF_STATIC (base_link -> the scans' frame, or its only base_link child); none there:
+  # scans dropped and counted, and an offline run fails. [x, y, yaw] overrides TF_STATIC (a
+  # TF_STATIC that disagrees is warned about; processes/mapper/lidar_mount.h).
+  lidar_mount_xyyaw: []
   tf_static_channel: TF_STATIC
   map_period_s: 2.0                # live: MAP every this many seconds of wall time
   # Offline, MAP and TRAJECTORY (each grows with the map) go into the output log at most every

@@ -1,5 +1,7 @@
 # cairn-mapper with the Rao-Blackwellised particle filter (libs/particle_slam), GMapping's
-# defaults (slam_gmapping's parameters; names in the comments) except where noted.
+# defaults (slam_gmapping's parameters; names in the comments) except where noted. Maps any log
+# cairn-import wrote as it is (the lidar mount from its TF_STATIC):
+#   cairn-mapper --config configs/mapper/rbpf.yaml --offline IN.lcmlog -o OUT.lcmlog
 algorithm: rbpf
 rbpf:
   filter:
@@ -77,8 +79,8 @@ process:
   scan_channel: LIDAR_SCAN
   odometry_channel: ODOM_WHEEL
   odometry_type: wheel_odometry_t   # or fusion's odometry_estimate_t (ODOM_ESTIMATE), pose2_stamped_t (POSE_ODOM)
-  lidar_mount_xyyaw: [0.0, 0.0, 0.0]
-  tf_static_channel: TF_STATIC     # lidar_mount_xyyaw [] takes the mount from there
+  lidar_mount_xyyaw: []            # from TF_STATIC (base_link -> the scans' frame); [x, y, yaw] overrides it
+  tf_static_channel: TF_STATIC
   map_period_s: 5.0
   offline_output_period_s: 60.0    # offline: MAP and TRAJECTORY at most this often in log time (the final ones always)
   map_resolution_m: 0.05

@@ -1,5 +1,5 @@
-add_library(cairn_mapper_node STATIC mapper_node.cpp scan_conversion.cpp imu_yaw_prior.cpp)
+add_library(cairn_mapper_node STATIC mapper_node.cpp lidar_mount.cpp scan_conversion.cpp imu_yaw_prior.cpp)
 target_include_directories(cairn_mapper_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cairn_mapper_node PUBLIC cairn::slam cairn::sensors cairn::io cairn::bus)
 cairn_process(mapper SOURCES main.cpp DEPS cairn_mapper_node)
-cairn_tests(mapper SOURCES scan_conversion_test.cpp imu_yaw_prior_test.cpp DEPS cairn_mapper_node)
+cairn_tests(mapper SOURCES scan_conversion_test.cpp imu_yaw_prior_test.cpp lidar_mount_test.cpp DEPS cairn_mapper_node)

@@ -21,12 +21,12 @@
 #include "core/angles.h"
 #include "cairn/occupancy_grid_t.hpp"
 #include "cairn/slam_status_t.hpp"
-#include "cairn/static_transform_t.hpp"
 #include "cairn/trajectory_t.hpp"
 #include "cairn/imu_t.hpp"
 #include "cairn/odometry_estimate_t.hpp"
 #include "cairn/wheel_odometry_t.hpp"
 #include "io/map_server.h"
+#include "lidar_mount.h"
 #include "io/tum.h"
 #include "mapping/map_state.h"
 #include "mapping/scan_collator.h"
@@ -45,13 +45,13 @@ struct DeskewCounts {
 
 struct State {
   State(const ProcessOptions& p, std::string name)
-      : process(p), algorithm(std::move(name)), collator(p.odometry_wait_s), sweeps(p.odometry_wait_s) {
-    T_base_laser = p.declaredMount();
-  }
+      : process(p),
+        mount(p.declaredMount(), p.tf_static_channel),
+        algorithm(std::move(name)),
+        collator(p.odometry_wait_s),
+        sweeps(p.odometry_wait_s) {}
   ProcessOptions process;
-  // The lidar mount: the config's, or (config empty) fixed from TF_STATIC at the first scan.
-  std::optional<Pose2> T_base_laser;
-  std::map<std::string, Pose2> tf_static_base_children;  // TF_STATIC: child frame -> T_base_child
+  LidarMount mount;  // the config's, or (config empty) TF_STATIC's: lidar_mount.h
   std::unique_ptr<mapping::Mapper> slam;  // slam::makeMapper's: graph SLAM or the particle filter
   std::string algorithm;                  // SLAM_STATUS
   Utime resume_after_utime = 0;           // with a loaded state: its last scan
@@ -196,7 +196,7 @@ bool hasBeamTiming(const cairn::laser_scan_t& msg) {
 }
 
 void collate(bus::Runtime& rt, State& state, const cairn::laser_scan_t& msg) {
-  process(rt, state, state.collator.addScan(msg.utime, toRangeData(msg, *state.T_base_laser, &state.beams)));
+  process(rt, state, state.collator.addScan(msg.utime, toRangeData(msg, *state.mount.mount(), &state.beams)));
 }
 
 // The sweep moved to the laser pose at its stamp with the buffered odometry (or passed on
@@ -209,7 +209,7 @@ void deskewAndCollate(bus::Runtime& rt, State& state, const cairn::laser_scan_t&
     return;
   }
   const sensors::DeskewResult result =
-      sensors::deskewScan(&scan, state.sweeps.poses(), *state.T_base_laser, state.process.deskew);
+      sensors::deskewScan(&scan, state.sweeps.poses(), *state.mount.mount(), state.process.deskew);
   if (result == sensors::DeskewResult::kDone) {
     ++state.deskew_counts.deskewed;
   } else {
@@ -224,26 +224,8 @@ void drainSweeps(bus::Runtime& rt, State& state, bool all) {
   state.sweeps.release(all, [&](const cairn::laser_scan_t& msg) { deskewAndCollate(rt, state, msg); });
 }
 
-// With no mount in the config: the TF_STATIC transform from base_link to the scan's frame (or
-// the only one from base_link), fixed once found. False while there is none.
-bool resolveMount(State& state, const cairn::laser_scan_t& msg) {
-  if (state.T_base_laser) return true;
-  const auto& children = state.tf_static_base_children;
-  auto it = children.find(msg.frame_id);
-  if (it == children.end() && children.size() == 1) it = children.begin();
-  if (it == children.end()) return false;
-  state.T_base_laser = it->second;
-  spdlog::info("mapper: lidar mount T_base_link_{} = ({:.4f} m, {:.4f} m, {:.4f} rad) from {}", it->first,
-               it->second.x(), it->second.y(), it->second.yaw(), state.process.tf_static_channel);
-  return true;
-}
-
 void onScan(bus::Runtime& rt, State& state, const cairn::laser_scan_t& msg) {
-  if (!resolveMount(state, msg)) {
-    rt.bus().countDropped(state.process.scan_channel, "no lidar mount yet: process.lidar_mount_xyyaw is empty and " +
-                                                          state.process.tf_static_channel + " has no base_link child");
-    return;
-  }
+  if (!state.mount.forScan(rt.bus(), state.process.scan_channel, msg.frame_id)) return;  // dropped and counted
   if (msg.utime <= state.resume_after_utime) {
     ++state.num_skipped_before_state;  // already in the loaded state
     return;
@@ -327,7 +309,7 @@ void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
   }
   if (!outputs.trajectory_tum.empty()) {
     io::Trajectory trajectory;
-    const Pose2 mount = state.T_base_laser.value_or(Pose2());  // none: no scan was mapped
+    const Pose2 mount = state.mount.mount().value_or(Pose2());  // none: no scan was mapped
     for (Utime utime : state.scan_utimes) {
       if (auto pose = state.slam->poseAt(utime)) {
         trajectory.push_back({utime, outputs.trajectory_frame == "lidar" ? *pose * mount : *pose});
@@ -364,6 +346,8 @@ void finish(bus::Runtime& rt, State& state, const Outputs& outputs) {
                  "beam timing (as recorded), {} undecodable; {} odometry out of order",
                  d.deskewed, d.no_odometry, d.untimed, d.undecodable, state.sweeps.poses().rejected());
   }
+  // Offline, a log that never gave a mount mapped nothing: a failed run, not an empty map.
+  if (!state.mount.reportAtEnd(state.process.scan_channel) && rt.offline()) rt.requestStop(1);
 }
 
 void attach(bus::Runtime& rt, const std::shared_ptr<State>& state, const Outputs& outputs) {
@@ -400,10 +384,7 @@ void attach(bus::Runtime& rt, const std::shared_ptr<State>& state, const Outputs
       }
     });
   }
-  rt.bus().subscribe<cairn::static_transform_t>(state->process.tf_static_channel, [state](const cairn::static_transform_t& msg) {
-    if (msg.frame_id != "base_link" || !std::isfinite(msg.x_m) || !std::isfinite(msg.y_m) || !std::isfinite(msg.yaw_rad)) return;
-    state->tf_static_base_children[msg.child_frame_id] = Pose2(msg.x_m, msg.y_m, msg.yaw_rad);
-  });
+  state->mount.subscribe(rt.bus());
   rt.bus().subscribe<cairn::laser_scan_t>(state->process.scan_channel,
                                           [&rt, state](const cairn::laser_scan_t& msg) { onScan(rt, *state, msg); });
   // Offline, the map and trajectory (which grow with the map) at a bounded rate in log time.

@@ -26,10 +26,12 @@ struct ProcessOptions {
   // The motion prior's message type: the wheels' wheel_odometry_t (ODOM_WHEEL), or fusion's
   // odometry_estimate_t (ODOM_ESTIMATE) or pose2_stamped_t (POSE_ODOM), both in the odom frame.
   std::string odometry_type = "wheel_odometry_t";
-  // T_base_laser. Empty: the static_transform_t on tf_static_channel whose parent is base_link
-  // and whose child is the scans' frame_id (or the only base_link child there is), as
-  // cairn-import writes it; scans before it arrives are dropped and counted.
-  std::vector<double> lidar_mount_xyyaw{0.0, 0.0, 0.0};
+  // T_base_laser. Empty (the default): the static_transform_t on tf_static_channel whose parent
+  // is base_link and whose child is the scans' frame_id (or the only base_link child there is),
+  // as cairn-import writes it; scans before it arrives are dropped and counted, and an offline
+  // run that never gets one fails. Set: this mount, whatever TF_STATIC says (a disagreeing
+  // TF_STATIC is warned about). lidar_mount.h.
+  std::vector<double> lidar_mount_xyyaw;
   std::string tf_static_channel = "TF_STATIC";
   double map_period_s = 2.0;           // MAP rendering and publishing (live: wall time)
   // Offline, MAP and TRAJECTORY go into the output log at most every this many seconds of log

@@ -110,22 +110,28 @@ TEST_CASE("cairn-mapper without a mount in its config takes it from TF_STATIC, o
   const std::string dir = testing::tempPath("mapper_tf_static", "dir");
   std::filesystem::create_directories(dir);
   const std::string sim = dir + "/sim.lcmlog", mounted = dir + "/mounted.lcmlog", config = dir + "/no_mount.yaml";
+  const std::string wrong = dir + "/wrong.lcmlog";
   const auto bin = [](const std::string& name) { return testing::binDir() + "/cairn-" + name; };
   REQUIRE(testing::runToEnd({bin("sim"), "--config", "configs/sim.yaml", "--duration", "15", "-o", sim}, dir + "/log.txt", 60s) == 0);
   withMount(sim, mounted, 0.1);  // cairn-sim's mount, as configs/mapper/sim.yaml declares it
+  withMount(sim, wrong, 0.3);    // a TF_STATIC the config's mount overrides
   std::ofstream(config) << "extends: " << std::filesystem::absolute("configs/mapper/sim.yaml").string()
                         << "\nprocess: {lidar_mount_xyyaw: []}\n";
   const auto map = [&](const std::string& cfg, const std::string& in, const std::string& name) {
-    REQUIRE(testing::runToEnd({bin("mapper"), "--config", cfg, "--offline", in, "-o", dir + "/" + name + ".lcmlog",
-                               "--trajectory-out", dir + "/" + name + ".tum", "--trajectory-frame", "lidar"},
-                              dir + "/log.txt", 120s) == 0);
+    return testing::runToEnd({bin("mapper"), "--config", cfg, "--offline", in, "-o", dir + "/" + name + ".lcmlog",
+                              "--trajectory-out", dir + "/" + name + ".tum", "--trajectory-frame", "lidar"},
+                             dir + "/" + name + ".txt", 120s);
   };
-  map("configs/mapper/sim.yaml", sim, "configured");
-  map(config, mounted, "from_tf_static");
-  map(config, sim, "no_mount");
+  REQUIRE(map("configs/mapper/sim.yaml", sim, "configured") == 0);
+  REQUIRE(map(config, mounted, "from_tf_static") == 0);
+  REQUIRE(map("configs/mapper/sim.yaml", wrong, "overridden") == 0);
+  CHECK(map(config, sim, "no_mount") == 1);  // a log that maps nothing is a failed run
   const std::string configured = readAll(dir + "/configured.tum");
   CHECK(!configured.empty());
   CHECK(readAll(dir + "/from_tf_static.tum") == configured);  // the same mount, pose for pose
+  CHECK(readAll(dir + "/overridden.tum") == configured);      // the config's mount wins over TF_STATIC's
+  CHECK(readAll(dir + "/overridden.txt").find("is not TF_STATIC's base_link -> laser") != std::string::npos);
+  CHECK(readAll(dir + "/no_mount.txt").find("no lidar mount: all") != std::string::npos);
 
   const auto status = testing::logMessages<cairn::process_status_t>(dir + "/no_mount.lcmlog", "STATUS_MAPPER");
   REQUIRE(!status.empty());
