@@ -44,6 +44,11 @@ void addStandardFlags(CLI::App& app, const ProcessInfo& info, ProcessFlags& flag
         ->check(CLI::PositiveNumber);
     app.add_option("--start-utime", flags.start_utime, "log time at which a --duration run starts");
   }
+  if (info.replaysLog() || info.generates()) {
+    app.add_flag("--progress", flags.progress,
+                 "offline: log time done of the total, x real time and ETA on stderr about once a second, also when "
+                 "stderr is not a terminal (to a terminal it always comes)");
+  }
   if (info.replaysLog()) app.add_flag("--copy-input", flags.copy_input, "offline: copy the input events to the output log too");
   app.add_option("--lcm-url", flags.lcm_url, "LCM URL (default $LCM_DEFAULT_URL or udpm with ttl=0)");
   app.add_option("--name", flags.name, "process name (status channel STATUS_<NAME>)");

@@ -40,6 +40,10 @@ struct ProcessFlags {
   double duration_s = 0.0;     // --duration: offline without input, timers only (sources)
   Utime start_utime = 1'700'000'000'000'000;  // --start-utime: log time of a --duration run
   bool copy_input = false;     // --copy-input: also copy the input events to the output
+  // --progress: the offline progress line (offline_progress.h) on stderr even when it is not a
+  // terminal (to a terminal it always comes), every progress_interval_s of wall time.
+  bool progress = false;
+  double progress_interval_s = 1.0;
   std::string lcm_url;         // --lcm-url (live only)
   std::string name;            // --name: status channel and log name
   std::string log_level = "info";

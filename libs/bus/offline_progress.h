@@ -1,9 +1,11 @@
 #pragma once
 
 // How far an offline run has come: log time done of the total, how many times faster than
-// real time, and when it will be done. The runtime prints a line every few seconds to a
-// terminal (a long run over a big log is not silent) and a summary at the end. Wall time
-// is passed in, so the arithmetic and the wording are tested without clocks.
+// real time, and when it will be done. The runtime (every process's offline mode) prints a
+// line about once a second to a terminal, or with --progress to any stderr (a long run over a
+// big log is not silent, and tests' and benches' captured output is not filled with it), and
+// a summary at the end. Wall time is passed in, so the arithmetic and the wording are tested
+// without clocks.
 
 #include <cstdint>
 #include <optional>
@@ -16,7 +18,7 @@ namespace cairn::bus {
 class OfflineProgress {
  public:
   // log_end: the log time the run ends at, when known.
-  OfflineProgress(std::string name, Utime log_start, std::optional<Utime> log_end, double interval_s = 3.0);
+  OfflineProgress(std::string name, Utime log_start, std::optional<Utime> log_end, double interval_s = 1.0);
 
   // The progress line, when interval_s of wall time passed since the last one (or the start).
   std::optional<std::string> update(Utime log_now, double wall_s);

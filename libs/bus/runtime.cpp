@@ -39,10 +39,12 @@ class WallClock {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-// Every few seconds, to a terminal only: piped or captured stderr gets the summary alone.
-void reportProgress(OfflineProgress& progress, Utime log_now, double wall_s) {
-  static const bool terminal = ::isatty(STDERR_FILENO) != 0;
-  if (!terminal) return;
+// About once a second, to a terminal or with --progress: otherwise (stderr piped into a test's
+// or a bench's log) the summary alone, so that captured output stays short.
+bool progressWanted(const ProcessFlags& flags) { return flags.progress || ::isatty(STDERR_FILENO) != 0; }
+
+void reportProgress(OfflineProgress& progress, bool wanted, Utime log_now, double wall_s) {
+  if (!wanted) return;
   if (auto line = progress.update(log_now, wall_s)) std::fprintf(stderr, "%s\n", line->c_str());
 }
 
@@ -129,12 +131,13 @@ int Runtime::run() {
 int Runtime::runGenerate() {
   const WallClock wall;
   const Utime end = flags_.start_utime + secondsToUtime(flags_.duration_s);
-  OfflineProgress progress(name_, flags_.start_utime, end);
+  OfflineProgress progress(name_, flags_.start_utime, end, flags_.progress_interval_s);
+  const bool progress_wanted = progressWanted(flags_);
   offline_bus_->setNow(flags_.start_utime);
   startTimers(flags_.start_utime);
   while (!stop_requested_ && !g_signal_stop && nextTimerDue() <= end) {
     fireTimersUpTo(nextTimerDue());
-    reportProgress(progress, now(), wall.seconds());
+    reportProgress(progress, progress_wanted, now(), wall.seconds());
   }
   offline_bus_->setNow(std::min(end, std::max(now(), flags_.start_utime)));
   shutdown();
@@ -162,15 +165,16 @@ int Runtime::runOffline() {
   const WallClock wall;
   int64_t events = 0;
   std::optional<OfflineProgress> progress;
+  const bool progress_wanted = progressWanted(flags_);
   Utime last_utime = 0;
   while (!stop_requested_ && !g_signal_stop) {
     auto event = input.next();
     if (!event) break;
     if (!progress) {
       startTimers(event->utime);
-      progress.emplace(name_, event->utime, lastEventUtime(flags_.offline_input));
+      progress.emplace(name_, event->utime, lastEventUtime(flags_.offline_input), flags_.progress_interval_s);
     }
-    reportProgress(*progress, event->utime, wall.seconds());
+    reportProgress(*progress, progress_wanted, event->utime, wall.seconds());
     last_utime = event->utime;
     fireTimersUpTo(event->utime);
     offline_bus_->setNow(event->utime);

@@ -1,5 +1,8 @@
 #include "bus/runtime.h"
 
+#include <unistd.h>
+
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -34,8 +37,7 @@ std::string writeInput() {
 }
 
 // A process that doubles every command and counts them in a 2 Hz timer.
-void runDoubler(const std::string& input, const std::string& output, int* timer_calls) {
-  ProcessFlags flags;
+void runDoubler(const std::string& input, const std::string& output, int* timer_calls, ProcessFlags flags = {}) {
   flags.offline_input = input;
   flags.offline_output = output;
   Runtime runtime("doubler", flags);
@@ -89,6 +91,50 @@ TEST_CASE("offline mode feeds the handlers in log order and is deterministic") {
     CHECK(channel.decode_errors == 1);
   }
   CHECK(saw_cmd_vel);
+}
+
+// What `fn` writes to stderr (file descriptor 2, where the runtime prints progress).
+template <class Fn> std::string stderrOf(Fn fn) {
+  const std::string path = tempPath("stderr.txt");
+  std::fflush(stderr);
+  const int saved = ::dup(STDERR_FILENO);
+  std::FILE* file = std::fopen(path.c_str(), "w");
+  REQUIRE(file != nullptr);
+  ::dup2(::fileno(file), STDERR_FILENO);
+  fn();
+  std::fflush(stderr);
+  ::dup2(saved, STDERR_FILENO);
+  ::close(saved);
+  std::fclose(file);
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+int countOf(const std::string& text, const std::string& part) {
+  int n = 0;
+  for (size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+  return n;
+}
+
+TEST_CASE("offline, the progress line goes to a stderr that is not a terminal only with --progress") {
+  const std::string input = writeInput();
+  int calls = 0;
+  // Captured stderr is a file, not a terminal: the summary alone.
+  const std::string quiet = stderrOf([&] { runDoubler(input, tempPath("out_quiet.lcmlog"), &calls); });
+  CHECK(countOf(quiet, "doubler: offline done: 51 messages, 4.9 s of log") == 1);
+  CHECK(countOf(quiet, "of log (") == 0);
+
+  ProcessFlags flags;
+  flags.progress = true;
+  flags.progress_interval_s = 0.0;  // a line at every event, so the test needs no clock
+  const std::string loud = stderrOf([&] { runDoubler(input, tempPath("out_loud.lcmlog"), &calls, flags); });
+  CHECK(countOf(loud, "doubler: offline done") == 1);
+  CHECK(countOf(loud, " / 4.9 s of log (") == 51);  // log time done of the total
+  CHECK(countOf(loud, "x real time, ETA ") == 51);
+  CHECK(countOf(loud, "doubler: 4.9 / 4.9 s of log (100 %)") >= 1);
+  // The progress line changes nothing in the output log.
+  CHECK(cairn::testing::readFileBytes(tempPath("out_quiet.lcmlog")) == cairn::testing::readFileBytes(tempPath("out_loud.lcmlog")));
+  CHECK(ProcessFlags{}.progress_interval_s == 1.0);  // by default about once a second of wall time
 }
 
 TEST_CASE("offline mode without an output log is a configuration error") {
