@@ -15,7 +15,11 @@ OfflineProgress::OfflineProgress(std::string name, Utime log_start, std::optiona
 std::optional<std::string> OfflineProgress::update(Utime log_now, double wall_s) {
   if (wall_s - last_line_s_ < interval_s_) return std::nullopt;
   last_line_s_ = wall_s;
-  return line(log_now, wall_s);
+  if (recent_.empty()) recent_.emplace_back(0.0, log_start_);
+  while (recent_.size() > 1 && recent_[1].first <= wall_s - kRateWindowS) recent_.pop_front();
+  const std::string text = line(log_now, wall_s);
+  recent_.emplace_back(wall_s, log_now);
+  return text;
 }
 
 std::string OfflineProgress::line(Utime log_now, double wall_s) const {
@@ -28,7 +32,11 @@ std::string OfflineProgress::line(Utime log_now, double wall_s) const {
   }
   const double total_s = utimeToSeconds(*log_end_ - log_start_);
   const double left_s = std::max(0.0, total_s - done_s);
-  const std::string eta = speed > 0 ? formatDuration(left_s / speed) : "unknown";
+  double eta_speed = speed;
+  if (!recent_.empty() && wall_s - recent_.front().first >= kRateWindowS) {
+    eta_speed = utimeToSeconds(log_now - recent_.front().second) / (wall_s - recent_.front().first);
+  }
+  const std::string eta = eta_speed > 0 ? formatDuration(left_s / eta_speed) : "unknown";
   std::snprintf(text, sizeof text, "%s: %.1f / %.1f s of log (%.0f %%), %.1fx real time, ETA %s", name_.c_str(), done_s,
                 total_s, std::min(100.0, 100.0 * done_s / total_s), speed, eta.c_str());
   return text;

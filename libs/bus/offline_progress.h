@@ -8,6 +8,7 @@
 // without clocks.
 
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <string>
 
@@ -21,9 +22,13 @@ class OfflineProgress {
   OfflineProgress(std::string name, Utime log_start, std::optional<Utime> log_end, double interval_s = 1.0);
 
   // The progress line, when interval_s of wall time passed since the last one (or the start).
+  // Its ETA goes by the rate of the last kRateWindowS of wall time once there is that much (a
+  // mapper slows down as its graph grows; the rate since the start would promise too soon).
   std::optional<std::string> update(Utime log_now, double wall_s);
-  // "mapper: 12.0 / 48.0 s of log (25 %), 6.0x real time, ETA 6 s"
+  // "mapper: 12.0 / 48.0 s of log (25 %), 6.0x real time, ETA 6 s": times real time since
+  // the start; the ETA at that rate, or at the recent one update() keeps.
   std::string line(Utime log_now, double wall_s) const;
+  static constexpr double kRateWindowS = 30.0;
   // "mapper: offline done: 1234 messages, 48.0 s of log in 8.0 s of wall time, 6.0x real time"
   std::string summary(int64_t messages, Utime log_now, double wall_s) const;
 
@@ -33,6 +38,8 @@ class OfflineProgress {
   std::optional<Utime> log_end_;
   double interval_s_;
   double last_line_s_ = 0.0;
+  // (wall s, log time) at update()'s lines: the oldest within kRateWindowS and the newer ones.
+  std::deque<std::pair<double, Utime>> recent_;
 };
 
 // "45 s", "3 min 05 s", "2 h 07 min".

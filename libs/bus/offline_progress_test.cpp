@@ -39,6 +39,22 @@ TEST_CASE("a progress line comes once per interval of wall time") {
   CHECK(progress.update(secondsToUtime(7.0), 6.5));
 }
 
+TEST_CASE("the ETA goes by the rate of the last 30 s of wall time once the run has lasted that long") {
+  OfflineProgress progress("mapper", 0, secondsToUtime(1000.0), 1.0);
+  // 10x real time for 60 s (600 s of log), then 2x real time for 30 s (60 s more).
+  std::optional<std::string> last;
+  for (int t = 1; t <= 90; ++t) {
+    const double log_s = t <= 60 ? 10.0 * t : 600.0 + 2.0 * (t - 60);
+    last = progress.update(secondsToUtime(log_s), t);
+    REQUIRE(last);
+  }
+  // 340 s of log left at the last 30 s' 2x: 170 s, not the 47 s the average 7.3x would give.
+  CHECK(*last == "mapper: 660.0 / 1000.0 s of log (66 %), 7.3x real time, ETA 2 min 50 s");
+  // Within the first 30 s the rate since the start is all there is.
+  OfflineProgress early("mapper", 0, secondsToUtime(1000.0), 1.0);
+  CHECK(*early.update(secondsToUtime(50.0), 5.0) == "mapper: 50.0 / 1000.0 s of log (5 %), 10.0x real time, ETA 1 min 35 s");
+}
+
 TEST_CASE("the summary gives messages, log seconds, wall seconds and times real time") {
   OfflineProgress progress("mapper", 0, secondsToUtime(48.0));
   CHECK(progress.summary(1234, secondsToUtime(48.0), 8.0) ==
