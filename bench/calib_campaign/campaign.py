@@ -31,7 +31,11 @@ REPO = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, HERE)
 import generator  # noqa: E402
 
-HALVES = {"tuning": list(range(1, 41)), "reporting": list(range(41, 81))}
+HALVES = {"tuning": list(range(1, 41)), "reporting": list(range(41, 81)), "fresh": list(range(81, 121))}
+# "fresh" (seeds 81-120, 16 clean by generator.effect_counts) was declared on 22 Dec 2026 before
+# any of its logs was made, when the lidar_sweep rule changed after the reporting half (41-80) had
+# been seen: it is run once, at the final code, with --final, and scored as the reporting half was.
+BLIND = ("reporting", "fresh")
 # Transfer pairs: a second log of the same simulated robot (same rig, world and effects),
 # on a route and sim seed of its own; cairn-calibrate's patch from the first is scored on
 # the second with --apply. Seed + 1000 names the second log. The pairs are the first
@@ -488,6 +492,9 @@ def command_smoke(args):
 
 def command_run(args):
     seeds = parse_seeds(args.seeds) if args.seeds else HALVES[args.half]
+    fresh = [s for s in seeds if s in HALVES["fresh"]]
+    if fresh and not args.final:
+        raise SystemExit("seeds %s are the fresh block: run it only at the final code, with --final" % compact(fresh))
     for seed in seeds:
         case = make_case(seed)
         start = time.time()
@@ -495,7 +502,7 @@ def command_run(args):
         named = [e["name"] for e in result.get("report", {}).get("effects", [])]
         print("seed %3d %-5s %-9s %-20s %.0f s: exit %d%s" % (
             seed, case.rig, case.world, case.route, time.time() - start, result["exit_code"],
-            "" if half_of(seed) == "reporting" else "; injected %s; named %s" % (case.injected, named)), flush=True)
+            "" if half_of(seed) in BLIND else "; injected %s; named %s" % (case.injected, named)), flush=True)
 
 
 def main():
@@ -507,6 +514,7 @@ def main():
     run = sub.add_parser("run")
     run.add_argument("--half", choices=sorted(HALVES), default="tuning")
     run.add_argument("--seeds")
+    run.add_argument("--final", action="store_true", help="the code is final: the fresh block (81-120) may run")
     for name in ("probe", "oracle", "transfer"):
         p = sub.add_parser(name)
         p.add_argument("--half", choices=sorted(HALVES), default="tuning")
