@@ -29,6 +29,7 @@ calibration:
     min_heldout_improvement: 0.02   # and by this fraction of their squares
     scan_fit_min_z: 4.0       # scan-only effects: the fitting part's scan blocks improve by this many standard errors
     scan_block_s: 2.0         # blocks of scans this long (beams of a scan share their errors)
+    sweep_slam_profile: true  # lidar_sweep judged with SLAM re-run on scans de-swept at 5-6 trial values (after the passes)
     slip_cell_m: 2.0          # region_slip: the box is grown from grid cells this size
     slip_min_z: 4.0           # whose fitted slip is this many standard errors from none
   scan_residuals:             # per-beam scan-to-map residuals (report, and the range bias fit)

@@ -78,6 +78,20 @@ void fitScanEffects(const PreparedData& data, const DeclaredModel& declared, con
   ScanModel model;
   SelectionRound round;
   round.model = result->final_model.names();
+  // A judged candidate: recorded, and taken into the model when accepted.
+  auto take = [&](const CandidateScore& score, double* value) {
+    round.scores.push_back(score);
+    if (!score.accepted) return;
+    const double v = score.parameters[0], stddev = score.stddev[0];
+    *value = v;
+    round.chosen += (round.chosen.empty() ? "" : "+") + score.name;
+    std::shared_ptr<const Effect> effect = makeEffect(score.name, declared);
+    Eigen::MatrixXd covariance(1, 1);
+    covariance(0, 0) = stddev * stddev;
+    result->effects.push_back(describeEffect(*effect, {v}, std::isfinite(stddev) ? covariance : Eigen::MatrixXd()));
+    result->final_model.effects.push_back(effect);
+    result->final_model.parameters.push_back({v});
+  };
   auto tryEffect = [&](const std::string& name, double lo, double hi, double* value) {
     const ScanModel base = model;
     const ScalarScanFit fit = fitScanScalar(
@@ -99,19 +113,14 @@ void fitScanEffects(const PreparedData& data, const DeclaredModel& declared, con
     score.parameter_names = makeEffect(name, declared)->parameterNames();
     score.parameters = {fit.value};
     score.stddev = {fit.stddev};
-    round.scores.push_back(score);
-    if (!score.accepted) return;
-    *value = fit.value;
-    round.chosen += (round.chosen.empty() ? "" : "+") + name;
-    std::shared_ptr<const Effect> effect = makeEffect(name, declared);
-    Eigen::MatrixXd covariance(1, 1);
-    covariance(0, 0) = fit.stddev * fit.stddev;
-    result->effects.push_back(describeEffect(*effect, {fit.value}, std::isfinite(fit.stddev) ? covariance : Eigen::MatrixXd()));
-    result->final_model.effects.push_back(effect);
-    result->final_model.parameters.push_back({fit.value});
+    take(score, value);
   };
   // The sweep first: a bent scan also looks like a bias on the walls it is bent against.
-  if (wanted(selection, "lidar_sweep") && !data.scans_have_beam_times && period > 0) {
+  // A sweep profiled with SLAM in the loop is taken as the profile judged it (the poses
+  // here are SLAM's on scans de-swept by it: refitted at them, it would only confirm itself).
+  if (data.profiled_sweep != nullptr) {
+    take(*data.profiled_sweep, &model.sweep_s);
+  } else if (wanted(selection, "lidar_sweep") && !data.scans_have_beam_times && period > 0) {
     tryEffect("lidar_sweep", -period, period, &model.sweep_s);
   }
   double bias = 0.0;

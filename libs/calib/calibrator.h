@@ -36,6 +36,11 @@ struct SelectionOptions {
   // blocks as above.
   double scan_fit_min_z = 4.0;
   double scan_block_s = 2.0;
+  // lidar_sweep (scans without beam times): after the passes, the sweep is profiled with
+  // SLAM re-run on scans de-swept at each trial value (sweep_profile.h) and judged by the
+  // scan rule above on the scans at those poses; held at the poses of SLAM on the bent
+  // scans, most of a sweep is absorbed by them.
+  bool sweep_slam_profile = true;
   // region_slip: the box is proposed from where SLAM saw a fraction of the predicted
   // motion (turns included): the slip fitted per grid cell of this size, a seed cell this
   // many standard errors from none, grown by neighbours at least half as far on the same
@@ -53,6 +58,7 @@ struct SelectionOptions {
     v("min_heldout_improvement", min_heldout_improvement, options::Range(-10.0, 1.0));
     v("scan_fit_min_z", scan_fit_min_z, options::Range(0.0, 100.0));
     v("scan_block_s", scan_block_s, options::Range(0.1, 3600.0));
+    v("sweep_slam_profile", sweep_slam_profile);
   }
 };
 
@@ -171,6 +177,9 @@ struct PreparedData {
   const std::vector<LaserScan>* scans = nullptr;  // for scan-only effects (range bias, sweep)
   double scan_time_shift_s = 0.0;
   bool scans_have_beam_times = true;  // false: a sweep is a candidate (lidar_sweep)
+  // A sweep judged by its profile with SLAM in the loop (sweep_profile.h): taken as it is
+  // (when accepted) instead of being fitted at the reference's poses. Must outlive the result.
+  const CandidateScore* profiled_sweep = nullptr;
 };
 // `scans` (may be null: no scan-only effects) must outlive the result.
 PreparedData prepare(const CalibData& data, double scan_time_shift_s, const std::vector<LaserScan>* scans = nullptr);

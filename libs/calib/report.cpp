@@ -231,6 +231,34 @@ nlohmann::json toJson(const LoopReport& report) {
     slam["before"] = toJson(report.declared_slam_truth);
     slam["after"] = toJson(report.iterations.back().slam_truth);
   }
+  nlohmann::json sweep_profile = nullptr;
+  if (report.sweep_profile) {
+    const CandidateScore& s = report.sweep_profile->score;
+    nlohmann::json trials = nlohmann::json::array();
+    for (const auto& t : report.sweep_profile->trials) {
+      auto blocks = [](const std::map<long, double>& b) {
+        nlohmann::json out = nlohmann::json::array();
+        for (const auto& [k, v] : b) out.push_back({k, v});
+        return out;
+      };
+      trials.push_back({{"sweep_s", t.sweep_s},
+                        {"fit_cost_m2", t.fit_cost_m2},
+                        {"heldout_cost_m2", t.heldout_cost_m2},
+                        {"fit_mean_log_ratio", t.fit_score},
+                        {"fit_blocks", blocks(t.fit_blocks)},
+                        {"heldout_blocks", blocks(t.heldout_blocks)}});
+    }
+    sweep_profile = {{"trials", trials},
+                     {"sweep_s", s.parameters.empty() ? 0.0 : s.parameters[0]},
+                     {"stddev_s", s.stddev.empty() || !std::isfinite(s.stddev[0]) ? nlohmann::json(nullptr)
+                                                                                   : nlohmann::json(s.stddev[0])},
+                     {"fit_z", s.fit_z},
+                     {"heldout_improvement", s.heldout_improvement},
+                     {"heldout_z", s.heldout_z},
+                     {"heldout_blocks", s.heldout_windows},
+                     {"accepted", s.accepted},
+                     {"verdict", s.verdict}};
+  }
   return {{"log", report.log_path},
           {"config", report.config_dir},
           {"declared",
@@ -261,6 +289,7 @@ nlohmann::json toJson(const LoopReport& report) {
           {"not_patched", not_patched},
           {"diagnosis", {{"before", relationsJson(r.relations_before)}, {"after", relationsJson(r.relations_after)}}},
           {"iterations", iterations},
+          {"sweep_profile", sweep_profile},
           {"fit_summary", r.fit_summary}};
 }
 
@@ -372,6 +401,18 @@ std::string toMarkdown(const LoopReport& report) {
       md << " → " << (round.chosen.empty() ? std::string("nothing significant") : "add " + round.chosen);
     }
     md << "\n\n";
+  }
+  if (report.sweep_profile) {
+    const auto& p = *report.sweep_profile;
+    md << "## Lidar sweep, profiled with SLAM re-run on de-swept scans\n\n| sweep (ms) | fitting part's cost "
+          "(m²) | held-out part's cost (m²) | fitting blocks' mean log ratio to no sweep |\n|---|---|---|---|\n";
+    for (const auto& t : p.trials) {
+      md << "| " << fmt("%.1f", 1e3 * t.sweep_s) << " | " << fmt("%.4f", t.fit_cost_m2) << " | "
+         << fmt("%.4f", t.heldout_cost_m2) << " | " << fmt("%.3f", t.fit_score) << " |\n";
+    }
+    md << "\n" << (p.score.accepted ? "Taken: " : "Not taken: ") << fmt("%.1f ms", 1e3 * p.score.parameters[0])
+       << " (" << p.score.verdict << "; fitting part z " << fmt("%.1f", p.score.fit_z) << ", held-out "
+       << fmt("%+.1f%%", -100.0 * p.score.heldout_improvement) << ", z " << fmt("%.1f", p.score.heldout_z) << ").\n\n";
   }
   md << "## Strongest residual–cause relations (R², before → after)\n\n| residual | cause | R² before | R² after |\n"
         "|---|---|---|---|\n";

@@ -4,6 +4,8 @@
 // before/after held-out errors, the config patch, the diagnosis and every selection
 // round), report.md, config_patch.yaml, and residual-vs-cause plots (SVG).
 
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,18 @@ struct LoopIteration {
   ScanResidualFigures scan_residuals_fitted;  // the same with the range model this pass found
 };
 
+// The sweep profiled with SLAM in the loop (sweep_profile.h): each trial's scan-to-map
+// cost against the run at no sweep, and the verdict.
+struct SweepProfileReport {
+  struct Trial {
+    double sweep_s = 0.0, fit_cost_m2 = 0.0, heldout_cost_m2 = 0.0;
+    double fit_score = 0.0;  // the fitting blocks' mean log(cost at no sweep / cost here)
+    std::map<long, double> fit_blocks, heldout_blocks;  // the costs per block of scan time
+  };
+  std::vector<Trial> trials;
+  CandidateScore score;
+};
+
 struct LoopReport {
   std::string log_path, config_dir;
   DeclaredModel declared;
@@ -36,6 +50,7 @@ struct LoopReport {
   bool converged = false;   // the last pass found the effects of the one before
   std::string stop_reason;  // settled, oscillating, pass limit, reference given
   bool reference_given = false;  // --reference: one pass against a given trajectory
+  std::optional<SweepProfileReport> sweep_profile;  // scans without beam times only
 };
 
 nlohmann::json toJson(const LoopReport& report);
