@@ -44,6 +44,11 @@ std::array<double, 2> parabola(const std::array<double, 3>& x, const std::array<
 // structure it sees and how far SLAM strays there, so a sum is ruled by a few blocks (SLAM
 // runs that stray differently) while the ratios of most blocks carry the sweep.
 constexpr double kFloorM2 = 1e-6;
+// Baselines: SLAM at no sweep and at +- this fraction of a period (a sweep far below what the
+// campaign's clean logs can tell, 5 ms of a 100 ms period). SLAM's outcome depends on its
+// input chaotically (on a clean tuning log the run at no sweep was 80 % worse than one at
+// 46 ms): a sweep must beat every baseline, not one run that happened to stray.
+constexpr double kBaselineFraction = 0.05;
 
 }  // namespace
 
@@ -100,11 +105,9 @@ std::map<long, double> SweepProfile::blocks(const SweepTrial& trial, bool heldou
   return out;
 }
 
-std::vector<double> SweepProfile::logRatios(const SweepTrial& trial, bool heldout) const {
+std::vector<double> SweepProfile::logRatios(const SweepTrial& trial, bool heldout, const SweepTrial& baseline) const {
   std::vector<double> with, without, out;
-  const SweepTrial* zero = at(0.0);
-  if (zero == nullptr) return out;
-  common(blocks(trial, heldout), blocks(*zero, heldout), &with, &without);
+  common(blocks(trial, heldout), blocks(baseline, heldout), &with, &without);
   for (size_t i = 0; i < with.size(); ++i) {
     if (with[i] <= 0.0 && without[i] <= 0.0) continue;  // a block without a matched beam in either run
     out.push_back(std::log((without[i] + kFloorM2) / (with[i] + kFloorM2)));
@@ -117,7 +120,8 @@ void SweepProfile::add(SweepTrial trial) {
   for (SweepTrial& t : trials_) {  // against the run at no sweep, once it is there
     t.fit_cost = total(blocks(t, false));
     t.heldout_cost = total(blocks(t, true));
-    const std::vector<double> r = logRatios(t, false);
+    const SweepTrial* zero = at(0.0);
+    const std::vector<double> r = zero ? logRatios(t, false, *zero) : std::vector<double>();
     t.fit_score = r.empty() ? 0.0 : std::accumulate(r.begin(), r.end(), 0.0) / static_cast<double>(r.size());
   }
 }
@@ -140,18 +144,20 @@ double SweepProfile::vertex() const {
 }
 
 std::optional<double> SweepProfile::next() const {
-  const double half = 0.5 * period_s_;
+  const double half = 0.5 * period_s_, small = kBaselineFraction * period_s_;
   switch (trials_.size()) {
     case 0: return 0.0;
-    case 1: return half;
-    case 2: return -half;
-    case 3:
-    case 4: {
-      const double side = at(half)->fit_score >= at(-half)->fit_score ? 1.0 : -1.0;
-      return side * (trials_.size() == 3 ? 0.5 * half : period_s_);
-    }
+    case 1: return small;
+    case 2: return -small;
+    case 3: return half;
+    case 4: return -half;
     case 5:
     case 6: {
+      const double side = at(half)->fit_score >= at(-half)->fit_score ? 1.0 : -1.0;
+      return side * (trials_.size() == 5 ? 0.5 * half : period_s_);
+    }
+    case 7:
+    case 8: {
       // The parabola's vertex; when that is the search bound itself (the cost still falls
       // there), the value between it and the trial before.
       const double v = vertex();
@@ -179,10 +185,20 @@ ProfiledSweep SweepProfile::result() const {
   }
   out.valid = true;
   out.value = best->sweep_s;
-  const PairedRatios fit = pairedRatios(logRatios(*best, false));
-  out.fit_z = fit.t;
-  out.fit_blocks = fit.blocks;
-  out.heldout = pairedRatios(logRatios(*best, true));
+  // Judged against each baseline run (no sweep, and +-kBaselineFraction of a period): the
+  // weakest comparison counts, on the fitting part and on the held-out part.
+  bool first = true;
+  for (const SweepTrial& b : trials_) {
+    if (std::abs(b.sweep_s) > 1.01 * kBaselineFraction * period_s_) continue;
+    const PairedRatios fit = pairedRatios(logRatios(*best, false, b));
+    const PairedRatios heldout = pairedRatios(logRatios(*best, true, b));
+    if (first || fit.t < out.fit_z) {
+      out.fit_z = fit.t;
+      out.fit_blocks = fit.blocks;
+    }
+    if (first || heldout.t < out.heldout.t) out.heldout = heldout;
+    first = false;
+  }
   // Sandwich on the fitting blocks' parabolas (of the log cost) through the best trial and
   // its neighbours.
   std::vector<const SweepTrial*> sorted;

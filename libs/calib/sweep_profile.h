@@ -11,10 +11,12 @@
 // scan (matched by capture time), summed per block of scan time as fitScanScalar does, and
 // the blocks compared by the log of their cost ratio.
 //
-// The trial values follow a fixed schedule (SLAM runs are the cost: 5 to 7 of them):
-// 0 and +-period/2; on the better side, period/4 and period; then, twice at most, the vertex
-// of the parabola through the best value and its neighbours when it is not one of them (or
-// 3/4 period when the best is the search bound, period).
+// The trial values follow a fixed schedule (SLAM runs are the cost: 7 to 9 of them):
+// the baselines 0 and +-period/20; +-period/2; on the better side, period/4 and period; then,
+// twice at most, the vertex of the parabola through the best value and its neighbours when it
+// is not one of them (or 3/4 period when the best is the search bound, period). The best
+// trial is judged against each baseline, and the weakest comparison counts: SLAM's outcome
+// depends chaotically on its input, and one run at no sweep can stray where others do not.
 
 #include <map>
 #include <optional>
@@ -72,7 +74,7 @@ class SweepProfile {
   std::map<long, double> blocks(const SweepTrial& trial, bool heldout) const;
 
  private:
-  std::vector<double> logRatios(const SweepTrial& trial, bool heldout) const;
+  std::vector<double> logRatios(const SweepTrial& trial, bool heldout, const SweepTrial& baseline) const;
   const SweepTrial* at(double sweep_s) const;
   // The vertex of the parabola through the best trial on the chosen side and its
   // neighbours (the best value itself when the cost is not convex there).

@@ -52,15 +52,17 @@ TEST_CASE("the sweep profile finds the sweep that SLAM on de-swept scans likes b
   std::vector<double> tried;
   const ProfiledSweep fit = run(bowl, 1e-4, &tried);
   REQUIRE(fit.valid);
-  // 0, +-P/2, then P/4 and P on the better side, then the parabola's vertex.
-  REQUIRE(tried.size() >= 6);
+  // 0 and +-P/20, +-P/2, then P/4 and P on the better side, then the parabola's vertex.
+  REQUIRE(tried.size() >= 8);
   CHECK(tried[0] == 0.0);
-  CHECK(tried[1] == Approx(0.05));
-  CHECK(tried[2] == Approx(-0.05));
-  CHECK(tried[3] == Approx(0.025));
-  CHECK(tried[4] == Approx(0.1));
-  CHECK(fit.value == Approx(0.035).margin(0.003));
-  CHECK(tried.size() <= 7);
+  CHECK(tried[1] == Approx(0.005));
+  CHECK(tried[2] == Approx(-0.005));
+  CHECK(tried[3] == Approx(0.05));
+  CHECK(tried[4] == Approx(-0.05));
+  CHECK(tried[5] == Approx(0.025));
+  CHECK(tried[6] == Approx(0.1));
+  CHECK(fit.value == Approx(0.035).margin(0.008));
+  CHECK(tried.size() <= 9);
   CHECK(fit.fit_z > 10.0);
   CHECK(fit.heldout.t > 10.0);  // the held-out blocks too
   CHECK(fit.heldout.improvement > 0.05);
@@ -73,7 +75,7 @@ TEST_CASE("a sweep profile without a sweep in the data finds no significant one"
   std::vector<double> tried;
   const ProfiledSweep fit = run(flat, 1e-4, &tried);
   REQUIRE(fit.valid);
-  CHECK(tried.size() >= 5);
+  CHECK(tried.size() >= 7);
   CHECK(std::abs(fit.fit_z) < 4.0);
 }
 
@@ -84,4 +86,25 @@ TEST_CASE("a cost still falling at the search bound is also tried between the bo
   CHECK(std::find_if(tried.begin(), tried.end(), [](double s) { return std::abs(s - 0.075) < 1e-9; }) != tried.end());
   CHECK(fit.value == Approx(0.1));
   CHECK(fit.fit_z > 10.0);
+}
+
+// The run at no sweep strays (its cost 1.8 times the others', as SLAM did on a clean tuning
+// log): a trial sweep beats it, but not the baselines beside it.
+double lucky_zero_curve(double) { return 0.0; }
+TEST_CASE("a sweep that beats only the run at no sweep, not the baselines beside it, is not significant") {
+  SweepProfile profile(0.1, 2.0, 0.3);
+  unsigned seed = 1;
+  while (const auto s = profile.next()) {
+    SweepTrial t = trial(*s, lucky_zero_curve, 1e-4, seed, static_cast<Utime>(seed) * 100000);
+    ++seed;
+    if (*s == 0.0) {
+      for (auto* part : {&t.fit, &t.heldout}) {
+        for (auto& [ms, c] : *part) c.truncated_sum_m2 *= 1.8;
+      }
+    }
+    profile.add(t);
+  }
+  const ProfiledSweep fit = profile.result();
+  REQUIRE(fit.valid);
+  CHECK(fit.fit_z < 4.0);
 }
