@@ -20,8 +20,11 @@ function(cairn_tests name)
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
+  # --warn NoTests: an entry whose name CMake mangled (a ';' or an unbalanced '[' in a test
+  # case's name splits or merges names) runs no test and so must fail, not pass.
   catch_discover_tests(${name}_tests
     TEST_PREFIX "${name}: "
+    EXTRA_ARGS --warn NoTests
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
     PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
@@ -49,6 +52,7 @@ function(cairn_integration_test name)
   endif()
   catch_discover_tests(${name}
     TEST_PREFIX "integration: "
+    EXTRA_ARGS --warn NoTests
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
     PROPERTIES LABELS "${ARG_LABELS}" RUN_SERIAL TRUE)
 endfunction()

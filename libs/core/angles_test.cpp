@@ -4,7 +4,7 @@
 
 namespace cairn {
 
-TEST_CASE("wrapAngle maps every angle into [-pi, pi)") {
+TEST_CASE("wrapAngle maps every angle into the half-open interval from -pi to pi") {
   CHECK(wrapAngle(0.0) == Approx(0.0));
   CHECK(wrapAngle(kPi) == Approx(-kPi));
   CHECK(wrapAngle(-kPi) == Approx(-kPi));

@@ -44,13 +44,19 @@ TEST_CASE("odometry motion model samples have the odometry mean and the four-ter
         model.logDensity(from, increment, 1.0, from * Pose2(0.9, 0.1, 0.3)));
 }
 
-TEST_CASE("without noise a sample moves exactly as the odometry did, backwards and on the spot too") {
+TEST_CASE("without noise a sample moves as the odometry did, backwards and on the spot too") {
+  // Only the floors of 1 mm and 1 mrad (which keep the density finite at a standstill) are
+  // left, so every sample lies within 5 of them of where the odometry went.
   const OdometryMotionModel model(noiseFree());
   std::mt19937_64 rng(1);
   const Pose2 start(-4.0, 3.0, 2.0);
   for (const Pose2& increment : {Pose2(0.5, 0.1, 0.7), Pose2(-0.4, 0.05, 0.2) /* backwards */,
                                  Pose2(0.0, 0.0, -2.0) /* turn on the spot */}) {
-    CHECK(model.sample(start, increment, 0.1, rng).isApprox(start * increment, 1e-9));
+    for (int i = 0; i < 100; ++i) {
+      const Pose2 d = (start * increment).between(model.sample(start, increment, 0.1, rng));
+      CHECK(std::hypot(d.x(), d.y()) < 5e-3 * std::sqrt(2.0));
+      CHECK(std::abs(wrapAngle(d.yaw())) < 5e-3);
+    }
   }
 }
 

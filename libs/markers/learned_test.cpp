@@ -199,7 +199,7 @@ TEST_CASE("learned models localize from markers better than the grid's centre, i
   CHECK(localizer.localize(std::vector<MarkerDetection>{}).status == LocalizationStatus::kNoMarkers);
 }
 
-TEST_CASE("a model file loads by path with the same predictions; wrong layouts and broken files are refused") {
+TEST_CASE("a model file loads by path with the same predictions, and wrong layouts and broken files are refused") {
   Rig rig;
   CnnOptions cnn;
   cnn.input_width = 32, cnn.input_height = 24, cnn.channels = {4, 4}, cnn.hidden = 8, cnn.epochs = 2;

@@ -65,7 +65,7 @@ TEST_CASE("the algorithm key picks the mapper, and only its keys are allowed") {
   CHECK_THROWS_WITH(options::loadNode<MapperOptions>(node, "m.yaml"), Catch::Contains("local_slam: unknown key"));
 }
 
-TEST_CASE("graph SLAM continues from its captured state; the particle filter has none to continue from") {
+TEST_CASE("graph SLAM continues from its captured state, and the particle filter has none to continue from") {
   MapperOptions graph_options;
   graph_options.graph_slam.pose_graph.run_in_background = false;
   auto graph = makeMapper(graph_options);

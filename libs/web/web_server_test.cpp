@@ -115,7 +115,7 @@ TEST_CASE("requests naming a host that is not allowed are refused (DNS rebinding
   CHECK(server.stats().rejected_host == 2);
 }
 
-TEST_CASE("a WebSocket from another site's page is refused; the page's own origin and non-browsers connect") {
+TEST_CASE("a WebSocket from another site's page is refused, and the page's own origin and non-browsers connect") {
   WebServerOptions o = testOptions();
   o.allowed_origins = {"http://laptop:9000"};
   WebServer server(o);
@@ -244,7 +244,7 @@ TEST_CASE("websocket clients get sticky frames, broadcasts, and can send") {
   CHECK(server.stats().clients == 1);
 }
 
-TEST_CASE("rooms keep their own broadcasts and sticky frames; sessions are named in messages and events") {
+TEST_CASE("rooms keep their own broadcasts and sticky frames, and sessions are named in messages and events") {
   WebServer server(testOptions());
   server.start();
   server.setSticky("map", "LIVE MAP");

@@ -72,7 +72,7 @@ TEST_CASE("browser requests are parsed strictly") {
   CHECK(error == "unknown request type 'selfdestruct'");
 }
 
-TEST_CASE("a goal dragged from its position carries the heading; teleop stays within [-1, 1]") {
+TEST_CASE("a goal dragged from its position carries the heading, and teleop stays within [-1, 1]") {
   std::string error;
   const auto plain = parseBrowserRequest(R"({"type":"goal","x_m":1,"y_m":2})", &error);
   REQUIRE(plain);
@@ -138,7 +138,7 @@ template <class Msg> void inject(bus::MemoryBus& bus, const std::string& channel
 
 }  // namespace
 
-TEST_CASE("a grid beyond max_map_cells is dropped and counted before it is decoded; one within it is shown") {
+TEST_CASE("a grid beyond max_map_cells is dropped and counted before it is decoded, and one within it is shown") {
   bus::MemoryBus bus;
   bus.setNow(1'700'000'000'000'000);
   KeySink sink;

@@ -45,7 +45,7 @@ TEST_CASE("the lidar mount comes from TF_STATIC over the bus when the config has
   CHECK(mount.forScan(bus, "LIDAR_SCAN", "laser")->x() == 0.22);
 }
 
-TEST_CASE("with one base_link child on TF_STATIC, scans in another frame take it; with two, neither") {
+TEST_CASE("with one base_link child on TF_STATIC, scans in another frame take it, and with two, neither") {
   LidarMount only(std::nullopt, "TF_STATIC");
   only.addStatic(transform("base_link", "base_laser", 0.04));
   bus::MemoryBus bus;

@@ -142,7 +142,7 @@ TEST_CASE("CPU and memory are those of the whole process group, wrapper scripts 
   REQUIRE(until(c, [&] { return c.status().rss_bytes > 60L << 20; }, 20.0));
 }
 
-TEST_CASE("on_failure leaves a clean exit alone; always restarts it") {
+TEST_CASE("on_failure leaves a clean exit alone, and always restarts it") {
   ManagedCommand clean(shell("exit 0", RestartPolicy::kOnFailure), "", fastBackOff());
   clean.setRun(true);
   REQUIRE(until(clean, [&] { return clean.status().state == CommandState::kExited; }));

@@ -104,7 +104,7 @@ const std::string kStopAll = R"({"type":"sheriff","command":"stop all"})";
 
 }  // namespace
 
-TEST_CASE("dashboard actions need the token, on loopback too; other sites cannot connect") {
+TEST_CASE("dashboard actions need the token, on loopback too, and other sites cannot connect") {
   Dashboard d("token: s3cret\n");
   net::io_context ioc;
   websocket::stream<net::ip::tcp::socket> none(ioc), wrong(ioc), evil(ioc), rebound(ioc), right(ioc);

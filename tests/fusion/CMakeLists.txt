@@ -4,6 +4,7 @@ set_target_properties(fusion_process_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${
 add_dependencies(fusion_process_test cairn-fusion cairn-sim)
 catch_discover_tests(fusion_process_test
   TEST_PREFIX "integration: fusion: "
+  EXTRA_ARGS --warn NoTests
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
   PROPERTIES LABELS integration RUN_SERIAL TRUE)
 

@@ -218,7 +218,7 @@ TEST_CASE("aruco: a wrong id, unknown ids, grazing views and empty frames give a
   for (const std::string& path : {sim, det, bad, fused, only, tempPath("children.txt")}) std::filesystem::remove(path);
 }
 
-TEST_CASE("aruco: the localizer loads a learned model by config (a per-marker k-NN from the markers; a CNN from the images)") {
+TEST_CASE("aruco: the localizer loads a learned model by config (a per-marker k-NN from the markers, and a CNN from the images)") {
   const std::string sim = tempPath("sim3.lcmlog"), det = tempPath("det3.lcmlog");
   REQUIRE(runChild({bin("cairn-camera-sim"), "--config", "configs/markers/camera_sim.yaml", "--duration", "3", "-o", sim}) == 0);
   REQUIRE(runChild({bin("cairn-marker-detector"), "--config", "configs/markers/detector.yaml", "--offline", sim,
