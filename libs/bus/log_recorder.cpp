@@ -114,7 +114,9 @@ void LogRecorder::drain() {
   std::unique_lock lock(mutex_);
   sync_requested_ = true;
   wake_writer_.notify_one();
-  written_.wait(lock, [this] { return (queue_.empty() && !writing_ && !sync_requested_) || !counts_.write_error.empty(); });
+  // After a failed write too: the writer goes on taking what was queued (counting it lost),
+  // so that every event handed over is written or counted once drain() returns.
+  written_.wait(lock, [this] { return queue_.empty() && !writing_ && !sync_requested_; });
 }
 
 LogRecorderCounts LogRecorder::counts() const {
