@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "bus/log_file.h"
+#include "core/options.h"
 
 namespace cairn::bus {
 namespace {
@@ -16,25 +17,25 @@ std::string formatTime(const std::string& pattern) {
   localtime_r(&now, &local);
   std::vector<char> out(pattern.size() + 256);
   const size_t n = std::strftime(out.data(), out.size(), pattern.c_str(), &local);
-  if (n == 0 && !pattern.empty()) throw std::invalid_argument("log file pattern too long after strftime: " + pattern);
+  if (n == 0 && !pattern.empty()) throw options::Error("log file pattern too long after strftime: " + pattern);
   return std::string(out.data(), n);
 }
 
 }  // namespace
 
 void validate(const LogRecorderOptions& options) {
-  if (options.path.empty()) throw std::invalid_argument("log file: no path given");
-  if (!std::isfinite(options.split_mb) || options.split_mb < 0) throw std::invalid_argument("split_mb must be >= 0");
+  if (options.path.empty()) throw options::Error("log file: no path given");
+  if (!std::isfinite(options.split_mb) || options.split_mb < 0) throw options::Error("split_mb must be >= 0");
   if (options.split_mb > 0 && !options.increment) {
-    throw std::invalid_argument("split_mb needs increment (so that a split never overwrites a file)");
+    throw options::Error("split_mb needs increment (so that a split never overwrites a file)");
   }
   if (!std::isfinite(options.max_unwritten_mb) || options.max_unwritten_mb <= 0) {
-    throw std::invalid_argument("max_unwritten_mb must be > 0");
+    throw options::Error("max_unwritten_mb must be > 0");
   }
   if (!std::isfinite(options.flush_interval_s) || options.flush_interval_s < 0) {
-    throw std::invalid_argument("flush_interval_s must be >= 0");
+    throw options::Error("flush_interval_s must be >= 0");
   }
-  if (options.force && options.increment) throw std::invalid_argument("force and increment exclude each other");
+  if (options.force && options.increment) throw options::Error("force and increment exclude each other");
 }
 
 LogRecorder::LogRecorder(LogRecorderOptions options) : options_(std::move(options)) {
@@ -77,15 +78,15 @@ void LogRecorder::openNext() {
   if (!dir.empty()) std::filesystem::create_directories(dir);
   writer_.reset();  // closes the previous file first
   writer_ = std::make_unique<LogWriter>(path);
-  file_bytes_ = 0;
   std::lock_guard lock(mutex_);
   counts_.file = path;
   ++counts_.files;
 }
 
 bool LogRecorder::record(Utime utime, const std::string& channel, const void* data, size_t size) {
-  Event event{utime, channel, {}};
-  const int64_t cost = costOf(channel.size(), size);
+  const auto* p = static_cast<const uint8_t*>(data);
+  Event event{utime, channel, std::vector<uint8_t>(p, p + size)};
+  const int64_t cost = costOf(event);
   {
     std::lock_guard lock(mutex_);
     if (!counts_.write_error.empty()) {
@@ -98,12 +99,6 @@ bool LogRecorder::record(Utime utime, const std::string& channel, const void* da
     }
     counts_.unwritten_bytes += cost;
     ++counts_.recorded;
-  }
-  // The copy outside the lock, so the writer is not held up by it; the bytes are reserved.
-  const auto* p = static_cast<const uint8_t*>(data);
-  event.data.assign(p, p + size);
-  {
-    std::lock_guard lock(mutex_);
     queue_.push_back(std::move(event));
   }
   wake_writer_.notify_one();
@@ -142,13 +137,13 @@ void LogRecorder::writeLoop() {
     std::string error;
     try {
       for (const Event& event : batch) {
-        if (split_bytes > 0 && file_bytes_ > 0 && file_bytes_ + static_cast<int64_t>(event.data.size()) > split_bytes) {
+        const int64_t in_file = writer_->bytesWritten();
+        if (split_bytes > 0 && in_file > 0 && in_file + static_cast<int64_t>(event.data.size()) > split_bytes) {
           writer_->sync();
           openNext();
         }
         const int64_t before = writer_->bytesWritten();
         writer_->write(event.utime, event.channel, event.data.data(), event.data.size());
-        file_bytes_ += writer_->bytesWritten() - before;
         bytes += writer_->bytesWritten() - before;
         cost += costOf(event);
         ++written;

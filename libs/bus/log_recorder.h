@@ -34,7 +34,7 @@ struct LogRecorderOptions {
   double max_unwritten_mb = 100.0;
   double flush_interval_s = 0.1;  // flush and fdatasync at most this often; 0 after every event
 };
-// Throws std::invalid_argument naming the first bad field.
+// Throws options::Error naming the first bad field.
 void validate(const LogRecorderOptions& options);
 
 struct LogRecorderCounts {
@@ -53,7 +53,7 @@ struct LogRecorderCounts {
 class LogRecorder {
  public:
   // Opens the first file; throws std::runtime_error when it cannot (or exists and may not
-  // be overwritten), std::invalid_argument for bad options.
+  // be overwritten), options::Error for bad options.
   explicit LogRecorder(LogRecorderOptions options);
   // Writes whatever is queued, then closes.
   ~LogRecorder();
@@ -73,8 +73,7 @@ class LogRecorder {
     std::vector<uint8_t> data;
   };
   // What an event holds in memory while it waits, about.
-  static int64_t costOf(size_t channel, size_t data) { return static_cast<int64_t>(channel + data + 64); }
-  static int64_t costOf(const Event& event) { return costOf(event.channel.size(), event.data.size()); }
+  static int64_t costOf(const Event& event) { return static_cast<int64_t>(event.channel.size() + event.data.size() + 64); }
   void openNext();  // writer thread (and constructor): the next file
   void writeLoop();
   std::string nextPath();
@@ -83,7 +82,6 @@ class LogRecorder {
   std::unique_ptr<LogWriter> writer_;  // writer thread only, after construction
   int next_increment_ = 0;
   std::string prefix_;
-  int64_t file_bytes_ = 0;
   Utime last_flush_ = 0;
 
   mutable std::mutex mutex_;

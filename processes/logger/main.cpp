@@ -29,11 +29,6 @@ struct Flags {
 void attach(bus::Runtime& rt, Flags flags) {
   flags.recorder.flush_interval_s = flags.flush_interval_ms / 1000.0;
   if (flags.receive_queue < 1) throw options::Error("logger: --receive-queue must be >= 1");
-  try {
-    bus::validate(flags.recorder);
-  } catch (const std::invalid_argument& e) {
-    throw options::Error(std::string("logger: ") + e.what());
-  }
   auto recorder = std::make_shared<bus::LogRecorder>(flags.recorder);
   spdlog::info("logger: recording {} to {}", flags.channel, recorder->counts().file);
   rt.bus().setReceiveQueue(flags.receive_queue);
